@@ -42,7 +42,8 @@ inline unsigned LaneMask(I4 m) {
 }  // namespace
 
 void SenseProximity(const World& world, const RobotTable& robots,
-                    const NeighbourSnapshot& snapshot, RobotId self, double* out) {
+                    const NeighbourSnapshot& snapshot, RobotId self, double* out,
+                    double radio_radius, std::vector<RobotId>* within) {
   const double range = world.spec().sensor_range;
   const double radius = world.robot_radius();
   const Vec2 p = robots.position[self];
@@ -88,37 +89,49 @@ void SenseProximity(const World& world, const RobotTable& robots,
   }
 
   // Robots whose disc a ray can reach: centre within radius + range + radius of ours, and
-  // within radius of one of the four lines that carry the eight rays. Most neighbours in reach
-  // fail the second test (the strips cover a small part of the disc of reach), so it runs first
-  // as one branch-free, well-predicted filter. The filter is conservative (a relative margin far
-  // above rounding error), and RayVsDisc decides every hit exactly, so skipping a neighbour
-  // never changes a result. Should two discs overlap, every ray is tested.
+  // within radius of one of the four lines that carry the eight rays, on the side the ray points
+  // to. Most neighbours in reach fail (the strips cover a small part of the disc of reach), so
+  // the filter runs first, branch-free, four candidates at a time, and names the rays each
+  // survivor can hit; RayVsDisc then decides each of those rays exactly.
+  //
+  // The filter runs in single precision (GCC/Clang vector extensions of 16 bytes: one SSE2 or
+  // NEON register). Single precision cannot decide a hit, so the filter is conservative: a margin
+  // (a few hundredths of a pixel, growing with the arena) hundreds of times its rounding error on
+  // the strips, and sign tests where a real hit is more than a radius away from the sign change
+  // (a ray's disc lies at least one radius ahead of its origin, unless the discs are in contact,
+  // which names all eight rays). Testing a ray that cannot hit changes nothing: RayVsDisc finds
+  // no hit. So the rays' values are exactly those of testing every ray against every disc.
   const double reach = range + 2 * radius;
-  const double contact2 = 4 * radius * radius;
-  const double strip = radius * (1.0 + 1e-9) + 1e-9;
   const double* xs = snapshot.xs();
   const double* ys = snapshot.ys();
   const RobotId* ids = snapshot.ids();
-  // The filter runs in single precision, four candidates per operation (GCC/Clang vector
-  // extensions of 16 bytes: one SSE2 or NEON register). Single precision cannot decide a hit,
-  // so it only filters, with a margin (a few hundredths of a pixel, growing with the arena)
-  // hundreds of times its rounding error; every hit is then decided exactly in double precision.
   const float margin = static_cast<float>(0.05 + 1e-5 * std::max(world.width(), world.height()));
   const float reach_f = static_cast<float>(reach) + margin;
-  const float strip_f = static_cast<float>(strip) + margin;
+  const float strip_f = static_cast<float>(radius) + margin;
+  const float contact_f = static_cast<float>(2 * radius) + margin;
   const F4 reach2_f = Splat4(reach_f * reach_f);
+  const F4 contact2_f = Splat4(contact_f * contact_f);
   const F4 t = Splat4(strip_f), td = Splat4(strip_f * 1.41421356f * 1.0001f);
+  const F4 zero = Splat4(0.0f);
   const F4 px = Splat4(static_cast<float>(p.x)), py = Splat4(static_cast<float>(p.y));
   const F4 vc = Splat4(static_cast<float>(c)), vs = Splat4(static_cast<float>(s));
   const float* fxs = snapshot.xs_float();
   const float* fys = snapshot.ys_float();
+  // Radio neighbours ride on the same pass: the radio circle lies inside the reach circle.
+  const bool radio = within != nullptr;
+  const double radio2 = radio_radius * radio_radius;
+  const float radio_f = static_cast<float>(radio_radius) + margin;
+  const F4 radio2_f = Splat4(radio_f * radio_f);
   snapshot.ForEachRunInCircle(p, reach, [&](std::uint32_t begin, std::uint32_t end) {
-    // Pass 1: filter four at a time and compact the indices that pass. The snapshot pads its
-    // arrays, so reading up to three entries past a run is safe; those lanes are masked out.
+    // Pass 1: filter four at a time and compact the indices that pass, with their rays. The
+    // snapshot pads its arrays, so reading up to three entries past a run is safe; those lanes
+    // are masked out.
     std::uint32_t passing[kMaxRun + 4];
+    std::uint32_t passing_rays[kMaxRun + 4];
+    std::uint32_t heard[kMaxRun + 4];
     for (std::uint32_t chunk = begin; chunk < end; chunk += kMaxRun) {
       const std::uint32_t chunk_end = std::min(end, chunk + kMaxRun);
-      std::uint32_t n = 0;
+      std::uint32_t n = 0, n_heard = 0;
       for (std::uint32_t i = chunk; i < chunk_end; i += 4) {
         F4 fx, fy;
         std::memcpy(&fx, fxs + i, sizeof fx);
@@ -129,48 +142,51 @@ void SenseProximity(const World& world, const RobotTable& robots,
         const F4 x = dx * vc + dy * vs;
         const F4 y = dy * vc - dx * vs;
         const F4 m = x - y, q = x + y;
-        const I4 near_line = ((x <= t) & (x >= -t)) | ((y <= t) & (y >= -t)) |
-                             ((m <= td) & (m >= -td)) | ((q <= td) & (q >= -td));
-        unsigned mask = LaneMask((d2 <= reach2_f) & near_line);
-        if (chunk_end - i < 4) mask &= (1u << (chunk_end - i)) - 1;
+        const I4 on_0_4 = (y <= t) & (y >= -t);  // the line of rays 0 and 4 (y = 0)
+        const I4 on_2_6 = (x <= t) & (x >= -t);
+        const I4 on_1_5 = (m <= td) & (m >= -td);  // x = y
+        const I4 on_3_7 = (q <= td) & (q >= -td);  // x = -y
+        I4 rays = (on_0_4 & (x >= zero) & 1) | (on_1_5 & (q >= zero) & 2) |
+                  (on_2_6 & (y >= zero) & 4) | (on_3_7 & (m <= zero) & 8) |
+                  (on_0_4 & (x <= zero) & 16) | (on_1_5 & (q <= zero) & 32) |
+                  (on_2_6 & (y <= zero) & 64) | (on_3_7 & (m >= zero) & 128) |
+                  ((d2 < contact2_f) & 255);
+        rays &= (d2 <= reach2_f);
+        const unsigned tail = chunk_end - i < 4 ? (1u << (chunk_end - i)) - 1 : 15u;
+        unsigned mask = LaneMask(rays != 0) & tail;
         while (mask != 0) {
-          const std::uint32_t k = i + static_cast<std::uint32_t>(__builtin_ctz(mask));
+          const unsigned lane = static_cast<unsigned>(__builtin_ctz(mask));
           mask &= mask - 1;
-          passing[n] = k;
-          n += static_cast<std::uint32_t>(ids[k] != self);
+          passing[n] = i + lane;
+          passing_rays[n] = static_cast<std::uint32_t>(rays[lane]);
+          n += static_cast<std::uint32_t>(ids[i + lane] != self);
+        }
+        if (radio) {
+          unsigned near = LaneMask(d2 <= radio2_f) & tail;
+          while (near != 0) {
+            heard[n_heard++] = i + static_cast<unsigned>(__builtin_ctz(near));
+            near &= near - 1;
+          }
         }
       }
-      // Pass 2: exact ray tests for the few that passed.
+      // Pass 2: exact ray tests for the few rays named.
       for (std::uint32_t j = 0; j < n; ++j) {
         const std::uint32_t i = passing[j];
         const Vec2 q{xs[i], ys[i]};
-        const Vec2 d = q - p;
-        if (LengthSquared(d) < contact2) {
-          for (int k = 0; k < kProximityRays; ++k) consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
-          continue;
-        }
-        // Only a ray whose line passes within the radius of the centre can hit the disc, and
-        // only the one of its two rays that points towards it (the other sees the disc behind
-        // the robot). The line tests use the same margin as the filter, so no possible hit is
-        // skipped; RayVsDisc decides each one exactly.
-        const double x = d.x * c + d.y * s;  // along the heading
-        const double y = d.y * c - d.x * s;  // to its left
-        if (std::fabs(y) <= strip) {
-          const int k = x >= 0 ? 0 : 4;
+        std::uint32_t rays = passing_rays[j];
+        do {
+          const int k = __builtin_ctz(rays);
+          rays &= rays - 1;
           consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
-        }
-        if (std::fabs(x) <= strip) {
-          const int k = y >= 0 ? 2 : 6;
-          consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
-        }
-        if (kHalfSqrt2 * std::fabs(x - y) <= strip) {
-          const int k = x + y >= 0 ? 1 : 5;
-          consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
-        }
-        if (kHalfSqrt2 * std::fabs(x + y) <= strip) {
-          const int k = y - x >= 0 ? 3 : 7;
-          consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
-        }
+        } while (rays != 0);
+      }
+      // Exact radio test, in snapshot order.
+      for (std::uint32_t j = 0; j < n_heard; ++j) {
+        const std::uint32_t i = heard[j];
+        const double dx = xs[i] - p.x;
+        const double dy = ys[i] - p.y;
+        if (dx * dx + dy * dy > radio2 || ids[i] == self) continue;
+        within->push_back(ids[i]);
       }
     }
   });

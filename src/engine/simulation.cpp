@@ -176,6 +176,11 @@ Result<Ok> Simulation::Initialise() {
   snapshot_.Configure(spec.width, spec.height,
                       std::max({(spec.sensor_range + 2 * r) / 2, 2 * r, min_cell}), n);
   coverage_.Configure(spec.width, spec.height, n);
+  fuse_sensing_with_radio_ =
+      spec.radio_radius <= spec.sensor_range + 2 * r &&
+      std::find(spec.inputs.begin(), spec.inputs.end(), InputGroup::kProximity) != spec.inputs.end();
+  proximity_cache_.assign(std::size_t{n} * kProximityRays, 1.0);
+  proximity_version_.assign(n, ~std::uint64_t{0});  // never a snapshot's version
 
   if (Result<Ok> placed = PlaceRobots(); !placed) return placed;
   if (Result<Ok> placed = PlaceFood(); !placed) return placed;

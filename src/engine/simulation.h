@@ -125,6 +125,15 @@ class Simulation {
   SpatialGrid grid_;                 // current positions, for collisions during moves
   NeighbourSnapshot snapshot_;       // positions as of the last refresh, for still-world queries
   bool snapshot_stale_ = true;
+  std::uint64_t snapshot_version_ = 0;  // rebuilds so far
+  // A broadcast senses for the sender's next step in the same pass that finds its receivers
+  // (when the scenario has proximity inputs and the radio circle lies within sensor reach):
+  // proximity_cache_[r * 8 ..] holds the reading, valid while proximity_version_[r] is the
+  // snapshot's version.
+  bool fuse_sensing_with_radio_ = false;
+  std::vector<double> proximity_cache_;
+  std::vector<std::uint64_t> proximity_version_;
+  std::vector<RobotId> receivers_;
   FoodField food_;
   std::vector<Time> regrow_at_;      // per item: when it comes back (meaningful while away)
   CoverageMap coverage_;

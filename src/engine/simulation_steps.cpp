@@ -24,7 +24,12 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
   for (InputGroup group : spec.inputs) {
     switch (group) {
       case InputGroup::kProximity:
-        SenseProximity(world_, robots_, snapshot_, r, in);
+        if (proximity_version_[r] == snapshot_version_) {
+          // Sensed during this robot's last broadcast, from this same snapshot.
+          std::copy_n(proximity_cache_.data() + std::size_t{r} * kProximityRays, kProximityRays, in);
+        } else {
+          SenseProximity(world_, robots_, snapshot_, r, in);
+        }
         break;
       case InputGroup::kSun:
         SenseLandmark(world_, robots_.position[r], robots_.heading[r],
@@ -148,6 +153,20 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     // Most receivers already hold this genome: skip them here, before the call (Receive would
     // return at once for them, changing nothing).
     const GenomeId* heard = heard_.empty() ? nullptr : heard_.data() + std::size_t{sender} * n;
+    if (fuse_sensing_with_radio_) {
+      // The sender's next proximity reading comes from this same snapshot unless a robot moves
+      // first, so one query serves both; ComputeInputs checks the snapshot version.
+      receivers_.clear();
+      SenseProximity(world_, robots_, snapshot_, sender,
+                     proximity_cache_.data() + std::size_t{sender} * kProximityRays, radius,
+                     &receivers_);
+      proximity_version_[sender] = snapshot_version_;
+      for (const RobotId receiver : receivers_) {
+        if (heard != nullptr && heard[receiver] == genome) continue;
+        Receive(receiver, sender, time);
+      }
+      continue;
+    }
     snapshot_.ForEachRunInCircle(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t i = begin; i < end; ++i) {
         const double dx = xs[i] - p.x;
@@ -164,6 +183,7 @@ void Simulation::RefreshSnapshot() {
   if (!snapshot_stale_) return;
   snapshot_.Rebuild(robots_.position);
   snapshot_stale_ = false;
+  ++snapshot_version_;
 }
 
 void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
