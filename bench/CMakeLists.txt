@@ -13,3 +13,8 @@ target_link_libraries(bench_energy PRIVATE medea_engine medea_scenario medea_log
 add_executable(bench_log bench_log.cpp)
 medea_target_defaults(bench_log)
 target_link_libraries(bench_log PRIVATE medea_log)
+
+add_executable(bench_sensing bench_sensing.cpp)
+medea_target_defaults(bench_sensing)
+target_compile_definitions(bench_sensing PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_sensing PRIVATE medea_engine medea_scenario)

@@ -32,12 +32,4 @@ void CapsuleGrid::Build(const std::vector<Capsule>& capsules, double width, doub
   }
 }
 
-int CapsuleGrid::CellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor(x * inv_cell_)), 0, nx_ - 1);
-}
-
-int CapsuleGrid::CellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor(y * inv_cell_)), 0, ny_ - 1);
-}
-
 }  // namespace medea

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -28,8 +29,8 @@ class CapsuleGrid {
   }
 
  private:
-  int CellX(double x) const;
-  int CellY(double y) const;
+  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
+  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
 
   double inv_cell_ = 1.0;
   int nx_ = 1;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/grid_cell.h"
+
 namespace medea {
 
 void CoverageMap::Configure(double width, double height, std::uint32_t robot_count) {
@@ -14,8 +16,8 @@ void CoverageMap::Configure(double width, double height, std::uint32_t robot_cou
 }
 
 void CoverageMap::Visit(RobotId r, Vec2 p) {
-  const int cx = std::clamp(static_cast<int>(p.x / kCoverageCell), 0, nx_ - 1);
-  const int cy = std::clamp(static_cast<int>(p.y / kCoverageCell), 0, ny_ - 1);
+  const int cx = ClampedCell(p.x / kCoverageCell, nx_);
+  const int cy = ClampedCell(p.y / kCoverageCell, ny_);
   const std::size_t cell = static_cast<std::size_t>(cy * nx_ + cx);
   std::uint64_t& word = bits_[words_per_robot_ * r + cell / 64];
   const std::uint64_t mask = std::uint64_t{1} << (cell % 64);

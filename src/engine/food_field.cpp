@@ -41,14 +41,6 @@ void FoodField::SetAllAvailable(bool available) {
   std::fill(slot_available_.begin(), slot_available_.end(), available ? 1 : 0);
 }
 
-int FoodField::CellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor(x * inv_cell_)), 0, nx_ - 1);
-}
-
-int FoodField::CellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor(y * inv_cell_)), 0, ny_ - 1);
-}
-
 FoodId FoodField::NearestAvailable(Vec2 p, double range) const {
   const int cx = CellX(p.x), cy = CellY(p.y);
   FoodId best = kNoFood;  // the largest id, so any tie at the range limit goes to an item

@@ -11,6 +11,7 @@
 
 #include "engine/ids.h"
 #include "engine/time.h"
+#include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -38,8 +39,8 @@ class FoodField {
   void AvailableWithin(Vec2 p, double radius, std::vector<FoodId>* out) const;
 
  private:
-  int CellX(double x) const;
-  int CellY(double y) const;
+  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
+  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
 
   std::vector<Vec2> positions_;  // by item id
   double cell_ = 1.0;

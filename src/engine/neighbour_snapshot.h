@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/ids.h"
+#include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -57,20 +58,8 @@ class NeighbourSnapshot {
   const RobotId* ids() const { return ids_.data(); }
 
  private:
-  // Inline and without std::floor, which is a libm call on baseline x86-64: these run several
-  // times per query.
-  static int FloorToInt(double v) {
-    const int i = static_cast<int>(v);
-    return v < i ? i - 1 : i;
-  }
-  int CellX(double x) const {
-    const int c = FloorToInt(x * inv_cell_);
-    return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
-  }
-  int CellY(double y) const {
-    const int c = FloorToInt(y * inv_cell_);
-    return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
-  }
+  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
+  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
 
   double cell_ = 1.0;
   double inv_cell_ = 1.0;

@@ -76,15 +76,18 @@ void SenseProximity(const World& world, const RobotTable& robots,
     }
   }
 
+  // Obstacles (an open arena has none: no grid lookup).
   const auto& obstacles = world.obstacles();
-  for (std::uint32_t i : world.ObstaclesInSensorReach(p)) {
-    const Capsule& cap = obstacles[i];
-    // The grid cell's list is for any point of the cell; most of its capsules are out of this
-    // robot's reach (edge + range), which one distance test settles for all eight rays.
-    const double limit = radius + range + cap.half_width;
-    if (PointSegmentDistanceSquared(p, cap.a, cap.b) > limit * limit) continue;
-    for (int k = 0; k < kProximityRays; ++k) {
-      consider(k, RayVsCapsule(origins[k], dirs[k], best[k], cap.a, cap.b, cap.half_width));
+  if (!obstacles.empty()) {
+    for (std::uint32_t i : world.ObstaclesInSensorReach(p)) {
+      const Capsule& cap = obstacles[i];
+      // The grid cell's list is for any point of the cell; most of its capsules are out of this
+      // robot's reach (edge + range), which one distance test settles for all eight rays.
+      const double limit = radius + range + cap.half_width;
+      if (PointSegmentDistanceSquared(p, cap.a, cap.b) > limit * limit) continue;
+      for (int k = 0; k < kProximityRays; ++k) {
+        consider(k, RayVsCapsule(origins[k], dirs[k], best[k], cap.a, cap.b, cap.half_width));
+      }
     }
   }
 

@@ -166,11 +166,10 @@ Result<Ok> Simulation::Initialise() {
   step_order_rng_ = RandomStream(seed, RandomPurpose::kStepOrder, 0);
 
   const double r = world_.robot_radius();
-  // Cells of half the sensor reach: a sensor query visits at most 5 x 5 cells, a broadcast of
-  // radius 32 about 3 x 3, so few candidates are far outside the query's circle.
+  // The live grid answers only contact queries (reach: a diameter) during moves: cells of two
+  // diameters hold few robots even in a packed cluster, and a query visits at most 2 x 2 cells.
   const double min_cell = MinGridCell(spec.width, spec.height);
-  const double cell = std::max({0.5 * (spec.sensor_range + 2 * r), 2 * r, min_cell}) + 1.0;
-  grid_.Reset(spec.width, spec.height, cell, n);
+  grid_.Reset(spec.width, spec.height, std::max(4 * r, min_cell), n);
   // Queries clip each row of the snapshot to their circle, so finer cells mean fewer candidates,
   // at the cost of a longer counting sort per rebuild.
   snapshot_.Configure(spec.width, spec.height,

@@ -16,14 +16,6 @@ void SpatialGrid::Reset(double width, double height, double cell_size, std::uint
   cell_of_robot_.assign(robot_count, -1);
 }
 
-int SpatialGrid::CellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor(x * inv_cell_)), 0, nx_ - 1);
-}
-
-int SpatialGrid::CellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor(y * inv_cell_)), 0, ny_ - 1);
-}
-
 void SpatialGrid::Insert(RobotId robot, Vec2 p) {
   const int cell = CellOf(p);
   cells_[static_cast<std::size_t>(cell)].push_back(robot);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/ids.h"
+#include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -35,8 +36,8 @@ class SpatialGrid {
   }
 
  private:
-  int CellX(double x) const;
-  int CellY(double y) const;
+  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
+  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
   int CellOf(Vec2 p) const { return CellY(p.y) * nx_ + CellX(p.x); }
 
   double inv_cell_ = 1.0;
