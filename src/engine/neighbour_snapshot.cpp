@@ -19,6 +19,7 @@ void NeighbourSnapshot::Configure(double width, double height, double cell_size,
   xs_.assign(robot_count, 0.0);
   ys_.assign(robot_count, 0.0);
   ids_.assign(robot_count + kPadding, 0);
+  slot_of_.assign(robot_count, 0);
   // Far enough to fail any reach test, small enough that its square stays finite in float.
   fxs_.assign(robot_count + kPadding, 1e18f);
   fys_.assign(robot_count + kPadding, 1e18f);
@@ -39,6 +40,7 @@ void NeighbourSnapshot::Rebuild(const std::vector<Vec2>& positions) {
     xs_[slot] = positions[r].x;
     ys_[slot] = positions[r].y;
     ids_[slot] = static_cast<RobotId>(r);
+    slot_of_[r] = slot;
     fxs_[slot] = static_cast<float>(positions[r].x);
     fys_[slot] = static_cast<float>(positions[r].y);
   }

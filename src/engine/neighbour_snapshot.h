@@ -56,6 +56,8 @@ class NeighbourSnapshot {
   const double* xs() const { return xs_.data(); }
   const double* ys() const { return ys_.data(); }
   const RobotId* ids() const { return ids_.data(); }
+  // The index of robot r in xs()/ys()/ids().
+  std::uint32_t slot_of(RobotId r) const { return slot_of_[r]; }
 
  private:
   int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
@@ -70,6 +72,7 @@ class NeighbourSnapshot {
   std::vector<double> xs_;
   std::vector<double> ys_;
   std::vector<RobotId> ids_;
+  std::vector<std::uint32_t> slot_of_;
   std::vector<float> fxs_;
   std::vector<float> fys_;
 };

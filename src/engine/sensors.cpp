@@ -7,10 +7,6 @@
 #include <cmath>
 #include <cstring>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
-
 #include "geometry/ray_cast.h"
 #include "numeric/det_math.h"
 
@@ -29,15 +25,7 @@ constexpr std::uint32_t kMaxRun = 64;  // candidates filtered per chunk
 using F4 = float __attribute__((vector_size(16)));
 using I4 = int __attribute__((vector_size(16)));
 inline F4 Splat4(float v) { return F4{v, v, v, v}; }
-
-// Bit l set when lane l of a comparison result is true.
-inline unsigned LaneMask(I4 m) {
-#if defined(__SSE__)
-  return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
-#else
-  return static_cast<unsigned>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
-#endif
-}
+inline I4 SplatI4(int v) { return I4{v, v, v, v}; }
 
 }  // namespace
 
@@ -125,15 +113,18 @@ void SenseProximity(const World& world, const RobotTable& robots,
   const double radio2 = radio_radius * radio_radius;
   const float radio_f = static_cast<float>(radio_radius) + margin;
   const F4 radio2_f = Splat4(radio_f * radio_f);
+  const I4 self_slot = SplatI4(static_cast<int>(snapshot.slot_of(self)));
+  const I4 lane_offsets = {0, 1, 2, 3};
   snapshot.ForEachRunInCircle(p, reach, [&](std::uint32_t begin, std::uint32_t end) {
-    // Pass 1: filter four at a time and compact the indices that pass, with their rays. The
-    // snapshot pads its arrays, so reading up to three entries past a run is safe; those lanes
-    // are masked out.
+    // Pass 1: filter four at a time and compact, without branches, the indices that pass with
+    // their rays. The snapshot pads its arrays, so reading up to three entries past a run is
+    // safe; those lanes, and the robot itself, are masked out.
     std::uint32_t passing[kMaxRun + 4];
     std::uint32_t passing_rays[kMaxRun + 4];
     std::uint32_t heard[kMaxRun + 4];
     for (std::uint32_t chunk = begin; chunk < end; chunk += kMaxRun) {
       const std::uint32_t chunk_end = std::min(end, chunk + kMaxRun);
+      const I4 last = SplatI4(static_cast<int>(chunk_end));
       std::uint32_t n = 0, n_heard = 0;
       for (std::uint32_t i = chunk; i < chunk_end; i += 4) {
         F4 fx, fy;
@@ -149,26 +140,24 @@ void SenseProximity(const World& world, const RobotTable& robots,
         const I4 on_2_6 = (x <= t) & (x >= -t);
         const I4 on_1_5 = (m <= td) & (m >= -td);  // x = y
         const I4 on_3_7 = (q <= td) & (q >= -td);  // x = -y
-        I4 rays = (on_0_4 & (x >= zero) & 1) | (on_1_5 & (q >= zero) & 2) |
-                  (on_2_6 & (y >= zero) & 4) | (on_3_7 & (m <= zero) & 8) |
-                  (on_0_4 & (x <= zero) & 16) | (on_1_5 & (q <= zero) & 32) |
-                  (on_2_6 & (y <= zero) & 64) | (on_3_7 & (m >= zero) & 128) |
-                  ((d2 < contact2_f) & 255);
-        rays &= (d2 <= reach2_f);
-        const unsigned tail = chunk_end - i < 4 ? (1u << (chunk_end - i)) - 1 : 15u;
-        unsigned mask = LaneMask(rays != 0) & tail;
-        while (mask != 0) {
-          const unsigned lane = static_cast<unsigned>(__builtin_ctz(mask));
-          mask &= mask - 1;
-          passing[n] = i + lane;
-          passing_rays[n] = static_cast<std::uint32_t>(rays[lane]);
-          n += static_cast<std::uint32_t>(ids[i + lane] != self);
+        const I4 rays = (on_0_4 & (x >= zero) & 1) | (on_1_5 & (q >= zero) & 2) |
+                        (on_2_6 & (y >= zero) & 4) | (on_3_7 & (m <= zero) & 8) |
+                        (on_0_4 & (x <= zero) & 16) | (on_1_5 & (q <= zero) & 32) |
+                        (on_2_6 & (y <= zero) & 64) | (on_3_7 & (m >= zero) & 128) |
+                        ((d2 < contact2_f) & 255);
+        const I4 index = SplatI4(static_cast<int>(i)) + lane_offsets;
+        const I4 valid = (index < last) & (index != self_slot);
+        const I4 named = rays & (d2 <= reach2_f) & valid;
+        for (int lane = 0; lane < 4; ++lane) {
+          passing[n] = i + static_cast<std::uint32_t>(lane);
+          passing_rays[n] = static_cast<std::uint32_t>(named[lane]);
+          n += static_cast<std::uint32_t>(named[lane] != 0);
         }
         if (radio) {
-          unsigned near = LaneMask(d2 <= radio2_f) & tail;
-          while (near != 0) {
-            heard[n_heard++] = i + static_cast<unsigned>(__builtin_ctz(near));
-            near &= near - 1;
+          const I4 near = (d2 <= radio2_f) & valid;
+          for (int lane = 0; lane < 4; ++lane) {
+            heard[n_heard] = i + static_cast<std::uint32_t>(lane);
+            n_heard -= static_cast<std::uint32_t>(near[lane]);  // lanes are 0 or -1
           }
         }
       }
@@ -183,13 +172,20 @@ void SenseProximity(const World& world, const RobotTable& robots,
           consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
         } while (rays != 0);
       }
-      // Exact radio test, in snapshot order.
-      for (std::uint32_t j = 0; j < n_heard; ++j) {
-        const std::uint32_t i = heard[j];
-        const double dx = xs[i] - p.x;
-        const double dy = ys[i] - p.y;
-        if (dx * dx + dy * dy > radio2 || ids[i] == self) continue;
-        within->push_back(ids[i]);
+      // Exact radio test, in snapshot order, compacted without branches.
+      if (n_heard != 0) {
+        const std::size_t old_size = within->size();
+        within->resize(old_size + n_heard);
+        RobotId* write = within->data() + old_size;
+        std::uint32_t kept = 0;
+        for (std::uint32_t j = 0; j < n_heard; ++j) {
+          const std::uint32_t i = heard[j];
+          const double dx = xs[i] - p.x;
+          const double dy = ys[i] - p.y;
+          write[kept] = ids[i];
+          kept += static_cast<std::uint32_t>(dx * dx + dy * dy <= radio2);
+        }
+        within->resize(old_size + kept);
       }
     }
   });
