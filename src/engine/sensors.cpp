@@ -26,6 +26,13 @@ using F4 = float __attribute__((vector_size(16)));
 using I4 = int __attribute__((vector_size(16)));
 inline F4 Splat4(float v) { return F4{v, v, v, v}; }
 inline I4 SplatI4(int v) { return I4{v, v, v, v}; }
+inline F4 Abs(F4 v) {
+  I4 bits;
+  std::memcpy(&bits, &v, sizeof v);
+  bits &= SplatI4(0x7fffffff);
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
 
 }  // namespace
 
@@ -136,14 +143,15 @@ void SenseProximity(const World& world, const RobotTable& robots,
         const F4 x = dx * vc + dy * vs;
         const F4 y = dy * vc - dx * vs;
         const F4 m = x - y, q = x + y;
-        const I4 on_0_4 = (y <= t) & (y >= -t);  // the line of rays 0 and 4 (y = 0)
-        const I4 on_2_6 = (x <= t) & (x >= -t);
-        const I4 on_1_5 = (m <= td) & (m >= -td);  // x = y
-        const I4 on_3_7 = (q <= td) & (q >= -td);  // x = -y
-        const I4 rays = (on_0_4 & (x >= zero) & 1) | (on_1_5 & (q >= zero) & 2) |
-                        (on_2_6 & (y >= zero) & 4) | (on_3_7 & (m <= zero) & 8) |
-                        (on_0_4 & (x <= zero) & 16) | (on_1_5 & (q <= zero) & 32) |
-                        (on_2_6 & (y <= zero) & 64) | (on_3_7 & (m >= zero) & 128) |
+        // Near a line: |v| <= t, with |v| by clearing the sign bit.
+        const I4 on_0_4 = Abs(y) <= t;   // the line of rays 0 and 4 (y = 0)
+        const I4 on_2_6 = Abs(x) <= t;   // rays 2 and 6 (x = 0)
+        const I4 on_1_5 = Abs(m) <= td;  // rays 1 and 5 (x = y)
+        const I4 on_3_7 = Abs(q) <= td;  // rays 3 and 7 (x = -y)
+        // Of a line's two rays, the one on the disc's side: a ray's own bit when its along
+        // coordinate is >= 0, the opposite ray's bit otherwise (bit ^ (ge & (bit | opposite))).
+        const I4 rays = (on_0_4 & (16 ^ ((x >= zero) & 17))) | (on_1_5 & (32 ^ ((q >= zero) & 34))) |
+                        (on_2_6 & (64 ^ ((y >= zero) & 68))) | (on_3_7 & (128 ^ ((m <= zero) & 136))) |
                         ((d2 < contact2_f) & 255);
         const I4 index = SplatI4(static_cast<int>(i)) + lane_offsets;
         const I4 valid = (index < last) & (index != self_slot);
