@@ -24,6 +24,9 @@ set(MEDEA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undef
 # Fast-math style options (value-changing FP reassociation, reciprocal tricks) are forbidden
 # anywhere in this project: see SPEC 7.
 add_compile_options(-ffp-contract=off)
+# We never read errno after a math call; without it sqrt is one instruction, with no libm
+# fallback branch for negative inputs. No value changes.
+add_compile_options(-fno-math-errno)
 
 if(MEDEA_BUILD_FUZZ)
   # Coverage instrumentation for the libraries under test, not only the fuzz harnesses.

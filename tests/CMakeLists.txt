@@ -28,6 +28,7 @@ medea_test(engine_tests
     genome_list_test.cpp
     controller_test.cpp
     motion_property_test.cpp
+    sensors_test.cpp
     engine_determinism_test.cpp
     behaviour_test.cpp
     energy_test.cpp

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -319,6 +320,54 @@ TEST_CASE("disc: random rays return the first hit", "[geometry]") {
   CHECK(counts.hits > 2000);
   CHECK(counts.misses > 2000);
   CHECK(counts.inside > 10);
+}
+
+// The branch-free form used by the sensors must give exactly RayVsDisc's answer, bit for bit,
+// including the edge cases: inside, tangent, behind, beyond best, best == 0, -0.
+TEST_CASE("disc: RayVsDiscMin is bit-identical to RayVsDisc folded into a minimum", "[geometry]") {
+  auto folded = [](Vec2 o, Vec2 d, double best, Vec2 c, double r) {
+    const double t = RayVsDisc(o, d, best, c, r);
+    return (t >= 0 && t < best) ? t : best;
+  };
+  auto same_bits = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  // Hand-placed edge cases (radius 2.5, as the robots).
+  const double r = 2.5;
+  const struct { Vec2 o, d, c; double best; } cases[] = {
+      {{0, 0}, kRight, {5, 0}, 64},        // straight hit at 2.5
+      {{0, 0}, kRight, {5, 2.5}, 64},      // tangent: hits
+      {{0, 0}, kRight, {5, Above(2.5)}, 64},  // just outside: misses
+      {{0, 0}, kRight, {-5, 0}, 64},       // behind
+      {{0, 0}, kRight, {1, 0}, 64},        // origin inside
+      {{0, 0}, kRight, {2.5, 0}, 64},      // origin on the circle
+      {{0, 0}, kRight, {1, 0}, 0.0},       // inside with best already 0
+      {{0, 0}, kRight, {5, 0}, 2.5},       // hit exactly at best
+      {{0, 0}, kRight, {5, 0}, Below(2.5)},  // hit just beyond best
+      {{0, 0}, kOblique, {30, 40}, 64},    // oblique
+      {{0, 0}, kRight, {70, 0}, 64},       // beyond the range
+  };
+  for (const auto& e : cases) {
+    CHECK(same_bits(RayVsDiscMin(e.o, e.d, e.best, e.c, r), folded(e.o, e.d, e.best, e.c, r)));
+  }
+  // Random sensor-like rays: arena coordinates, unit directions, best anywhere in [0, 64].
+  TestRng rng(0xB2A7CULL);
+  int hits = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Vec2 c = rng.Point(0, 1024);
+    const double angle = rng.Uniform(-3.14159, 3.14159);
+    const Vec2 d{std::cos(angle), std::sin(angle)};
+    const Vec2 o = c + rng.Uniform(-70.0, 70.0) * d + Vec2{rng.Uniform(-3, 3), rng.Uniform(-3, 3)};
+    const double best = rng.Uniform(0.0, 1.0) < 0.05 ? 0.0 : rng.Uniform(0.0, 64.0);
+    const double got = RayVsDiscMin(o, d, best, c, r);
+    const double want = folded(o, d, best, c, r);
+    hits += got < best;
+    if (!same_bits(got, want)) {
+      FAIL_CHECK("ray " << o.x << "," << o.y << " dir " << d.x << "," << d.y << " best " << best
+                        << ": " << got << " vs " << want);
+    }
+  }
+  CHECK(hits > 10000);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,8 +4,13 @@
 #include "engine/sensors.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "geometry/ray_cast.h"
 #include "numeric/det_math.h"
@@ -26,6 +31,42 @@ using F4 = float __attribute__((vector_size(16)));
 using I4 = int __attribute__((vector_size(16)));
 inline F4 Splat4(float v) { return F4{v, v, v, v}; }
 inline I4 SplatI4(int v) { return I4{v, v, v, v}; }
+
+// Bit l set when lane l of a comparison result is true.
+inline unsigned LaneMask(I4 m) {
+#if defined(__SSE__)
+  return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
+#else
+  return static_cast<unsigned>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+#endif
+}
+
+// Left-packing without branches: for a 4-bit lane mask, the set lanes in order (then zeros) and
+// how many there are. Storing base + lanes and advancing by count appends the set lanes.
+struct alignas(16) LanePack {
+  int lane[4];
+  std::uint32_t count;
+};
+constexpr std::array<LanePack, 16> kLanePacks = [] {
+  std::array<LanePack, 16> packs{};
+  for (unsigned mask = 0; mask < 16; ++mask) {
+    for (int l = 0; l < 4; ++l) {
+      if (mask & (1u << l)) packs[mask].lane[packs[mask].count++] = l;
+    }
+  }
+  return packs;
+}();
+
+// Appends base + l for every set lane l of mask to out[*n ..], writing four entries.
+// REQUIRES: out has room for *n + 4 entries.
+inline void AppendLanes(unsigned mask, std::uint32_t base, std::uint32_t* out, std::uint32_t* n) {
+  I4 lanes;
+  std::memcpy(&lanes, kLanePacks[mask].lane, sizeof lanes);
+  const I4 indices = SplatI4(static_cast<int>(base)) + lanes;
+  std::memcpy(out + *n, &indices, sizeof indices);
+  *n += kLanePacks[mask].count;
+}
+
 inline F4 Abs(F4 v) {
   I4 bits;
   std::memcpy(&bits, &v, sizeof v);
@@ -127,7 +168,7 @@ void SenseProximity(const World& world, const RobotTable& robots,
     // their rays. The snapshot pads its arrays, so reading up to three entries past a run is
     // safe; those lanes, and the robot itself, are masked out.
     std::uint32_t passing[kMaxRun + 4];
-    std::uint32_t passing_rays[kMaxRun + 4];
+    std::uint32_t rays_of[kMaxRun + 4];  // by index - chunk
     std::uint32_t heard[kMaxRun + 4];
     for (std::uint32_t chunk = begin; chunk < end; chunk += kMaxRun) {
       const std::uint32_t chunk_end = std::min(end, chunk + kMaxRun);
@@ -156,28 +197,19 @@ void SenseProximity(const World& world, const RobotTable& robots,
         const I4 index = SplatI4(static_cast<int>(i)) + lane_offsets;
         const I4 valid = (index < last) & (index != self_slot);
         const I4 named = rays & (d2 <= reach2_f) & valid;
-        for (int lane = 0; lane < 4; ++lane) {
-          passing[n] = i + static_cast<std::uint32_t>(lane);
-          passing_rays[n] = static_cast<std::uint32_t>(named[lane]);
-          n += static_cast<std::uint32_t>(named[lane] != 0);
-        }
-        if (radio) {
-          const I4 near = (d2 <= radio2_f) & valid;
-          for (int lane = 0; lane < 4; ++lane) {
-            heard[n_heard] = i + static_cast<std::uint32_t>(lane);
-            n_heard -= static_cast<std::uint32_t>(near[lane]);  // lanes are 0 or -1
-          }
-        }
+        std::memcpy(rays_of + (i - chunk), &named, sizeof named);
+        AppendLanes(LaneMask(named != 0), i, passing, &n);
+        if (radio) AppendLanes(LaneMask((d2 <= radio2_f) & valid), i, heard, &n_heard);
       }
       // Pass 2: exact ray tests for the few rays named.
       for (std::uint32_t j = 0; j < n; ++j) {
         const std::uint32_t i = passing[j];
         const Vec2 q{xs[i], ys[i]};
-        std::uint32_t rays = passing_rays[j];
+        std::uint32_t rays = rays_of[i - chunk];
         do {
           const int k = __builtin_ctz(rays);
           rays &= rays - 1;
-          consider(k, RayVsDisc(origins[k], dirs[k], best[k], q, radius));
+          best[k] = RayVsDiscMin(origins[k], dirs[k], best[k], q, radius);
         } while (rays != 0);
       }
       // Exact radio test, in snapshot order, compacted without branches.

@@ -5,7 +5,10 @@
 // A ray whose origin lies inside the shape hits at t = 0.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "geometry/vec2.h"
 
@@ -37,6 +40,31 @@ inline double RayVsDisc(Vec2 origin, Vec2 dir, double max_t, Vec2 centre, double
   return t <= max_t ? t : kNoHit;
 }
 
+// a if take, else b, with no branch (a compiler may turn a ternary into one).
+inline double SelectNoBranch(bool take, double a, double b) {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(take);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
+                               (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+// The nearer of `best` and RayVsDisc(origin, dir, best, centre, radius): exactly
+//   t = RayVsDisc(...); return (t >= 0 && t < best) ? t : best;
+// computed with the same operations on the same values, but with every outcome chosen by a
+// select instead of a branch. For hot loops where hits are unpredictable.
+// REQUIRES: best >= 0.
+inline double RayVsDiscMin(Vec2 origin, Vec2 dir, double best, Vec2 centre, double radius) {
+  const Vec2 m = centre - origin;
+  const double rr = radius * radius;
+  const bool inside = LengthSquared(m) <= rr;
+  const double along = Dot(m, dir);
+  const double p = std::fabs(Cross(dir, m));
+  // (h < 0 only when p > radius, which is no hit; max keeps the square root real.)
+  const double h = std::max((radius - p) * (radius + p), 0.0);
+  const double t = std::max(along - std::sqrt(h), 0.0);
+  const bool hit = !(along < 0.0) & !(along - radius > best) & !(p > radius) & (t <= best);
+  const double found = SelectNoBranch(inside, 0.0, t);
+  return SelectNoBranch((inside | hit) & (found < best), found, best);
+}
 
 // Capsule: all points within half_width of segment a-b (a thick segment with round ends).
 // a == b is the disc of radius half_width; half_width == 0 is the thin segment.

@@ -1,0 +1,124 @@
+// The proximity sensors against a brute-force reference: every ray tested exactly against every
+// other robot's disc, with no filter and no grid. The sensors' filter may skip a neighbour only
+// when no ray can hit it, so the readings must agree bit for bit, and the radio neighbours found
+// in the same pass must be exactly the robots within radio range.
+#include <catch2/catch.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/neighbour_snapshot.h"
+#include "engine/robot_table.h"
+#include "engine/sensors.h"
+#include "geometry/ray_cast.h"
+#include "numeric/random_stream.h"
+#include "test_scenarios.h"
+
+using namespace medea;
+
+namespace {
+
+// Robots far from the walls of a large arena, so every reading comes from other robots.
+struct Swarm {
+  Swarm(std::uint32_t n, double spread, std::uint64_t seed) {
+    ScenarioSpec spec = testing::SmallTwoSuns(n, 1);
+    spec.width = 2000;
+    spec.height = 2000;
+    spec.radio_radius = 32;
+    world.emplace(std::move(World::Compile(spec).value()));
+    robots.Resize(n, world->controller().WeightCount(), 2, 0);
+    RandomStream rng(seed, RandomPurpose::kPlacement, 0);
+    for (RobotId r = 0; r < n; ++r) {
+      robots.position[r] = {1000 + rng.Uniform(-spread, spread), 1000 + rng.Uniform(-spread, spread)};
+      robots.SetHeading(r, rng.Uniform(-3.14159265358979, 3.14159265358979));
+    }
+    const double reach = spec.sensor_range + 2 * spec.robot_radius;
+    snapshot.Configure(spec.width, spec.height, reach / 2, n);
+    snapshot.Rebuild(robots.position);
+  }
+
+  // The reference reading of ray k of robot r: the same ray as the sensors cast (heading rotated
+  // by k * 45 degrees, from the body edge), against every other disc.
+  double Reference(RobotId r, int k) const {
+    constexpr double h = 0.70710678118654752440;
+    constexpr double cosk[8] = {1, h, 0, -h, -1, -h, 0, h};
+    constexpr double sink[8] = {0, h, 1, h, 0, -h, -1, -h};
+    const double c = robots.heading_cos[r], s = robots.heading_sin[r];
+    const Vec2 dir{c * cosk[k] - s * sink[k], s * cosk[k] + c * sink[k]};
+    const double radius = world->robot_radius(), range = world->spec().sensor_range;
+    const Vec2 origin = robots.position[r] + radius * dir;
+    double best = range;
+    for (RobotId o = 0; o < robots.count; ++o) {
+      if (o == r) continue;
+      const double t = RayVsDisc(origin, dir, best, robots.position[o], radius);
+      if (t >= 0 && t < best) best = t;
+    }
+    return best / range;
+  }
+
+  std::vector<RobotId> ReferenceWithin(RobotId r, double radius) const {
+    std::vector<RobotId> out;
+    const Vec2 p = robots.position[r];
+    for (std::uint32_t slot = 0; slot < robots.count; ++slot) {  // snapshot order
+      const RobotId o = snapshot.ids()[slot];
+      const double dx = snapshot.xs()[slot] - p.x, dy = snapshot.ys()[slot] - p.y;
+      if (o != r && dx * dx + dy * dy <= radius * radius) out.push_back(o);
+    }
+    return out;
+  }
+
+  std::optional<World> world;
+  RobotTable robots;
+  NeighbourSnapshot snapshot;
+};
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+}  // namespace
+
+TEST_CASE("proximity readings equal exact rays against every other robot", "[sensors]") {
+  // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested).
+  for (const double spread : {400.0, 100.0, 40.0, 12.0}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      Swarm swarm(150, spread, seed);
+      std::uint32_t seen = 0, mismatches = 0;
+      for (RobotId r = 0; r < swarm.robots.count; ++r) {
+        double out[kProximityRays];
+        SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, out);
+        for (int k = 0; k < kProximityRays; ++k) {
+          const double want = swarm.Reference(r, k);
+          seen += want < 1.0;
+          if (!SameBits(out[k], want)) {
+            ++mismatches;
+            FAIL_CHECK("spread " << spread << " seed " << seed << " robot " << r << " ray " << k
+                                 << ": " << out[k] << " vs " << want);
+          }
+        }
+      }
+      CHECK(mismatches == 0);
+      if (spread <= 100) CHECK(seen > 100);  // the dense cases do exercise hits
+    }
+  }
+}
+
+TEST_CASE("the sensing pass finds the radio neighbours, in snapshot order", "[sensors]") {
+  for (const double spread : {200.0, 40.0}) {
+    Swarm swarm(120, spread, 7);
+    std::size_t total = 0;
+    for (RobotId r = 0; r < swarm.robots.count; ++r) {
+      double plain[kProximityRays], fused[kProximityRays];
+      std::vector<RobotId> within;
+      SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, plain);
+      SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, fused, 32.0, &within);
+      for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(plain[k], fused[k]));
+      CHECK(within == swarm.ReferenceWithin(r, 32.0));
+      total += within.size();
+    }
+    CHECK(total > 100);
+  }
+}
