@@ -81,5 +81,5 @@ TEST_CASE("robots block each other", "[motion]") {
   p.robots.SetHeading(0, 0.0);
   MoveRobot(*p.world, p.robots, p.grid, 0, 1.0, 0.0);  // 2 px would overlap; 1 px fits
   CHECK(p.robots.position[0].x == Approx(101.0).margin(1e-12));
-  CHECK(DiscCollides(*p.world, p.robots, p.grid, {102.0, 100.0}, 0));
+  CHECK(DiscCollides(*p.world, p.grid, {102.0, 100.0}, 0));
 }

@@ -4,15 +4,8 @@
 
 namespace medea {
 
-bool DiscCollides(const World& world, const RobotTable& robots, const SpatialGrid& grid, Vec2 p,
-                  RobotId self) {
-  if (world.DiscHitsStatic(p)) return true;
-  const double contact = 2 * world.robot_radius();
-  bool hit = false;
-  grid.ForEachCandidate(p, contact, [&](RobotId id) {
-    if (id != self && LengthSquared(robots.position[id] - p) < contact * contact) hit = true;
-  });
-  return hit;
+bool DiscCollides(const World& world, const SpatialGrid& grid, Vec2 p, RobotId self) {
+  return world.DiscHitsStatic(p) || grid.AnyOtherWithin(p, 2 * world.robot_radius(), self);
 }
 
 void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
@@ -24,7 +17,7 @@ void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotI
   const Vec2 from = robots.position[self];
   for (double v = speed; v * sign > 0; v -= sign) {
     const Vec2 to = from + v * dir;
-    if (!DiscCollides(world, robots, grid, to, self)) {
+    if (!DiscCollides(world, grid, to, self)) {
       robots.position[self] = to;
       grid.Move(self, to);
       return;

@@ -11,8 +11,7 @@ namespace medea {
 
 // True if a robot disc at p (robot `self` excluded) overlaps a wall, an obstacle or another robot.
 // Touching is not overlapping.
-bool DiscCollides(const World& world, const RobotTable& robots, const SpatialGrid& grid, Vec2 p,
-                  RobotId self);
+bool DiscCollides(const World& world, const SpatialGrid& grid, Vec2 p, RobotId self);
 
 // translation and rotation are the controller outputs in [-1, 1].
 void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,

@@ -91,7 +91,7 @@ Result<Ok> Simulation::PlaceRobots() {
     bool placed = false;
     for (int attempt = 0; attempt < kPlacementAttempts && !placed; ++attempt) {
       const Vec2 p{rng.Uniform(r, spec.width - r), rng.Uniform(r, spec.height - r)};
-      if (!DiscCollides(world_, robots_, grid_, p, id)) {
+      if (!DiscCollides(world_, grid_, p, id)) {
         robots_.position[id] = p;
         grid_.Insert(id, p);
         placed = true;

@@ -18,7 +18,7 @@ void SpatialGrid::Reset(double width, double height, double cell_size, std::uint
 
 void SpatialGrid::Insert(RobotId robot, Vec2 p) {
   const int cell = CellOf(p);
-  cells_[static_cast<std::size_t>(cell)].push_back(robot);
+  cells_[static_cast<std::size_t>(cell)].push_back({p, robot});
   cell_of_robot_[robot] = cell;
 }
 
@@ -26,13 +26,16 @@ void SpatialGrid::Move(RobotId robot, Vec2 p) {
   const int old_cell = cell_of_robot_[robot];
   MEDEA_CHECK(old_cell >= 0);
   const int cell = CellOf(p);
-  if (cell == old_cell) return;
-  std::vector<RobotId>& from = cells_[static_cast<std::size_t>(old_cell)];
-  auto it = std::find(from.begin(), from.end(), robot);
+  std::vector<Entry>& from = cells_[static_cast<std::size_t>(old_cell)];
+  auto it = std::find_if(from.begin(), from.end(), [robot](const Entry& e) { return e.robot == robot; });
   MEDEA_CHECK(it != from.end());
+  if (cell == old_cell) {
+    it->position = p;
+    return;
+  }
   *it = from.back();
   from.pop_back();
-  cells_[static_cast<std::size_t>(cell)].push_back(robot);
+  cells_[static_cast<std::size_t>(cell)].push_back({p, robot});
   cell_of_robot_[robot] = cell;
 }
 

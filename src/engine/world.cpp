@@ -80,10 +80,8 @@ Result<World> World::Compile(const ScenarioSpec& spec) {
   return world;
 }
 
-bool World::DiscHitsStatic(Vec2 p) const {
+bool World::DiscHitsObstacle(Vec2 p) const {
   const double r = spec_.robot_radius;
-  if (p.x < r || p.y < r || p.x > spec_.width - r || p.y > spec_.height - r) return true;
-  if (obstacles_.empty()) return false;
   for (std::uint32_t i : contact_grid_.Near(p)) {
     const Capsule& c = obstacles_[i];
     const double limit = c.half_width + r;

@@ -47,10 +47,15 @@ class World {
   }
 
   // True if a robot disc centred at p overlaps a wall or an obstacle (touching is allowed).
-  bool DiscHitsStatic(Vec2 p) const;
+  bool DiscHitsStatic(Vec2 p) const {
+    const double r = spec_.robot_radius;
+    if (p.x < r || p.y < r || p.x > spec_.width - r || p.y > spec_.height - r) return true;
+    return !obstacles_.empty() && DiscHitsObstacle(p);
+  }
 
  private:
   World() = default;
+  bool DiscHitsObstacle(Vec2 p) const;
 
   ScenarioSpec spec_;
   double diagonal_ = 0.0;
