@@ -2,9 +2,10 @@
 // other robot's disc, with no filter and no grid. The sensors' filter may skip a neighbour only
 // when no ray can hit it, so the readings must agree bit for bit, and the radio neighbours found
 // in the same pass must be exactly the robots within radio range.
-#include <catch2/catch.hpp>
+#include "engine/sensors.h"
 
 #include <bit>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -12,7 +13,6 @@
 
 #include "engine/neighbour_snapshot.h"
 #include "engine/robot_table.h"
-#include "engine/sensors.h"
 #include "geometry/ray_cast.h"
 #include "numeric/random_stream.h"
 #include "test_scenarios.h"
@@ -32,7 +32,8 @@ struct Swarm {
     robots.Resize(n, world->controller().WeightCount(), 2, 0);
     RandomStream rng(seed, RandomPurpose::kPlacement, 0);
     for (RobotId r = 0; r < n; ++r) {
-      robots.position[r] = {1000 + rng.Uniform(-spread, spread), 1000 + rng.Uniform(-spread, spread)};
+      robots.position[r] = {1000 + rng.Uniform(-spread, spread),
+                            1000 + rng.Uniform(-spread, spread)};
       robots.SetHeading(r, rng.Uniform(-3.14159265358979, 3.14159265358979));
     }
     const double reach = spec.sensor_range + 2 * spec.robot_radius;
@@ -82,43 +83,54 @@ bool SameBits(double a, double b) {
 }  // namespace
 
 TEST_CASE("proximity readings equal exact rays against every other robot", "[sensors]") {
-  // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested).
-  for (const double spread : {400.0, 100.0, 40.0, 12.0}) {
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      Swarm swarm(150, spread, seed);
-      std::uint32_t seen = 0, mismatches = 0;
-      for (RobotId r = 0; r < swarm.robots.count; ++r) {
-        double out[kProximityRays];
-        SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, out);
-        for (int k = 0; k < kProximityRays; ++k) {
-          const double want = swarm.Reference(r, k);
-          seen += want < 1.0;
-          if (!SameBits(out[k], want)) {
-            ++mismatches;
-            FAIL_CHECK("spread " << spread << " seed " << seed << " robot " << r << " ray " << k
-                                 << ": " << out[k] << " vs " << want);
+  // Every lane count this machine can run (4, and 8 with AVX2), and the default dispatch.
+  const std::vector<int> lane_choices = SensingLaneChoices();
+  for (const int lanes : lane_choices) {
+    INFO("lanes " << lanes);
+    // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested).
+    for (const double spread : {400.0, 100.0, 40.0, 12.0}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        Swarm swarm(150, spread, seed);
+        std::uint32_t seen = 0, mismatches = 0;
+        for (RobotId r = 0; r < swarm.robots.count; ++r) {
+          double out[kProximityRays], by_default[kProximityRays];
+          SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, out);
+          SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, by_default);
+          for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(out[k], by_default[k]));
+          for (int k = 0; k < kProximityRays; ++k) {
+            const double want = swarm.Reference(r, k);
+            seen += want < 1.0;
+            if (!SameBits(out[k], want)) {
+              ++mismatches;
+              FAIL_CHECK("spread " << spread << " seed " << seed << " robot " << r << " ray " << k
+                                   << ": " << out[k] << " vs " << want);
+            }
           }
         }
+        CHECK(mismatches == 0);
+        if (spread <= 100) CHECK(seen > 100);  // the dense cases do exercise hits
       }
-      CHECK(mismatches == 0);
-      if (spread <= 100) CHECK(seen > 100);  // the dense cases do exercise hits
     }
   }
 }
 
 TEST_CASE("the sensing pass finds the radio neighbours, in snapshot order", "[sensors]") {
-  for (const double spread : {200.0, 40.0}) {
-    Swarm swarm(120, spread, 7);
-    std::size_t total = 0;
-    for (RobotId r = 0; r < swarm.robots.count; ++r) {
-      double plain[kProximityRays], fused[kProximityRays];
-      std::vector<RobotId> within;
-      SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, plain);
-      SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, fused, 32.0, &within);
-      for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(plain[k], fused[k]));
-      CHECK(within == swarm.ReferenceWithin(r, 32.0));
-      total += within.size();
+  for (const int lanes : SensingLaneChoices()) {
+    INFO("lanes " << lanes);
+    for (const double spread : {200.0, 40.0}) {
+      Swarm swarm(120, spread, 7);
+      std::size_t total = 0;
+      for (RobotId r = 0; r < swarm.robots.count; ++r) {
+        double plain[kProximityRays], fused[kProximityRays];
+        std::vector<RobotId> within;
+        SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, plain);
+        SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, fused, 32.0,
+                                &within);
+        for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(plain[k], fused[k]));
+        CHECK(within == swarm.ReferenceWithin(r, 32.0));
+        total += within.size();
+      }
+      CHECK(total > 100);
     }
-    CHECK(total > 100);
   }
 }

@@ -21,6 +21,14 @@ void SenseProximity(const World& world, const RobotTable& robots,
                     const NeighbourSnapshot& snapshot, RobotId self, double* out,
                     double radio_radius = 0.0, std::vector<RobotId>* within = nullptr);
 
+// The robot pass of SenseProximity runs 4 single-precision lanes at a time, or 8 on x86-64 CPUs
+// with AVX2 (chosen at run time). The lane counts this machine can run, the default first; and
+// SenseProximity with a chosen one. Every choice gives the same readings (tests compare them).
+std::vector<int> SensingLaneChoices();
+void SenseProximityWithLanes(int lanes, const World& world, const RobotTable& robots,
+                             const NeighbourSnapshot& snapshot, RobotId self, double* out,
+                             double radio_radius = 0.0, std::vector<RobotId>* within = nullptr);
+
 // Bearing of target relative to the heading / pi in [-1, 1], and distance / diagonal in [0, 1].
 void SenseLandmark(const World& world, Vec2 position, double heading, Vec2 target, double* out);
 
