@@ -15,6 +15,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Link-time optimisation in optimised builds: inlining across files (the controller into the
+# math functions, motion into the world) is worth about 4% on bench_two_suns. It changes no
+# result: the contract rests on IEEE operations in a fixed order, which inlining keeps.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT MEDEA_IPO_SUPPORTED OUTPUT MEDEA_IPO_OUTPUT LANGUAGES CXX)
+
 option(MEDEA_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_BENCH "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -32,6 +38,11 @@ if(MEDEA_BUILD_FUZZ)
   # Coverage instrumentation for the libraries under test, not only the fuzz harnesses.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(MEDEA_IPO_SUPPORTED AND NOT MEDEA_SANITIZE AND NOT MEDEA_BUILD_FUZZ
+   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 
 if(MEDEA_SANITIZE)

@@ -52,16 +52,18 @@ int main(int argc, char** argv) {
         within.clear();
         SenseProximity(w, robots, snapshot, r, readings, spec.radio_radius,
                        fused ? &within : nullptr);
-        for (double v : readings) checksum += v;
-        heard += within.size();
+        if (k == 0) {  // one pass, so the checksum does not depend on --repeat
+          for (double v : readings) checksum += v;
+          heard += within.size();
+        }
       }
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double calls = static_cast<double>(repeat) * robots.count;
     std::printf("%-22s %7.1f ns per call, checksum %.17g, receivers per call %.2f\n",
-                fused ? "sensing + radio:" : "sensing:", seconds / calls * 1e9,
-                checksum / repeat, static_cast<double>(heard) / calls);
+                fused ? "sensing + radio:" : "sensing:", seconds / calls * 1e9, checksum,
+                static_cast<double>(heard) / robots.count);
   }
   return 0;
 }

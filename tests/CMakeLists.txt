@@ -7,6 +7,9 @@ function(medea_test name)
   medea_target_defaults(${name})
   target_compile_definitions(${name} PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${T_LIBS} Catch2::Catch2WithMain)
+  # The tests' own code gains nothing from link-time optimisation, and GCC 12 reports false
+  # string-overflow warnings on Catch2 message building when it is inlined at link time.
+  set_property(TARGET ${name} PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
   catch_discover_tests(${name})
 endfunction()
 
