@@ -342,7 +342,7 @@ TEST_CASE("map obstacles are appended after inline ones") {
 TEST_CASE("defaults apply when a table is missing") {
   const ScenarioSpec s = SpecOf("name = \"x\"\n[medea]\nlifetime = 7\n" + kSun);
   ScenarioSpec expected;
-  expected.name = std::string("x");  // (a char* assignment trips a GCC 12 -Wrestrict false positive)
+  expected.name = std::string("x");  // a char* here trips a GCC 12 -Wrestrict false positive
   expected.lifetime = 7;
   expected.sun_positions = {{974.0, 265.0}};
   CHECK(s == expected);
