@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -322,9 +323,11 @@ TEST_CASE("disc: random rays return the first hit", "[geometry]") {
   CHECK(counts.inside > 10);
 }
 
-// The branch-free form used by the sensors must give exactly RayVsDisc's answer, bit for bit,
-// including the edge cases: inside, tangent, behind, beyond best, best == 0, -0.
-TEST_CASE("disc: RayVsDiscMin is bit-identical to RayVsDisc folded into a minimum", "[geometry]") {
+// The branch-free form used by the sensors, folded into a running minimum, must give exactly
+// RayVsDisc's answer with that minimum as max_t, bit for bit, including the edge cases: inside,
+// tangent, behind, beyond best, best == 0.
+TEST_CASE("disc: RayVsDiscUnbounded folded into a minimum is bit-identical to RayVsDisc",
+          "[geometry]") {
   auto folded = [](Vec2 o, Vec2 d, double best, Vec2 c, double r) {
     const double t = RayVsDisc(o, d, best, c, r);
     return (t >= 0 && t < best) ? t : best;
@@ -348,7 +351,8 @@ TEST_CASE("disc: RayVsDiscMin is bit-identical to RayVsDisc folded into a minimu
       {{0, 0}, kRight, {70, 0}, 64},       // beyond the range
   };
   for (const auto& e : cases) {
-    CHECK(same_bits(RayVsDiscMin(e.o, e.d, e.best, e.c, r), folded(e.o, e.d, e.best, e.c, r)));
+    CHECK(same_bits(std::min(e.best, RayVsDiscUnbounded(e.o, e.d, e.c, r)),
+                    folded(e.o, e.d, e.best, e.c, r)));
   }
   // Random sensor-like rays: arena coordinates, unit directions, best anywhere in [0, 64].
   TestRng rng(0xB2A7CULL);
@@ -359,7 +363,7 @@ TEST_CASE("disc: RayVsDiscMin is bit-identical to RayVsDisc folded into a minimu
     const Vec2 d{std::cos(angle), std::sin(angle)};
     const Vec2 o = c + rng.Uniform(-70.0, 70.0) * d + Vec2{rng.Uniform(-3, 3), rng.Uniform(-3, 3)};
     const double best = rng.Uniform(0.0, 1.0) < 0.05 ? 0.0 : rng.Uniform(0.0, 64.0);
-    const double got = RayVsDiscMin(o, d, best, c, r);
+    const double got = std::min(best, RayVsDiscUnbounded(o, d, c, r));
     const double want = folded(o, d, best, c, r);
     hits += got < best;
     if (!same_bits(got, want)) {

@@ -10,8 +10,8 @@
 // conservative: a margin (a few hundredths of a pixel, growing with the arena) hundreds of times
 // its rounding error on the strips, and sign tests where a real hit is more than a radius away
 // from the sign change (a ray's disc lies at least one radius ahead of its origin, unless the
-// discs are in contact, which names all eight rays). RayVsDiscMin then decides each named ray
-// exactly in double precision. Testing a ray that cannot hit changes nothing, so the readings are
+// discs are in contact, which names all eight rays). RayVsDiscUnbounded then decides each named
+// ray exactly in double precision. Testing a ray that cannot hit changes nothing, so the readings are
 // exactly those of testing every ray against every disc, whatever W, and the filter's decisions
 // are themselves the same for every W (the same IEEE single-precision operations per lane).
 #pragma once
@@ -208,7 +208,7 @@ template <int W>
         do {
           const int k = __builtin_ctz(rays);
           rays &= rays - 1;
-          best[k] = RayVsDiscMin(q.origins[k], q.dirs[k], best[k], centre, q.radius);
+          best[k] = std::min(best[k], RayVsDiscUnbounded(q.origins[k], q.dirs[k], centre, q.radius));
         } while (rays != 0);
       }
       // Exact radio test, in snapshot order, compacted without branches.

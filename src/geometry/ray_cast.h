@@ -9,12 +9,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "geometry/vec2.h"
 
 namespace medea {
 
 inline constexpr double kNoHit = -1.0;
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Thin segment a-b (zero thickness). Grazing (collinear overlap) hits at the first point on it.
 double RayVsSegment(Vec2 origin, Vec2 dir, double max_t, Vec2 a, Vec2 b);
@@ -28,8 +30,6 @@ inline double RayVsDisc(Vec2 origin, Vec2 dir, double max_t, Vec2 centre, double
   if (LengthSquared(m) <= rr) return 0.0;  // origin inside or on the circle
   const double along = Dot(m, dir);
   if (along < 0.0) return kNoHit;  // outside and moving away: both roots are behind
-  // The near root is at least along - radius; reject far discs before the square root.
-  if (along - radius > max_t) return kNoHit;
   const double p = std::fabs(Cross(dir, m));  // distance from the centre to the ray's line
   if (p > radius) return kNoHit;        // p == radius is the tangent: a hit
   const double h = (radius - p) * (radius + p);
@@ -47,12 +47,10 @@ inline double SelectNoBranch(bool take, double a, double b) {
                                (std::bit_cast<std::uint64_t>(b) & ~mask));
 }
 
-// The nearer of `best` and RayVsDisc(origin, dir, best, centre, radius): exactly
-//   t = RayVsDisc(...); return (t >= 0 && t < best) ? t : best;
-// computed with the same operations on the same values, but with every outcome chosen by a
-// select instead of a branch. For hot loops where hits are unpredictable.
-// REQUIRES: best >= 0.
-inline double RayVsDiscMin(Vec2 origin, Vec2 dir, double best, Vec2 centre, double radius) {
+// The hit parameter of RayVsDisc with no limit (max_t = +inf), +inf for none: the same
+// operations on the same values, with every outcome chosen by a select instead of a branch, so
+// that the sensors can take a plain minimum over many discs. Hits are unpredictable there.
+inline double RayVsDiscUnbounded(Vec2 origin, Vec2 dir, Vec2 centre, double radius) {
   const Vec2 m = centre - origin;
   const double rr = radius * radius;
   const bool inside = LengthSquared(m) <= rr;
@@ -61,9 +59,8 @@ inline double RayVsDiscMin(Vec2 origin, Vec2 dir, double best, Vec2 centre, doub
   // (h < 0 only when p > radius, which is no hit; max keeps the square root real.)
   const double h = std::max((radius - p) * (radius + p), 0.0);
   const double t = std::max(along - std::sqrt(h), 0.0);
-  const bool hit = !(along < 0.0) & !(along - radius > best) & !(p > radius) & (t <= best);
-  const double found = SelectNoBranch(inside, 0.0, t);
-  return SelectNoBranch((inside | hit) & (found < best), found, best);
+  const bool hit = !(along < 0.0) & !(p > radius);
+  return SelectNoBranch(inside, 0.0, SelectNoBranch(hit, t, kInfinity));
 }
 
 // Capsule: all points within half_width of segment a-b (a thick segment with round ends).
