@@ -353,6 +353,8 @@ TEST_CASE("disc: RayVsDiscUnbounded folded into a minimum is bit-identical to Ra
   for (const auto& e : cases) {
     CHECK(same_bits(std::min(e.best, RayVsDiscUnbounded(e.o, e.d, e.c, r)),
                     folded(e.o, e.d, e.best, e.c, r)));
+    CHECK(same_bits(std::min(e.best, RayVsDiscUnboundedPortable(e.o, e.d, e.c, r)),
+                    folded(e.o, e.d, e.best, e.c, r)));
   }
   // Random sensor-like rays: arena coordinates, unit directions, best anywhere in [0, 64].
   TestRng rng(0xB2A7CULL);
@@ -364,6 +366,8 @@ TEST_CASE("disc: RayVsDiscUnbounded folded into a minimum is bit-identical to Ra
     const Vec2 o = c + rng.Uniform(-70.0, 70.0) * d + Vec2{rng.Uniform(-3, 3), rng.Uniform(-3, 3)};
     const double best = rng.Uniform(0.0, 1.0) < 0.05 ? 0.0 : rng.Uniform(0.0, 64.0);
     const double got = std::min(best, RayVsDiscUnbounded(o, d, c, r));
+    // Both forms (SSE2 and portable) must agree bit for bit, with no limit too.
+    CHECK(same_bits(RayVsDiscUnbounded(o, d, c, r), RayVsDiscUnboundedPortable(o, d, c, r)));
     const double want = folded(o, d, best, c, r);
     hits += got < best;
     if (!same_bits(got, want)) {

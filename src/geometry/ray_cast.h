@@ -11,6 +11,10 @@
 #include <cstdint>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -50,7 +54,7 @@ inline double SelectNoBranch(bool take, double a, double b) {
 // The hit parameter of RayVsDisc with no limit (max_t = +inf), +inf for none: the same
 // operations on the same values, with every outcome chosen by a select instead of a branch, so
 // that the sensors can take a plain minimum over many discs. Hits are unpredictable there.
-inline double RayVsDiscUnbounded(Vec2 origin, Vec2 dir, Vec2 centre, double radius) {
+inline double RayVsDiscUnboundedPortable(Vec2 origin, Vec2 dir, Vec2 centre, double radius) {
   const Vec2 m = centre - origin;
   const double rr = radius * radius;
   const bool inside = LengthSquared(m) <= rr;
@@ -61,6 +65,32 @@ inline double RayVsDiscUnbounded(Vec2 origin, Vec2 dir, Vec2 centre, double radi
   const double t = std::max(along - std::sqrt(h), 0.0);
   const bool hit = !(along < 0.0) & !(p > radius);
   return SelectNoBranch(inside, 0.0, SelectNoBranch(hit, t, kInfinity));
+}
+
+// The same, in SSE2 scalar form where available: comparisons give masks in the same registers
+// and a select is three bit operations (the portable form moves through integer registers).
+// Both forms give the same bits (tests/geometry_ray_cast_test.cpp).
+inline double RayVsDiscUnbounded(Vec2 origin, Vec2 dir, Vec2 centre, double radius) {
+#if defined(__SSE2__)
+  const __m128d rad = _mm_set_sd(radius);
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d mx = _mm_sub_sd(_mm_set_sd(centre.x), _mm_set_sd(origin.x));
+  const __m128d my = _mm_sub_sd(_mm_set_sd(centre.y), _mm_set_sd(origin.y));
+  const __m128d dx = _mm_set_sd(dir.x), dy = _mm_set_sd(dir.y);
+  const __m128d inside =
+      _mm_cmple_sd(_mm_add_sd(_mm_mul_sd(mx, mx), _mm_mul_sd(my, my)), _mm_mul_sd(rad, rad));
+  const __m128d along = _mm_add_sd(_mm_mul_sd(mx, dx), _mm_mul_sd(my, dy));
+  const __m128d cross = _mm_sub_sd(_mm_mul_sd(dx, my), _mm_mul_sd(dy, mx));
+  const __m128d p = _mm_andnot_pd(_mm_set_sd(-0.0), cross);  // fabs
+  // max_sd(zero, v) is (0 > v) ? 0 : v, exactly std::max(v, 0.0), -0 and NaN included.
+  const __m128d h = _mm_max_sd(zero, _mm_mul_sd(_mm_sub_sd(rad, p), _mm_add_sd(rad, p)));
+  const __m128d t = _mm_max_sd(zero, _mm_sub_sd(along, _mm_sqrt_sd(h, h)));
+  const __m128d miss = _mm_or_pd(_mm_cmplt_sd(along, zero), _mm_cmplt_sd(rad, p));
+  const __m128d found = _mm_or_pd(_mm_andnot_pd(miss, t), _mm_and_pd(miss, _mm_set_sd(kInfinity)));
+  return _mm_cvtsd_f64(_mm_andnot_pd(inside, found));  // inside: +0
+#else
+  return RayVsDiscUnboundedPortable(origin, dir, centre, radius);
+#endif
 }
 
 // Capsule: all points within half_width of segment a-b (a thick segment with round ends).
