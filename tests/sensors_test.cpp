@@ -21,19 +21,23 @@ using namespace medea;
 
 namespace {
 
-// Robots far from the walls of a large arena, so every reading comes from other robots.
+// Robots spread around the centre of a square arena: far from the walls when the arena is large,
+// among them when it is small.
 struct Swarm {
-  Swarm(std::uint32_t n, double spread, std::uint64_t seed) {
+  Swarm(std::uint32_t n, double spread, std::uint64_t seed, double arena = 2000) {
     ScenarioSpec spec = testing::SmallTwoSuns(n, 1);
-    spec.width = 2000;
-    spec.height = 2000;
+    spec.width = arena;
+    spec.height = arena;
     spec.radio_radius = 32;
-    world.emplace(std::move(World::Compile(spec).value()));
+    spec.sun_positions = {{arena / 2, arena / 2}};
+    Result<World> compiled = World::Compile(spec);
+    REQUIRE(compiled.ok());
+    world.emplace(std::move(compiled.value()));
     robots.Resize(n, world->controller().WeightCount(), 2, 0);
     RandomStream rng(seed, RandomPurpose::kPlacement, 0);
     for (RobotId r = 0; r < n; ++r) {
-      robots.position[r] = {1000 + rng.Uniform(-spread, spread),
-                            1000 + rng.Uniform(-spread, spread)};
+      robots.position[r] = {arena / 2 + rng.Uniform(-spread, spread),
+                            arena / 2 + rng.Uniform(-spread, spread)};
       robots.SetHeading(r, rng.Uniform(-3.14159265358979, 3.14159265358979));
     }
     const double reach = spec.sensor_range + 2 * spec.robot_radius;
@@ -42,7 +46,8 @@ struct Swarm {
   }
 
   // The reference reading of ray k of robot r: the same ray as the sensors cast (heading rotated
-  // by k * 45 degrees, from the body edge), against every other disc.
+  // by k * 45 degrees, from the body edge), against every other disc and every border line
+  // (divided out every time, with no shortcut).
   double Reference(RobotId r, int k) const {
     constexpr double h = 0.70710678118654752440;
     constexpr double cosk[8] = {1, h, 0, -h, -1, -h, 0, h};
@@ -52,6 +57,12 @@ struct Swarm {
     const double radius = world->robot_radius(), range = world->spec().sensor_range;
     const Vec2 origin = robots.position[r] + radius * dir;
     double best = range;
+    const double w = world->width(), ht = world->height();
+    for (const double t :
+         {dir.x < 0 ? -origin.x / dir.x : -1.0, dir.x > 0 ? (w - origin.x) / dir.x : -1.0,
+          dir.y < 0 ? -origin.y / dir.y : -1.0, dir.y > 0 ? (ht - origin.y) / dir.y : -1.0}) {
+      if (t >= 0 && t < best) best = t;
+    }
     for (RobotId o = 0; o < robots.count; ++o) {
       if (o == r) continue;
       const double t = RayVsDisc(origin, dir, best, robots.position[o], radius);
@@ -87,10 +98,11 @@ TEST_CASE("proximity readings equal exact rays against every other robot", "[sen
   const std::vector<int> lane_choices = SensingLaneChoices();
   for (const int lanes : lane_choices) {
     INFO("lanes " << lanes);
-    // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested).
-    for (const double spread : {400.0, 100.0, 40.0, 12.0}) {
+    // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested),
+    // then a small arena where the walls are in reach of most robots.
+    for (const double spread : {400.0, 100.0, 40.0, 12.0, -150.0}) {
       for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-        Swarm swarm(150, spread, seed);
+        Swarm swarm = spread > 0 ? Swarm(150, spread, seed) : Swarm(60, -spread, seed, 304);
         std::uint32_t seen = 0, mismatches = 0;
         for (RobotId r = 0; r < swarm.robots.count; ++r) {
           double out[kProximityRays], by_default[kProximityRays];

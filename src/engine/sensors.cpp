@@ -111,12 +111,20 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   const double w = world.width(), h = world.height();
   const double wall_reach = radius + range;
   if (p.x <= wall_reach || p.x >= w - wall_reach || p.y <= wall_reach || p.y >= h - wall_reach) {
+    // The border line at `gap` ahead along an axis where the ray advances `rate` (> 0) per unit
+    // is hit at gap / rate. Divisions are slow and most border lines are out of reach, so the
+    // division runs only when it can beat the ray's best: gap > best * rate, with a relative
+    // margin far above the rounding of the product, means gap / rate rounds to more than best.
+    // (-a / b and a / -b are the same IEEE quotient, so the results keep their bits.)
+    auto border = [&](int k, double gap, double rate) {
+      if (gap <= best[k] * rate * (1.0 + 1e-9)) consider(k, gap / rate);
+    };
     for (int k = 0; k < kProximityRays; ++k) {
       const Vec2 o = origins[k], d = dirs[k];
-      if (d.x < 0) consider(k, -o.x / d.x);
-      if (d.x > 0) consider(k, (w - o.x) / d.x);
-      if (d.y < 0) consider(k, -o.y / d.y);
-      if (d.y > 0) consider(k, (h - o.y) / d.y);
+      if (d.x < 0) border(k, o.x, -d.x);
+      if (d.x > 0) border(k, w - o.x, d.x);
+      if (d.y < 0) border(k, o.y, -d.y);
+      if (d.y > 0) border(k, h - o.y, d.y);
     }
   }
 
