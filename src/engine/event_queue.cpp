@@ -68,7 +68,9 @@ void EventQueue::SettleCurrent() {
     std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
     if (head_ < slot.size()) {
       if (!current_sorted_) {
-        std::sort(slot.begin() + static_cast<std::ptrdiff_t>(head_), slot.end(), EventBefore);
+        // A bucket filled by one batch (every robot's next step) usually arrives in order.
+        const auto begin = slot.begin() + static_cast<std::ptrdiff_t>(head_);
+        if (!std::is_sorted(begin, slot.end(), EventBefore)) std::sort(begin, slot.end(), EventBefore);
         current_sorted_ = true;
       }
       return;

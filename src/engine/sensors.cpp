@@ -11,7 +11,9 @@
 #endif
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 
 #include "common/check.h"
@@ -174,7 +176,17 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
     runs[run_count++] = {begin, end};
   });
   if (run_count != 0) cast(query, runs, run_count);
-  for (int k = 0; k < kProximityRays; ++k) out[k] = best[k] / range;
+  // Scaled to [0, 1]. When the range is a power of two (64 by default), 1 / range is exact and
+  // multiplying by it is the same correctly rounded result as dividing, without eight divisions.
+  const bool range_is_power_of_two =
+      (std::bit_cast<std::uint64_t>(range) & ((std::uint64_t{1} << 52) - 1)) == 0 && range >= 1 &&
+      range <= 0x1p1000;
+  if (range_is_power_of_two) {
+    const double inverse = 1.0 / range;
+    for (int k = 0; k < kProximityRays; ++k) out[k] = best[k] * inverse;
+  } else {
+    for (int k = 0; k < kProximityRays; ++k) out[k] = best[k] / range;
+  }
 }
 
 }  // namespace
