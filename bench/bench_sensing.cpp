@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   const RobotTable& robots = (*sim)->robots();
   const double reach = spec.sensor_range + 2 * w.robot_radius();
   NeighbourSnapshot snapshot;
-  snapshot.Configure(spec.width, spec.height, reach / 2, robots.count);
+  snapshot.Configure(spec.width, spec.height, reach, robots.count);
   snapshot.Rebuild(robots.position);
 
   std::vector<RobotId> within;

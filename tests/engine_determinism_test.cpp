@@ -46,6 +46,33 @@ TEST_CASE("the same seed twice gives identical events and digests", "[determinis
   }
 }
 
+// The log records one broadcast's receptions in receiver id order, whatever order the engine's
+// grids visit robots in (so tuning a grid cannot change a log). Dense swarms, so broadcasts
+// often reach several new receivers at once; with and without sensing fused into the radio pass
+// (a radio radius beyond the sensor reach turns it off).
+TEST_CASE("one broadcast's receptions are logged in receiver id order", "[determinism]") {
+  for (const double radio : {32.0, 80.0}) {
+    ScenarioSpec spec = testing::SmallTwoSuns(60, 3);
+    spec.width = 300;
+    spec.height = 200;
+    spec.sun_positions = {{150, 100}};
+    spec.radio_radius = radio;
+    const std::vector<Event> events = RunEvents(spec, 3);
+    std::size_t groups_with_several = 0;
+    const ReceptionEvent* previous = nullptr;
+    for (const Event& e : events) {
+      const auto* r = std::get_if<ReceptionEvent>(&e);
+      if (r == nullptr) continue;
+      if (previous != nullptr && previous->time == r->time && previous->sender == r->sender) {
+        CHECK(previous->receiver < r->receiver);
+        groups_with_several += previous->receiver < r->receiver;
+      }
+      previous = r;
+    }
+    CHECK(groups_with_several > 20);
+  }
+}
+
 TEST_CASE("different seeds give different runs", "[determinism]") {
   const ScenarioSpec spec = testing::SmallTwoSuns(20, 3);
   const std::vector<std::uint64_t> a = Digests(RunEvents(spec, 1));

@@ -25,21 +25,15 @@ class NeighbourSnapshot {
   void Rebuild(const std::vector<Vec2>& positions);
 
   // Calls visit(begin, end) for index ranges into xs()/ys()/ids() that together hold every
-  // robot whose centre lies within `radius` of p (and a few more: callers filter by distance).
-  // Each grid row is clipped to the circle's extent over that row, so with small cells the runs
-  // hold little more than the circle.
+  // robot whose centre lies within `radius` of p (and more: callers filter by distance): one
+  // run per grid row of the square of half-side radius around p. (Clipping each row to the
+  // circle's extent would shorten the runs a little, but its per-row square root and branches
+  // cost more than the filter spends on the extra candidates.)
   template <typename Visit>
-  void ForEachRunInCircle(Vec2 p, double radius, Visit&& visit) const {
+  void ForEachRunAround(Vec2 p, double radius, Visit&& visit) const {
     const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
-    const double radius2 = radius * radius;
+    const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
     for (int cy = y0; cy <= y1; ++cy) {
-      // The row's nearest y to p bounds the circle's half-width over the row.
-      const double row_top = cy * cell_, row_bottom = row_top + cell_;
-      const double gap = p.y < row_top ? row_top - p.y : (p.y > row_bottom ? p.y - row_bottom : 0.0);
-      const double left = radius2 - gap * gap;
-      if (left < 0) continue;
-      const double half = std::sqrt(left);
-      const int x0 = CellX(p.x - half), x1 = CellX(p.x + half);
       const std::uint32_t begin = cell_start_[static_cast<std::size_t>(cy * nx_ + x0)];
       const std::uint32_t end = cell_start_[static_cast<std::size_t>(cy * nx_ + x1 + 1)];
       if (begin < end) visit(begin, end);

@@ -168,7 +168,7 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   // The runs are gathered first and filtered together (a few per query: one per grid row).
   neighbour_rays::Run runs[8];
   std::size_t run_count = 0;
-  snapshot.ForEachRunInCircle(p, reach, [&](std::uint32_t begin, std::uint32_t end) {
+  snapshot.ForEachRunAround(p, reach, [&](std::uint32_t begin, std::uint32_t end) {
     if (run_count == std::size(runs)) {
       cast(query, runs, run_count);
       run_count = 0;

@@ -170,10 +170,12 @@ Result<Ok> Simulation::Initialise() {
   // diameters hold few robots even in a packed cluster, and a query visits at most 2 x 2 cells.
   const double min_cell = MinGridCell(spec.width, spec.height);
   grid_.Reset(spec.width, spec.height, std::max(4 * r, min_cell), n);
-  // Queries clip each row of the snapshot to their circle, so finer cells mean fewer candidates,
-  // at the cost of a longer counting sort per rebuild.
-  snapshot_.Configure(spec.width, spec.height,
-                      std::max({(spec.sensor_range + 2 * r) / 2, 2 * r, min_cell}), n);
+  // Snapshot cells of one sensor reach: a sensing query (the square of half-side reach) covers
+  // 2 or 3 rows of 2 or 3 cells. Each row costs a few operations and the vector filter is cheap
+  // per candidate, so on bench_two_suns cells from 1 to 2 reaches are equally fast, about 10%
+  // faster than half a reach.
+  const double reach = spec.sensor_range + 2 * r;
+  snapshot_.Configure(spec.width, spec.height, std::max({reach, 2 * r, min_cell}), n);
   coverage_.Configure(spec.width, spec.height, n);
   fuse_sensing_with_radio_ =
       spec.radio_radius <= spec.sensor_range + 2 * r &&

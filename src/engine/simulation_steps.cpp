@@ -153,29 +153,35 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     // Most receivers already hold this genome: skip them here, before the call (Receive would
     // return at once for them, changing nothing).
     const GenomeId* heard = heard_.empty() ? nullptr : heard_.data() + std::size_t{sender} * n;
+    // The receivers that may still store this genome, then each in robot id order: the order
+    // the log records them in must not depend on how the snapshot's grid happens to sort robots.
+    // (It changes no state: a robot receives at most once per broadcast, and its coin is drawn
+    // from (time, receiver).)
+    receivers_.clear();
     if (fuse_sensing_with_radio_) {
       // The sender's next proximity reading comes from this same snapshot unless a robot moves
       // first, so one query serves both; ComputeInputs checks the snapshot version.
-      receivers_.clear();
       SenseProximity(world_, robots_, snapshot_, sender,
                      proximity_cache_.data() + std::size_t{sender} * kProximityRays, radius,
                      &receivers_);
       proximity_version_[sender] = snapshot_version_;
-      for (const RobotId receiver : receivers_) {
-        if (heard != nullptr && heard[receiver] == genome) continue;
-        Receive(receiver, sender, time);
-      }
-      continue;
+    } else {
+      snapshot_.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t i = begin; i < end; ++i) {
+          const double dx = xs[i] - p.x;
+          const double dy = ys[i] - p.y;
+          if (dx * dx + dy * dy <= radius2 && ids[i] != sender) receivers_.push_back(ids[i]);
+        }
+      });
     }
-    snapshot_.ForEachRunInCircle(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const double dx = xs[i] - p.x;
-        const double dy = ys[i] - p.y;
-        if (dx * dx + dy * dy > radius2 || ids[i] == sender) continue;
-        if (heard != nullptr && heard[ids[i]] == genome) continue;
-        Receive(ids[i], sender, time);
-      }
-    });
+    std::size_t kept = 0;
+    for (const RobotId receiver : receivers_) {
+      receivers_[kept] = receiver;
+      kept += heard == nullptr || heard[receiver] != genome;
+    }
+    receivers_.resize(kept);
+    if (kept > 1) std::sort(receivers_.begin(), receivers_.end());
+    for (const RobotId receiver : receivers_) Receive(receiver, sender, time);
   }
 }
 
