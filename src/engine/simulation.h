@@ -8,7 +8,7 @@
 //    plain arithmetic compiled with -ffp-contract=off;
 //  - within a step every robot senses and thinks from the same snapshot (order-free), then the
 //    robots move one by one in an order shuffled from the run's kStepOrder stream, and broadcast
-//    in that same order;
+//    in that same order, each to its receivers in robot id order;
 //  - nothing iterates an unordered container, and sinks only observe.
 #pragma once
 
