@@ -44,18 +44,21 @@ __attribute__((target("avx2"))) void CastAtRuns8(const neighbour_rays::Query& q,
                                                  const neighbour_rays::Run* runs, std::size_t n) {
   neighbour_rays::CastAtRuns<8>(q, runs, n);
 }
+// Asked once, on first use (a function-local static, so no static-initialisation order issue).
 bool CpuHasAvx2() {
-  __builtin_cpu_init();  // required before __builtin_cpu_supports in a static initialiser
-  return __builtin_cpu_supports("avx2");
+  static const bool has = [] {
+    __builtin_cpu_init();  // required before __builtin_cpu_supports outside main's lifetime
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return has;
 }
-const bool kCpuHasAvx2 = CpuHasAvx2();
 #else
-constexpr bool kCpuHasAvx2 = false;
+bool CpuHasAvx2() { return false; }
 #endif
 
 CastFunction CastForLanes(int lanes) {
 #if defined(MEDEA_HAVE_AVX2_KERNEL)
-  if (lanes == 8 && kCpuHasAvx2) return CastAtRuns8;
+  if (lanes == 8 && CpuHasAvx2()) return CastAtRuns8;
 #endif
   MEDEA_CHECK(lanes == 4);
   return CastAtRuns4;
@@ -68,7 +71,7 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
 }  // namespace
 
 std::vector<int> SensingLaneChoices() {
-  if (kCpuHasAvx2) return {8, 4};
+  if (CpuHasAvx2()) return {8, 4};
   return {4};
 }
 
