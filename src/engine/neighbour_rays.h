@@ -3,7 +3,8 @@
 // in the same pass. Internal to sensors.cpp, which compiles it for 4 lanes (SSE2, NEON) and, on
 // x86-64 CPUs that have it, 8 lanes (AVX2).
 //
-// Candidates come from the snapshot's runs of the reach circle. A filter runs first, in single
+// Candidates come from the snapshot's runs around the robot (one per grid row of the square of
+// half-side reach). A filter runs first, in single
 // precision, W candidates at a time and without branches: it keeps a neighbour when its centre is
 // within reach and within a radius of one of the four lines that carry the eight rays, and names
 // the ray on the disc's side of that line. Single precision cannot decide a hit, so the filter is
@@ -11,9 +12,10 @@
 // its rounding error on the strips, and sign tests where a real hit is more than a radius away
 // from the sign change (a ray's disc lies at least one radius ahead of its origin, unless the
 // discs are in contact, which names all eight rays). RayVsDiscUnbounded then decides each named
-// ray exactly in double precision. Testing a ray that cannot hit changes nothing, so the readings are
-// exactly those of testing every ray against every disc, whatever W, and the filter's decisions
-// are themselves the same for every W (the same IEEE single-precision operations per lane).
+// ray exactly in double precision. Testing a ray that cannot hit changes nothing, so the readings
+// are exactly those of testing every ray against every disc, whatever W, and the filter's
+// decisions are themselves the same for every W (the same IEEE single-precision operations per
+// lane).
 #pragma once
 
 #include <algorithm>
@@ -43,9 +45,9 @@ struct Query {
   double radius;        // robot radius
   std::uint32_t self_slot;
   float reach_f, strip_f, contact_f;  // filter bounds, margins included
-  double radio2;        // exact radio bound (squared)
-  float radio_f;        // its filter bound
-  std::vector<RobotId>* within;  // null: no radio pass
+  double radio2 = 0;    // exact radio bound (squared)
+  float radio_f = 0;    // its filter bound
+  std::vector<RobotId>* within = nullptr;  // null: no radio pass
   const NeighbourSnapshot* snapshot;
 };
 
