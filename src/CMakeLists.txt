@@ -40,4 +40,7 @@ add_library(medea_engine STATIC
 )
 medea_target_defaults(medea_engine)
 target_compile_definitions(medea_engine PUBLIC MEDEA_ENGINE_VERSION="${MEDEA_ENGINE_VERSION}")
+if(MEDEA_SENSING_4_LANES_ONLY)
+  target_compile_definitions(medea_engine PRIVATE MEDEA_SENSING_4_LANES_ONLY)
+endif()
 target_link_libraries(medea_engine PUBLIC medea_numeric medea_geometry medea_event_vocabulary fmt::fmt)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Determinism across builds (SPEC 7): builds `medea` with gcc at -O0 and with clang at -O3
 # -march=native (both with -ffp-contract=off, from the top CMakeLists), runs the golden scenarios
-# with each, and compares the logs byte for byte with each other and with golden/.
+# with each, and compares the logs byte for byte with each other and with golden/. The gcc
+# build is limited to the 4-lane sensing kernel and the clang build picks the 8-lane (AVX2) one
+# where the CPU has it, so the two kernels are compared end to end too.
 #   tools/cross_build_check.sh [BUILD_ROOT]     (default: build-cross; called by tools/test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,8 +20,8 @@ build() {  # build DIR CC CXX cmake-args...
   cmake --build "$dir" -j "$(nproc)" --target medea
 }
 
-echo "== cross-build check: gcc -O0"
-build "$root/gcc-O0" gcc g++ -DCMAKE_BUILD_TYPE=Debug
+echo "== cross-build check: gcc -O0 (4-lane sensing)"
+build "$root/gcc-O0" gcc g++ -DCMAKE_BUILD_TYPE=Debug -DMEDEA_SENSING_4_LANES_ONLY=ON
 echo "== cross-build check: clang -O3 -march=native"
 build "$root/clang-O3-native" clang clang++ -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-march=native
 

@@ -38,7 +38,8 @@ void CastAtRuns4(const neighbour_rays::Query& q, const neighbour_rays::Run* runs
   neighbour_rays::CastAtRuns<4>(q, runs, n);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(MEDEA_SENSING_4_LANES_ONLY)
 #define MEDEA_HAVE_AVX2_KERNEL 1
 __attribute__((target("avx2"))) void CastAtRuns8(const neighbour_rays::Query& q,
                                                  const neighbour_rays::Run* runs, std::size_t n) {
