@@ -25,16 +25,14 @@ class CapsuleGrid {
 
   // Indices of the capsules that may lie within reach of p (p outside the arena is clamped).
   const std::vector<std::uint32_t>& Near(Vec2 p) const {
-    return cells_[static_cast<std::size_t>(CellY(p.y) * nx_ + CellX(p.x))];
+    return cells_[static_cast<std::size_t>(CellY(p.y) * layout_.nx + CellX(p.x))];
   }
 
  private:
-  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
-  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
+  int CellX(double x) const { return layout_.CellX(x); }
+  int CellY(double y) const { return layout_.CellY(y); }
 
-  double inv_cell_ = 1.0;
-  int nx_ = 1;
-  int ny_ = 1;
+  GridLayout layout_;
   std::vector<std::vector<std::uint32_t>> cells_;
 };
 

@@ -10,15 +10,12 @@ namespace medea {
 void FoodField::Build(double width, double height, double cell_size, std::vector<Vec2> positions) {
   MEDEA_CHECK(cell_size > 0);
   positions_ = std::move(positions);
-  cell_ = cell_size;
-  inv_cell_ = 1.0 / cell_size;
-  nx_ = std::max(1, static_cast<int>(std::ceil(width * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(height * inv_cell_)));
+  layout_ = GridLayout::Cover(width, height, cell_size);
   const std::size_t n = positions_.size();
-  cell_start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+  cell_start_.assign(layout_.CellCount() + 1, 0);
   std::vector<std::uint32_t> cell_of(n);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_of[i] = static_cast<std::uint32_t>(CellY(positions_[i].y) * nx_ + CellX(positions_[i].x));
+    cell_of[i] = static_cast<std::uint32_t>(CellY(positions_[i].y) * layout_.nx + CellX(positions_[i].x));
     ++cell_start_[cell_of[i] + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
@@ -52,10 +49,10 @@ FoodId FoodField::NearestAvailable(Vec2 p, double range) const {
   // Scans the cells x0..x1 of row y: one contiguous run of slots.
   const auto row_run = [&](int y, int x0, int x1) {
     x0 = std::max(x0, 0);
-    x1 = std::min(x1, nx_ - 1);
-    if (y < 0 || y >= ny_ || x0 > x1) return;
-    const std::uint32_t end = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
-    for (std::uint32_t k = cell_start_[static_cast<std::size_t>(y * nx_ + x0)]; k < end; ++k) {
+    x1 = std::min(x1, layout_.nx - 1);
+    if (y < 0 || y >= layout_.ny || x0 > x1) return;
+    const std::uint32_t end = cell_start_[static_cast<std::size_t>(y * layout_.nx + x1 + 1)];
+    for (std::uint32_t k = cell_start_[static_cast<std::size_t>(y * layout_.nx + x0)]; k < end; ++k) {
       if (!available[k]) continue;
       const double dx = xs[k] - p.x;
       const double dy = ys[k] - p.y;
@@ -69,9 +66,9 @@ FoodId FoodField::NearestAvailable(Vec2 p, double range) const {
   };
   // Ring k holds the cells at Chebyshev distance k from p's cell; every point of ring k is at
   // least (k - 1) cells away from p. Stop when that bound exceeds the best distance found.
-  const int max_ring = static_cast<int>(std::ceil(range * inv_cell_)) + 1;
+  const int max_ring = static_cast<int>(std::ceil(range * layout_.inv_cell)) + 1;
   for (int k = 0; k <= max_ring; ++k) {
-    const double bound = (k - 1) * cell_;
+    const double bound = (k - 1) * layout_.cell;
     if (k > 1 && bound * bound > best_d2) break;
     if (k == 0) {
       row_run(cy, cx, cx);
@@ -91,8 +88,8 @@ void FoodField::AvailableWithin(Vec2 p, double radius, std::vector<FoodId>* out)
   const std::size_t first = out->size();
   const double r2 = radius * radius;
   for (int y = CellY(p.y - radius); y <= CellY(p.y + radius); ++y) {
-    const std::uint32_t begin = cell_start_[static_cast<std::size_t>(y * nx_ + CellX(p.x - radius))];
-    const std::uint32_t end = cell_start_[static_cast<std::size_t>(y * nx_ + CellX(p.x + radius) + 1)];
+    const std::uint32_t begin = cell_start_[static_cast<std::size_t>(y * layout_.nx + CellX(p.x - radius))];
+    const std::uint32_t end = cell_start_[static_cast<std::size_t>(y * layout_.nx + CellX(p.x + radius) + 1)];
     for (std::uint32_t k = begin; k < end; ++k) {
       const double dx = slot_x_[k] - p.x;
       const double dy = slot_y_[k] - p.y;

@@ -39,14 +39,11 @@ class FoodField {
   void AvailableWithin(Vec2 p, double radius, std::vector<FoodId>* out) const;
 
  private:
-  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
-  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
+  int CellX(double x) const { return layout_.CellX(x); }
+  int CellY(double y) const { return layout_.CellY(y); }
 
   std::vector<Vec2> positions_;  // by item id
-  double cell_ = 1.0;
-  double inv_cell_ = 1.0;
-  int nx_ = 1;
-  int ny_ = 1;
+  GridLayout layout_;
   // Items in slots sorted by cell (row-major), then id: the cells of one grid row are one
   // contiguous run, and a scan reads packed arrays.
   std::vector<std::uint32_t> cell_start_;  // nx * ny + 1

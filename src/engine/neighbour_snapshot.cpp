@@ -1,7 +1,6 @@
 #include "engine/neighbour_snapshot.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "common/check.h"
 
@@ -10,11 +9,8 @@ namespace medea {
 void NeighbourSnapshot::Configure(double width, double height, double cell_size,
                                   std::uint32_t robot_count) {
   MEDEA_CHECK(cell_size > 0);
-  cell_ = cell_size;
-  inv_cell_ = 1.0 / cell_size;
-  nx_ = std::max(1, static_cast<int>(std::ceil(width * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(height * inv_cell_)));
-  cell_start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+  layout_ = GridLayout::Cover(width, height, cell_size);
+  cell_start_.assign(layout_.CellCount() + 1, 0);
   cell_of_.assign(robot_count, 0);
   xs_.assign(robot_count, 0.0);
   ys_.assign(robot_count, 0.0);
@@ -29,7 +25,7 @@ void NeighbourSnapshot::Rebuild(const std::vector<Vec2>& positions) {
   MEDEA_CHECK(positions.size() + kPadding == ids_.size());
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   for (std::size_t r = 0; r < positions.size(); ++r) {
-    const auto cell = static_cast<std::uint32_t>(CellY(positions[r].y) * nx_ + CellX(positions[r].x));
+    const auto cell = static_cast<std::uint32_t>(CellY(positions[r].y) * layout_.nx + CellX(positions[r].x));
     cell_of_[r] = cell;
     ++cell_start_[cell + 1];
   }

@@ -8,7 +8,6 @@
 // results order-independently.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -34,8 +33,8 @@ class NeighbourSnapshot {
     const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
     const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
     for (int cy = y0; cy <= y1; ++cy) {
-      const std::uint32_t begin = cell_start_[static_cast<std::size_t>(cy * nx_ + x0)];
-      const std::uint32_t end = cell_start_[static_cast<std::size_t>(cy * nx_ + x1 + 1)];
+      const std::uint32_t begin = cell_start_[static_cast<std::size_t>(cy * layout_.nx + x0)];
+      const std::uint32_t end = cell_start_[static_cast<std::size_t>(cy * layout_.nx + x1 + 1)];
       if (begin < end) visit(begin, end);
     }
   }
@@ -54,13 +53,10 @@ class NeighbourSnapshot {
   std::uint32_t slot_of(RobotId r) const { return slot_of_[r]; }
 
  private:
-  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
-  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
+  int CellX(double x) const { return layout_.CellX(x); }
+  int CellY(double y) const { return layout_.CellY(y); }
 
-  double cell_ = 1.0;
-  double inv_cell_ = 1.0;
-  int nx_ = 1;
-  int ny_ = 1;
+  GridLayout layout_;
   std::vector<std::uint32_t> cell_start_;  // nx * ny + 1 offsets
   std::vector<std::uint32_t> cell_of_;     // per robot, scratch
   std::vector<double> xs_;

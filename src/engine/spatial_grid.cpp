@@ -1,7 +1,6 @@
 #include "engine/spatial_grid.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "common/check.h"
 
@@ -9,10 +8,8 @@ namespace medea {
 
 void SpatialGrid::Reset(double width, double height, double cell_size, std::uint32_t robot_count) {
   MEDEA_CHECK(cell_size > 0);
-  inv_cell_ = 1.0 / cell_size;
-  nx_ = std::max(1, static_cast<int>(std::ceil(width * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(height * inv_cell_)));
-  cells_.assign(static_cast<std::size_t>(nx_ * ny_), {});
+  layout_ = GridLayout::Cover(width, height, cell_size);
+  cells_.assign(layout_.CellCount(), {});
   cell_of_robot_.assign(robot_count, -1);
 }
 

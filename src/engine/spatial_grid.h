@@ -32,7 +32,7 @@ class SpatialGrid {
     const int y0 = CellY(p.y - distance), y1 = CellY(p.y + distance);
     for (int cy = y0; cy <= y1; ++cy) {
       for (int cx = x0; cx <= x1; ++cx) {
-        for (const Entry& e : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
+        for (const Entry& e : cells_[static_cast<std::size_t>(cy * layout_.nx + cx)]) {
           if (e.robot != self && LengthSquared(e.position - p) < limit) return true;
         }
       }
@@ -45,13 +45,11 @@ class SpatialGrid {
     Vec2 position;
     RobotId robot;
   };
-  int CellX(double x) const { return ClampedCell(x * inv_cell_, nx_); }
-  int CellY(double y) const { return ClampedCell(y * inv_cell_, ny_); }
-  int CellOf(Vec2 p) const { return CellY(p.y) * nx_ + CellX(p.x); }
+  int CellX(double x) const { return layout_.CellX(x); }
+  int CellY(double y) const { return layout_.CellY(y); }
+  int CellOf(Vec2 p) const { return CellY(p.y) * layout_.nx + CellX(p.x); }
 
-  double inv_cell_ = 1.0;
-  int nx_ = 1;
-  int ny_ = 1;
+  GridLayout layout_;
   std::vector<std::vector<Entry>> cells_;
   std::vector<int> cell_of_robot_;
 };
