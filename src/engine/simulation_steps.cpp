@@ -1,6 +1,7 @@
 // One control step of the robots due at a time (sense, think, move, harvest, consume), then
 // their broadcasts.
 #include <algorithm>
+#include <cstring>
 
 #include "common/check.h"
 #include "engine/food_rules.h"
@@ -25,8 +26,11 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
     switch (group) {
       case InputGroup::kProximity:
         if (proximity_version_[r] == snapshot_version_) {
-          // Sensed during this robot's last broadcast, from this same snapshot.
-          std::copy_n(proximity_cache_.data() + std::size_t{r} * kProximityRays, kProximityRays, in);
+          // Sensed during this robot's last broadcast, from this same snapshot. memcpy, not
+          // std::copy_n: a fixed-size non-overlapping copy is inlined (copy_n became a call to
+          // memmove, about 2.5% of bench_two_suns).
+          std::memcpy(in, proximity_cache_.data() + std::size_t{r} * kProximityRays,
+                      kProximityRays * sizeof(double));
         } else {
           SenseProximity(world_, robots_, snapshot_, r, in);
         }
