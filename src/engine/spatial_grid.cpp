@@ -1,7 +1,5 @@
 #include "engine/spatial_grid.h"
 
-#include <algorithm>
-
 #include "common/check.h"
 
 namespace medea {
@@ -9,31 +7,48 @@ namespace medea {
 void SpatialGrid::Reset(double width, double height, double cell_size, std::uint32_t robot_count) {
   MEDEA_CHECK(cell_size > 0);
   layout_ = GridLayout::Cover(width, height, cell_size);
-  cells_.assign(layout_.CellCount(), {});
-  cell_of_robot_.assign(robot_count, -1);
+  head_.assign(layout_.CellCount(), kNone);
+  next_.assign(robot_count, kNone);
+  prev_.assign(robot_count, kNone);
+  cell_of_robot_.assign(robot_count, kNoCell);
+  position_.assign(robot_count, Vec2{});
 }
 
 void SpatialGrid::Insert(RobotId robot, Vec2 p) {
-  const int cell = CellOf(p);
-  cells_[static_cast<std::size_t>(cell)].push_back({p, robot});
-  cell_of_robot_[robot] = cell;
+  MEDEA_CHECK(cell_of_robot_[robot] == kNoCell);
+  position_[robot] = p;
+  Link(robot, CellOf(p));
 }
 
 void SpatialGrid::Move(RobotId robot, Vec2 p) {
-  const int old_cell = cell_of_robot_[robot];
-  MEDEA_CHECK(old_cell >= 0);
-  const int cell = CellOf(p);
-  std::vector<Entry>& from = cells_[static_cast<std::size_t>(old_cell)];
-  auto it = std::find_if(from.begin(), from.end(), [robot](const Entry& e) { return e.robot == robot; });
-  MEDEA_CHECK(it != from.end());
-  if (cell == old_cell) {
-    it->position = p;
-    return;
-  }
-  *it = from.back();
-  from.pop_back();
-  cells_[static_cast<std::size_t>(cell)].push_back({p, robot});
+  const std::uint32_t old_cell = cell_of_robot_[robot];
+  MEDEA_CHECK(old_cell != kNoCell);
+  position_[robot] = p;
+  const std::uint32_t cell = CellOf(p);
+  if (cell == old_cell) return;
+  Unlink(robot);
+  Link(robot, cell);
+}
+
+void SpatialGrid::Link(RobotId robot, std::uint32_t cell) {
+  const RobotId first = head_[cell];
+  next_[robot] = first;
+  prev_[robot] = kNone;
+  if (first != kNone) prev_[first] = robot;
+  head_[cell] = robot;
   cell_of_robot_[robot] = cell;
+}
+
+void SpatialGrid::Unlink(RobotId robot) {
+  const RobotId before = prev_[robot];
+  const RobotId after = next_[robot];
+  if (before == kNone) {
+    head_[cell_of_robot_[robot]] = after;
+  } else {
+    next_[before] = after;
+  }
+  if (after != kNone) prev_[after] = before;
+  cell_of_robot_[robot] = kNoCell;
 }
 
 }  // namespace medea
