@@ -17,39 +17,15 @@ struct After {
 
 EventQueue::EventQueue() : buckets_(kBucketCount) {}
 
-std::int64_t EventQueue::BucketOf(Time time) const {
-  MEDEA_CHECK(time >= 0);
-  return time / kStep;
+void EventQueue::PushOverflow(const ScheduledEvent& event) {
+  overflow_.push_back(event);
+  std::push_heap(overflow_.begin(), overflow_.end(), After{});
 }
 
-void EventQueue::Push(const ScheduledEvent& event) {
-  MEDEA_CHECK(!popped_any_ || !EventBefore(event, last_popped_));
-  const std::int64_t bucket = BucketOf(event.time);
-  ++size_;
-  if (bucket >= cursor_ + static_cast<std::int64_t>(kBucketCount)) {
-    overflow_.push_back(event);
-    std::push_heap(overflow_.begin(), overflow_.end(), After{});
-    return;
-  }
-  // The cursor only moves to the bucket of an event returned by Top() or Pop(), so an event
-  // before it would break this function's precondition.
-  MEDEA_CHECK(bucket >= cursor_);
-  InsertIntoRing(event);
-}
-
-void EventQueue::InsertIntoRing(const ScheduledEvent& event) {
-  const std::int64_t bucket = BucketOf(event.time);
-  std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
-  ++ring_size_;
-  // The current bucket, once sorted, stays sorted: insert in order after the popped head (the
-  // common case, an event after every other one, is an append).
-  if (bucket == cursor_ && current_sorted_ && !slot.empty() && EventBefore(event, slot.back())) {
-    auto pos = std::upper_bound(slot.begin() + static_cast<std::ptrdiff_t>(head_), slot.end(),
-                                event, EventBefore);
-    slot.insert(pos, event);
-  } else {
-    slot.push_back(event);
-  }
+void EventQueue::InsertInOrder(std::vector<ScheduledEvent>* slot, const ScheduledEvent& event) {
+  auto pos = std::upper_bound(slot->begin() + static_cast<std::ptrdiff_t>(head_), slot->end(),
+                              event, EventBefore);
+  slot->insert(pos, event);
 }
 
 void EventQueue::PullOverflow() {
@@ -58,7 +34,7 @@ void EventQueue::PullOverflow() {
     std::pop_heap(overflow_.begin(), overflow_.end(), After{});
     const ScheduledEvent event = overflow_.back();
     overflow_.pop_back();
-    InsertIntoRing(event);
+    InsertIntoRing(event, BucketOf(event.time));
   }
 }
 
@@ -102,7 +78,6 @@ ScheduledEvent EventQueue::Pop() {
   --ring_size_;
   --size_;
   last_popped_ = event;
-  popped_any_ = true;
   return event;
 }
 
@@ -113,13 +88,15 @@ void EventQueue::PopBatch(std::vector<ScheduledEvent>* batch) {
   // Peek only inside the current bucket: the cursor must not move past the batch's time, since
   // the batch's handlers may still push events at that time with a later rank. A drained bucket
   // means the next event lies in a later bucket, hence at a later time.
-  std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
-  while (head_ < slot.size() && slot[head_].time == first.time && slot[head_].rank == first.rank) {
-    batch->push_back(slot[head_]);
-    ++head_;
-    --ring_size_;
-    --size_;
-  }
+  // Find the end of the run first, then copy it in one go.
+  const std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  std::size_t end = head_;
+  while (end < slot.size() && slot[end].time == first.time && slot[end].rank == first.rank) ++end;
+  const auto from = slot.begin() + static_cast<std::ptrdiff_t>(head_);
+  batch->insert(batch->end(), from, from + static_cast<std::ptrdiff_t>(end - head_));
+  ring_size_ -= end - head_;
+  size_ -= end - head_;
+  head_ = end;
   last_popped_ = batch->back();
 }
 

@@ -31,8 +31,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "common/check.h"
 #include "engine/time.h"
 
 namespace medea {
@@ -68,7 +70,20 @@ class EventQueue {
 
   // REQUIRES: event is not before the last event popped or returned by Top() (no scheduling
   // into the past). Handlers of a batch may push events at the batch's own time with a later rank.
-  void Push(const ScheduledEvent& event);
+  // Inline: a step pushes two events per robot, and the common case is an append.
+  void Push(const ScheduledEvent& event) {
+    MEDEA_CHECK(!EventBefore(event, last_popped_));
+    const std::int64_t bucket = BucketOf(event.time);
+    ++size_;
+    if (bucket >= cursor_ + static_cast<std::int64_t>(kBucketCount)) {
+      PushOverflow(event);
+      return;
+    }
+    // The cursor only moves to the bucket of an event returned by Top() or Pop(), so an event
+    // before it would break this function's precondition.
+    MEDEA_CHECK(bucket >= cursor_);
+    InsertIntoRing(event, bucket);
+  }
 
   bool Empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
@@ -84,10 +99,26 @@ class EventQueue {
  private:
   static constexpr std::size_t kBucketCount = 1024;
 
-  std::int64_t BucketOf(Time time) const;
+  static std::int64_t BucketOf(Time time) {
+    MEDEA_CHECK(time >= 0);
+    return time / kStep;
+  }
   void SettleCurrent();  // makes buckets_[cursor_] non-empty, sorted and current
   void PullOverflow();
-  void InsertIntoRing(const ScheduledEvent& event);  // REQUIRES: within the window
+  void PushOverflow(const ScheduledEvent& event);
+  // REQUIRES: bucket == BucketOf(event.time), within the window.
+  void InsertIntoRing(const ScheduledEvent& event, std::int64_t bucket) {
+    std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
+    ++ring_size_;
+    // The current bucket, once sorted, stays sorted: an event before its last one goes in
+    // order (the common case, an event after every other one, is an append).
+    if (bucket == cursor_ && current_sorted_ && !slot.empty() && EventBefore(event, slot.back())) {
+      InsertInOrder(&slot, event);
+    } else {
+      slot.push_back(event);
+    }
+  }
+  void InsertInOrder(std::vector<ScheduledEvent>* slot, const ScheduledEvent& event);
 
   std::vector<std::vector<ScheduledEvent>> buckets_;
   std::vector<ScheduledEvent> overflow_;  // min-heap on EventBefore, beyond the window
@@ -96,8 +127,10 @@ class EventQueue {
   bool current_sorted_ = false;
   std::size_t ring_size_ = 0;             // events in the ring, the current bucket included
   std::size_t size_ = 0;
-  ScheduledEvent last_popped_{};
-  bool popped_any_ = false;
+  // Before any pop, a key before every event's (the earliest time), so that Push needs no
+  // "popped yet" test.
+  ScheduledEvent last_popped_{std::numeric_limits<Time>::min(), EventRank::kEnvironmentChange, 0, 0,
+                              0};
 };
 
 }  // namespace medea
