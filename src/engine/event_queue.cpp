@@ -17,12 +17,12 @@ struct After {
 
 EventQueue::EventQueue() : buckets_(kBucketCount) {}
 
-void EventQueue::PushOverflow(const ScheduledEvent& event) {
+void EventQueue::PushOverflow(ScheduledEvent event) {
   overflow_.push_back(event);
   std::push_heap(overflow_.begin(), overflow_.end(), After{});
 }
 
-void EventQueue::InsertInOrder(std::vector<ScheduledEvent>* slot, const ScheduledEvent& event) {
+void EventQueue::InsertInOrder(std::vector<ScheduledEvent>* slot, ScheduledEvent event) {
   auto pos = std::upper_bound(slot->begin() + static_cast<std::ptrdiff_t>(head_), slot->end(),
                               event, EventBefore);
   slot->insert(pos, event);

@@ -70,8 +70,9 @@ class EventQueue {
 
   // REQUIRES: event is not before the last event popped or returned by Top() (no scheduling
   // into the past). Handlers of a batch may push events at the batch's own time with a later rank.
-  // Inline: a step pushes two events per robot, and the common case is an append.
-  void Push(const ScheduledEvent& event) {
+  // Inline: a step pushes two events per robot, and the common case is an append. By value, like
+  // the helpers below, so that inlined the event stays in registers (see Append).
+  void Push(ScheduledEvent event) {
     MEDEA_CHECK(!EventBefore(event, last_popped_));
     const std::int64_t bucket = BucketOf(event.time);
     ++size_;
@@ -105,9 +106,9 @@ class EventQueue {
   }
   void SettleCurrent();  // makes buckets_[cursor_] non-empty, sorted and current
   void PullOverflow();
-  void PushOverflow(const ScheduledEvent& event);
+  void PushOverflow(ScheduledEvent event);
   // REQUIRES: bucket == BucketOf(event.time), within the window.
-  void InsertIntoRing(const ScheduledEvent& event, std::int64_t bucket) {
+  void InsertIntoRing(ScheduledEvent event, std::int64_t bucket) {
     std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
     ++ring_size_;
     // The current bucket, once sorted, stays sorted: an event before its last one goes in
@@ -115,10 +116,22 @@ class EventQueue {
     if (bucket == cursor_ && current_sorted_ && !slot.empty() && EventBefore(event, slot.back())) {
       InsertInOrder(&slot, event);
     } else {
-      slot.push_back(event);
+      Append(&slot, event);
     }
   }
-  void InsertInOrder(std::vector<ScheduledEvent>* slot, const ScheduledEvent& event);
+  // Stores the event field by field from registers. The callers build events from scalars; a
+  // reference parameter kept the event on the stack, and the block copy of push_back then loaded
+  // 8 or 16 bytes written by narrower stores, which cannot be store-forwarded: a stall that perf
+  // showed as 10% of the step handler's samples.
+  static void Append(std::vector<ScheduledEvent>* slot, ScheduledEvent event) {
+    ScheduledEvent& copy = slot->emplace_back();
+    copy.time = event.time;
+    copy.rank = event.rank;
+    copy.entity = event.entity;
+    copy.sequence = event.sequence;
+    copy.token = event.token;
+  }
+  void InsertInOrder(std::vector<ScheduledEvent>* slot, ScheduledEvent event);
 
   std::vector<std::vector<ScheduledEvent>> buckets_;
   std::vector<ScheduledEvent> overflow_;  // min-heap on EventBefore, beyond the window
