@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/ids.h"
+#include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
 namespace medea {
@@ -26,8 +27,23 @@ class CoverageMap {
  public:
   void Configure(double width, double height, std::uint32_t robot_count);
 
-  // Marks the cell of p as visited by robot r.
-  void Visit(RobotId r, Vec2 p);
+  // Marks the cell of p as visited by robot r. Inline, and first compared with the robot's last
+  // cell: a robot moves at most a few px per step, so it is often still in the cell it marked
+  // last, and the check then skips the load of its bitmap word (the bitmaps of 100 robots over
+  // two_suns take 425 KB: that load missed the L1 cache often enough to show in perf).
+  void Visit(RobotId r, Vec2 p) {
+    const int cx = ClampedCell(p.x / kCoverageCell, nx_);
+    const int cy = ClampedCell(p.y / kCoverageCell, ny_);
+    const auto cell = static_cast<std::uint32_t>(cy * nx_ + cx);
+    if (cell == last_cell_[r]) return;
+    last_cell_[r] = cell;
+    std::uint64_t& word = bits_[words_per_robot_ * r + cell / 64];
+    const std::uint64_t mask = std::uint64_t{1} << (cell % 64);
+    if ((word & mask) == 0) {
+      word |= mask;
+      ++visited_[r];
+    }
+  }
   std::uint32_t visited(RobotId r) const { return visited_[r]; }
   void Clear(RobotId r);  // a new lifetime starts
 
@@ -44,6 +60,9 @@ class CoverageMap {
   std::size_t words_per_robot_ = 0;
   std::vector<std::uint64_t> bits_;
   std::vector<std::uint32_t> visited_;
+  // Per robot: the cell it marked last in this lifetime, or kNoCell.
+  std::vector<std::uint32_t> last_cell_;
+  static constexpr std::uint32_t kNoCell = ~std::uint32_t{0};
 };
 
 }  // namespace medea
