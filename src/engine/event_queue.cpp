@@ -28,6 +28,16 @@ void EventQueue::InsertInOrder(std::vector<ScheduledEvent>* slot, ScheduledEvent
   slot->insert(pos, event);
 }
 
+void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
+  // While bucket t is current, the handlers fill bucket t + 1 (every robot's next step); bucket
+  // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this swap a step wrote
+  // its events into storage last used kBucketCount steps earlier, long evicted from the cache
+  // (perf: about 3% of bench_two_suns in stores that miss). The swap changes no bucket's
+  // contents: both are empty.
+  std::vector<ScheduledEvent>& next = buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
+  if (next.empty()) next.swap(*drained);
+}
+
 void EventQueue::PullOverflow() {
   const std::int64_t window_end = cursor_ + static_cast<std::int64_t>(kBucketCount);
   while (!overflow_.empty() && BucketOf(overflow_.front().time) < window_end) {
@@ -53,6 +63,7 @@ void EventQueue::SettleCurrent() {
     }
     // The current bucket is drained: move on.
     slot.clear();
+    PassOnStorage(&slot);
     head_ = 0;
     current_sorted_ = false;
     if (ring_size_ == 0) {

@@ -106,6 +106,8 @@ class EventQueue {
   }
   void SettleCurrent();  // makes buckets_[cursor_] non-empty, sorted and current
   void PullOverflow();
+  // Gives the storage of a drained bucket (hot in the cache) to the bucket filled next.
+  void PassOnStorage(std::vector<ScheduledEvent>* drained);
   void PushOverflow(ScheduledEvent event);
   // REQUIRES: bucket == BucketOf(event.time), within the window.
   void InsertIntoRing(ScheduledEvent event, std::int64_t bucket) {
