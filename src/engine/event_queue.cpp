@@ -32,9 +32,10 @@ void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
   // While bucket t is current, the handlers fill bucket t + 1 (every robot's next step); bucket
   // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this swap a step wrote
   // its events into storage last used kBucketCount steps earlier, long evicted from the cache
-  // (perf: about 3% of bench_two_suns in stores that miss). The swap changes no bucket's
+  // (stores that miss: about 3% of bench_two_suns' CPU time). The swap changes no bucket's
   // contents: both are empty.
-  std::vector<ScheduledEvent>& next = buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
+  std::vector<ScheduledEvent>& next =
+      buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
   if (next.empty()) next.swap(*drained);
 }
 
@@ -100,7 +101,8 @@ void EventQueue::PopBatch(std::vector<ScheduledEvent>* batch) {
   // the batch's handlers may still push events at that time with a later rank. A drained bucket
   // means the next event lies in a later bucket, hence at a later time.
   // Find the end of the run first, then copy it in one go.
-  const std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  const std::vector<ScheduledEvent>& slot =
+      buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
   std::size_t end = head_;
   while (end < slot.size() && slot[end].time == first.time && slot[end].rank == first.rank) ++end;
   const auto from = slot.begin() + static_cast<std::ptrdiff_t>(head_);
