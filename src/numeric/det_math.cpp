@@ -282,6 +282,23 @@ double AtanNonNegative(double x) {
   return kAtanHi[id] - ((q - kAtanLo[id]) - t);
 }
 
+// e^(x - k ln2) with k = round(x / ln2), in [1/sqrt 2, sqrt 2].
+double ExpReduced(double x, double k) {
+  const double hi = x - k * kLn2Hi;  // exact: k * kLn2Hi has at most 43 bits, Sterbenz
+  const double lo = k * kLn2Lo;
+  const double r = hi - lo;
+  // e^r = 1 + r + r^2 Q(r); the small lo is folded in before the large terms meet.
+  const double p = (r * r) * Horner(kExpQ, r);
+  return 1.0 + (hi - (lo - p));
+}
+
+// e^x where k = round(x / ln2) is a normal exponent, [-1021, 1023] (|x| < 707): Exp without its
+// range checks, for callers that know their range (Tanh).
+double ExpNormalRange(double x) {
+  const double k = RoundToInt(x * kInvLn2);
+  return ExpReduced(x, k) * Pow2(static_cast<int>(k));
+}
+
 }  // namespace
 
 double Exp(double x) {
@@ -293,12 +310,7 @@ double Exp(double x) {
     if (x < -746.0) return 0.0;
   }
   const double k = RoundToInt(x * kInvLn2);
-  const double hi = x - k * kLn2Hi;  // exact: k * kLn2Hi has at most 43 bits, Sterbenz
-  const double lo = k * kLn2Lo;
-  const double r = hi - lo;
-  // e^r = 1 + r + r^2 Q(r); the small lo is folded in before the large terms meet.
-  const double p = (r * r) * Horner(kExpQ, r);
-  const double y = 1.0 + (hi - (lo - p));
+  const double y = ExpReduced(x, k);
   const int ki = static_cast<int>(k);
   if (ki >= -1021 && ki <= 1023) return y * Pow2(ki);
   if (ki > 1023) return (y * 2.0) * Pow2(1023);
@@ -340,16 +352,16 @@ double Log(double x) {
 
 double Tanh(double x) {
   const double ax = std::fabs(x);
-  if (!(ax < 0.55)) {
-    if (x != x) return x + x;
-    // tanh >= 1/2 here, so 1 - 2/(e^{2x} + 1) loses nothing to cancellation; beyond 22 the
-    // result rounds to 1.
-    const double t = ax >= 22.0 ? 1.0 : 1.0 - 2.0 / (Exp(2.0 * ax) + 1.0);
-    return x < 0 ? -t : t;
+  if (ax < 0.55) {
+    if (ax < 0x1p-28) return x;  // x^3/3 is below half an ulp; keeps the sign of -0
+    const double z = x * x;
+    return x + x * (z * Horner(kTanhP, z));
   }
-  if (ax < 0x1p-28) return x;  // x^3/3 is below half an ulp; keeps the sign of -0
-  const double z = x * x;
-  return x + x * (z * Horner(kTanhP, z));
+  if (!(ax < 22.0)) return x != x ? x + x : (x < 0 ? -1.0 : 1.0);  // beyond 22, rounds to 1
+  // tanh >= 1/2 here, so 1 - 2/(e^{2x} + 1) loses nothing to cancellation. The result is
+  // positive, so x's sign bit is its sign.
+  const double t = 1.0 - 2.0 / (ExpNormalRange(2.0 * ax) + 1.0);
+  return FromBits(Bits(t) | (Bits(x) & 0x8000000000000000ULL));
 }
 
 double Sin(double x) {
