@@ -2,6 +2,13 @@
 // generations of 400), on one core, without a sink. Prints robot-steps per second.
 //
 //   build/bench/bench_two_suns [--robots N] [--radius R] [--steps S] [--seed S] [--repeat K]
+//                              [--seeds N]
+//
+// The figure is the best of --repeat runs of seed --seed. How fast a run goes depends on its
+// trajectory: a packed swarm costs more per sensor reading than a spread one, and seeds of the
+// same scenario differ by tens of percent. --seeds N also runs the next N - 1 seeds (best of
+// --repeat each) and prints their pooled rate (all robot-steps over all seconds), a figure that
+// does not hinge on one trajectory; a change of engine bits moves it far less than the seed's.
 //
 // The scenario is the shipped scenarios/two_suns.toml, so the benchmark measures what users run.
 #include <cstdio>
@@ -18,6 +25,7 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 60000;
   std::uint64_t seed = 1;
   int repeat = 3;
+  int seeds = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
@@ -26,6 +34,7 @@ int main(int argc, char** argv) {
     else if (flag == "--steps") steps = std::strtoull(value, nullptr, 10);
     else if (flag == "--seed") seed = std::strtoull(value, nullptr, 10);
     else if (flag == "--repeat") repeat = std::atoi(value);
+    else if (flag == "--seeds") seeds = std::atoi(value);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -35,18 +44,34 @@ int main(int argc, char** argv) {
       "two_suns", {"robots.count=" + std::to_string(robots),
                    "medea.radio_radius=" + std::to_string(radius)});
   spec.generations = static_cast<std::uint32_t>((steps + spec.lifetime - 1) / spec.lifetime);
-  double best = 0;
-  for (int k = 0; k < repeat; ++k) {
-    const bench::Timed t = bench::TimeRun(spec, seed, nullptr);
-    const double rate = t.robot_steps / t.seconds;
-    if (rate > best) best = rate;
-    // The final digest doubles as a determinism check: it must not change with the build.
-    std::printf("run %d: %.0f robot-steps in %.3f s = %.3g robot-steps/s (final active %u/%u, "
-                "digest %016llx)\n",
-                k + 1, t.robot_steps, t.seconds, rate, t.final_active, robots,
-                static_cast<unsigned long long>(t.digest));
+  double pooled_steps = 0, pooled_seconds = 0;
+  for (int n = 0; n < seeds; ++n) {
+    const std::uint64_t run_seed = seed + static_cast<std::uint64_t>(n);
+    double best = 0;
+    bench::Timed fastest;
+    for (int k = 0; k < repeat; ++k) {
+      const bench::Timed t = bench::TimeRun(spec, run_seed, nullptr);
+      const double rate = t.robot_steps / t.seconds;
+      if (rate > best) {
+        best = rate;
+        fastest = t;
+      }
+      // The final digest doubles as a determinism check: it must not change with the build.
+      std::printf("seed %llu run %d: %.0f robot-steps in %.3f s = %.3g robot-steps/s (final active "
+                  "%u/%u, digest %016llx)\n",
+                  static_cast<unsigned long long>(run_seed), k + 1, t.robot_steps, t.seconds, rate,
+                  t.final_active, robots, static_cast<unsigned long long>(t.digest));
+    }
+    pooled_steps += fastest.robot_steps;
+    pooled_seconds += fastest.seconds;
+    std::printf("best: %.3g robot-steps/s on one core (two_suns, %u robots, radius %g, %llu steps, "
+                "seed %llu)\n",
+                best, robots, radius, static_cast<unsigned long long>(steps),
+                static_cast<unsigned long long>(run_seed));
   }
-  std::printf("best: %.3g robot-steps/s on one core (two_suns, %u robots, radius %g, %llu steps)\n",
-              best, robots, radius, static_cast<unsigned long long>(steps));
+  if (seeds > 1) {
+    std::printf("pooled over %d seeds from %llu: %.3g robot-steps/s on one core\n", seeds,
+                static_cast<unsigned long long>(seed), pooled_steps / pooled_seconds);
+  }
   return 0;
 }
