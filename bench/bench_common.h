@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -37,8 +38,17 @@ inline ScenarioSpec LoadShippedScenario(const std::string& name,
   return spec.value();
 }
 
+// CPU time of the calling thread. On a shared machine a run can wait for a core; wall time counts
+// the wait, this does not (both are printed: the wall-time figure is the one quoted).
+inline double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Timed {
   double seconds = 0;
+  double cpu_seconds = 0;
   double robot_steps = 0;
   std::uint32_t final_active = 0;
   std::uint64_t digest = 0;
@@ -59,8 +69,10 @@ inline Timed TimeRun(const ScenarioSpec& spec, std::uint64_t seed, EventSink* si
     std::exit(2);
   }
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   (*sim)->Run();
   Timed t;
+  t.cpu_seconds = ThreadCpuSeconds() - cpu_start;
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t.robot_steps = static_cast<double>((*sim)->now()) / kStep * spec.robot_count;
   t.final_active = (*sim)->ActiveCount();

@@ -57,10 +57,11 @@ int main(int argc, char** argv) {
         fastest = t;
       }
       // The final digest doubles as a determinism check: it must not change with the build.
-      std::printf("seed %llu run %d: %.0f robot-steps in %.3f s = %.3g robot-steps/s (final active "
-                  "%u/%u, digest %016llx)\n",
+      std::printf("seed %llu run %d: %.0f robot-steps in %.3f s = %.3g robot-steps/s (%.3g per CPU "
+                  "second; final active %u/%u, digest %016llx)\n",
                   static_cast<unsigned long long>(run_seed), k + 1, t.robot_steps, t.seconds, rate,
-                  t.final_active, robots, static_cast<unsigned long long>(t.digest));
+                  t.robot_steps / t.cpu_seconds, t.final_active, robots,
+                  static_cast<unsigned long long>(t.digest));
     }
     pooled_steps += fastest.robot_steps;
     pooled_seconds += fastest.seconds;
