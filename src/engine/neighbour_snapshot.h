@@ -41,7 +41,7 @@ class NeighbourSnapshot {
 
   // Entries past the last robot, far away: vector loops may read up to kPadding - 1 entries
   // past the end of a run (in the float copies; the double arrays are not padded).
-  static constexpr std::size_t kPadding = 8;
+  static constexpr std::size_t kPadding = 16;
 
   // Single-precision copies of xs() and ys(), for filters that only need to be conservative.
   const float* xs_float() const { return fxs_.data(); }

@@ -4,8 +4,9 @@
 #include "engine/sensors.h"
 
 // Every function of neighbour_rays.h that takes or returns a 32-byte vector is always inlined
-// into the AVX2 entry point below, so no call passes one across the ABI GCC warns about (the
-// warning comes at the end of the file, so it is silenced for the file).
+// into the AVX2 entry point below, and the AVX-512 kernel passes no vector across a call, so no
+// call passes one across the ABI GCC warns about (the warning comes at the end of the file, so
+// it is silenced for the file).
 #if defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
@@ -18,6 +19,11 @@
 
 #include "common/check.h"
 #include "engine/neighbour_rays.h"
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(MEDEA_SENSING_4_LANES_ONLY)
+#define MEDEA_HAVE_WIDE_KERNELS 1
+#include "engine/neighbour_rays_avx512.h"
+#endif
 #include "geometry/ray_cast.h"
 #include "numeric/det_math.h"
 
@@ -30,22 +36,22 @@ constexpr double kHalfSqrt2 = 0.70710678118654752440;
 constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
 constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
 
-// Compiled twice from neighbour_rays.h: 4 lanes everywhere, 8 lanes where the CPU has AVX2
-// (chosen once, at run time). Both give the same readings (see neighbour_rays.h).
+// Three kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4
+// lanes everywhere and for 8 where the CPU has AVX2, and the 16-lane AVX-512 one written with
+// intrinsics (neighbour_rays_avx512.h). The widest the CPU runs is chosen once, at run time.
 using CastFunction = void (*)(const neighbour_rays::Query&, const neighbour_rays::Run*, std::size_t);
 
 void CastAtRuns4(const neighbour_rays::Query& q, const neighbour_rays::Run* runs, std::size_t n) {
   neighbour_rays::CastAtRuns<4>(q, runs, n);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
-    !defined(MEDEA_SENSING_4_LANES_ONLY)
-#define MEDEA_HAVE_AVX2_KERNEL 1
+#if defined(MEDEA_HAVE_WIDE_KERNELS)
 __attribute__((target("avx2"))) void CastAtRuns8(const neighbour_rays::Query& q,
                                                  const neighbour_rays::Run* runs, std::size_t n) {
   neighbour_rays::CastAtRuns<8>(q, runs, n);
 }
-// Asked once, on first use (a function-local static, so no static-initialisation order issue).
+// Asked once, on first use (function-local statics, so no static-initialisation order issue).
+// __builtin_cpu_supports also checks that the OS saves the vector registers.
 bool CpuHasAvx2() {
   static const bool has = [] {
     __builtin_cpu_init();  // required before __builtin_cpu_supports outside main's lifetime
@@ -53,12 +59,23 @@ bool CpuHasAvx2() {
   }();
   return has;
 }
+bool CpuHasAvx512() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+  }();
+  return has;
+}
 #else
 bool CpuHasAvx2() { return false; }
+bool CpuHasAvx512() { return false; }
 #endif
 
 CastFunction CastForLanes(int lanes) {
-#if defined(MEDEA_HAVE_AVX2_KERNEL)
+#if defined(MEDEA_HAVE_WIDE_KERNELS)
+  if (lanes == 16 && CpuHasAvx512()) return neighbour_rays::CastAtRuns16;
   if (lanes == 8 && CpuHasAvx2()) return CastAtRuns8;
 #endif
   MEDEA_CHECK(lanes == 4);
@@ -72,6 +89,7 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
 }  // namespace
 
 std::vector<int> SensingLaneChoices() {
+  if (CpuHasAvx512() && CpuHasAvx2()) return {16, 8, 4};
   if (CpuHasAvx2()) return {8, 4};
   return {4};
 }
