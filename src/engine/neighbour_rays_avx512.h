@@ -44,7 +44,6 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
   // The same single-precision bounds as CastAtRuns<W>, computed the same way.
   const __m512 reach2 = _mm512_set1_ps(q.reach_f * q.reach_f);
   const __m512 contact2 = _mm512_set1_ps(q.contact_f * q.contact_f);
-  const __m512 radio2 = _mm512_set1_ps(q.radio_f * q.radio_f);
   const __m512 t = _mm512_set1_ps(q.strip_f);
   const __m512 td = _mm512_set1_ps(q.strip_f * 1.41421356f * 1.0001f);
   const __m512 zero = _mm512_setzero_ps();
@@ -59,12 +58,14 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
   const __m512i r1 = _mm512_set1_epi32(2), r5 = _mm512_set1_epi32(32);
   const __m512i r2 = _mm512_set1_epi32(4), r6 = _mm512_set1_epi32(64);
   const __m512i r3 = _mm512_set1_epi32(8), r7 = _mm512_set1_epi32(128);
+  const __m512d ppx = _mm512_set1_pd(q.p.x), ppy = _mm512_set1_pd(q.p.y);
+  const __m512d exact_radio2 = _mm512_set1_pd(q.radio2);
   const bool radio = q.within != nullptr;
   double* best = q.best;
 
   alignas(64) std::uint32_t passing[kMaxChunk + W];
   alignas(64) std::uint32_t rays_of[kMaxChunk + W];  // by index - chunk
-  alignas(64) std::uint32_t heard[kMaxChunk + W];
+  alignas(64) RobotId heard[kMaxChunk + W];
   for (std::size_t r = 0; r < run_count; ++r) {
     for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
       const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
@@ -107,8 +108,20 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
         _mm512_storeu_si512(passing + n, _mm512_maskz_compress_epi32(named, index));
         n += static_cast<std::uint32_t>(_mm_popcnt_u32(named));
         if (radio) {
-          const __mmask16 hears = _mm512_mask_cmp_ps_mask(valid, d2, radio2, _CMP_LE_OQ);
-          _mm512_storeu_si512(heard + n_heard, _mm512_maskz_compress_epi32(hears, index));
+          // The exact radio test itself, 8 doubles at a time: dx * dx + dy * dy <= radio2 with
+          // the operations of the scalar test, so the same decisions. The double arrays are not
+          // padded; masked loads do not read (or fault on) the lanes they leave out.
+          const __mmask8 lo = static_cast<__mmask8>(valid), hi = static_cast<__mmask8>(valid >> 8);
+          const __m512d dx0 = _mm512_sub_pd(_mm512_maskz_loadu_pd(lo, xs + i), ppx);
+          const __m512d dy0 = _mm512_sub_pd(_mm512_maskz_loadu_pd(lo, ys + i), ppy);
+          const __m512d dx1 = _mm512_sub_pd(_mm512_maskz_loadu_pd(hi, xs + i + 8), ppx);
+          const __m512d dy1 = _mm512_sub_pd(_mm512_maskz_loadu_pd(hi, ys + i + 8), ppy);
+          const __m512d e0 = _mm512_add_pd(_mm512_mul_pd(dx0, dx0), _mm512_mul_pd(dy0, dy0));
+          const __m512d e1 = _mm512_add_pd(_mm512_mul_pd(dx1, dx1), _mm512_mul_pd(dy1, dy1));
+          const __mmask16 hears = _mm512_kunpackb(_mm512_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ),
+                                                  _mm512_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ));
+          const __m512i id = _mm512_loadu_si512(ids + i);
+          _mm512_storeu_si512(heard + n_heard, _mm512_maskz_compress_epi32(hears, id));
           n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
         }
       }
@@ -123,22 +136,8 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
           best[k] = std::min(best[k], RayVsDiscUnbounded(q.origins[k], q.dirs[k], centre, q.radius));
         } while (rays != 0);
       }
-      // Exact radio test, in snapshot order, compacted without branches.
-      if (n_heard != 0) {
-        std::vector<RobotId>& within = *q.within;
-        const std::size_t old_size = within.size();
-        within.resize(old_size + n_heard);
-        RobotId* write = within.data() + old_size;
-        std::uint32_t kept = 0;
-        for (std::uint32_t j = 0; j < n_heard; ++j) {
-          const std::uint32_t i = heard[j];
-          const double dx = xs[i] - q.p.x;
-          const double dy = ys[i] - q.p.y;
-          write[kept] = ids[i];
-          kept += static_cast<std::uint32_t>(dx * dx + dy * dy <= q.radio2);
-        }
-        within.resize(old_size + kept);
-      }
+      // The receivers, in snapshot order.
+      if (n_heard != 0) q.within->insert(q.within->end(), heard, heard + n_heard);
     }
   }
 }
