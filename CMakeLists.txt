@@ -25,9 +25,9 @@ option(MEDEA_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_BENCH "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(MEDEA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
-# For the cross-build check: sensing runs its 4-lane kernel even on a CPU with AVX2, so that
-# the two kernels are compared end to end (they must write identical logs).
-option(MEDEA_SENSING_4_LANES_ONLY "Never pick the 8-lane (AVX2) sensing kernel" OFF)
+# For the cross-build check: sensing runs its 4-lane kernel even on a CPU with AVX2 or AVX-512,
+# so that the kernels are compared end to end (they must write identical logs).
+option(MEDEA_SENSING_4_LANES_ONLY "Never pick a wider (AVX2, AVX-512) sensing kernel" OFF)
 
 # Determinism (SPEC 7): never fuse a*b+c into FMA, on every target, ours or not.
 # Fast-math style options (value-changing FP reassociation, reciprocal tricks) are forbidden

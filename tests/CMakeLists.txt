@@ -36,6 +36,10 @@ medea_test(engine_tests
     behaviour_test.cpp
     energy_test.cpp
   LIBS medea_engine medea_scenario medea_replay)
+# sensors_test checks which kernels are offered, which this option restricts.
+if(MEDEA_SENSING_4_LANES_ONLY)
+  target_compile_definitions(engine_tests PRIVATE MEDEA_SENSING_4_LANES_ONLY)
+endif()
 
 # zstd: the damage tests craft frames of their own.
 medea_test(log_tests

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -94,10 +95,10 @@ bool SameBits(double a, double b) {
 }  // namespace
 
 TEST_CASE("proximity readings equal exact rays against every other robot", "[sensors]") {
-  // Every lane count this machine can run (4, and 8 with AVX2), and the default dispatch.
-  const std::vector<int> lane_choices = SensingLaneChoices();
-  for (const int lanes : lane_choices) {
-    INFO("lanes " << lanes);
+  // Every kernel this machine can run (4 lanes; 8 with AVX2; 8 and 16 with AVX-512), and the
+  // default dispatch.
+  for (const SensingKernel kernel : SensingKernels()) {
+    INFO("kernel " << SensingKernelName(kernel));
     // From sparse to packed tighter than robots can be (overlapping discs: every ray is tested),
     // then a small arena where the walls are in reach of most robots.
     for (const double spread : {400.0, 100.0, 40.0, 12.0, -150.0}) {
@@ -106,7 +107,7 @@ TEST_CASE("proximity readings equal exact rays against every other robot", "[sen
         std::uint32_t seen = 0, mismatches = 0;
         for (RobotId r = 0; r < swarm.robots.count; ++r) {
           double out[kProximityRays], by_default[kProximityRays];
-          SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, out);
+          SenseProximityWithKernel(kernel, *swarm.world, swarm.robots, swarm.snapshot, r, out);
           SenseProximity(*swarm.world, swarm.robots, swarm.snapshot, r, by_default);
           for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(out[k], by_default[k]));
           for (int k = 0; k < kProximityRays; ++k) {
@@ -127,17 +128,17 @@ TEST_CASE("proximity readings equal exact rays against every other robot", "[sen
 }
 
 TEST_CASE("the sensing pass finds the radio neighbours, in snapshot order", "[sensors]") {
-  for (const int lanes : SensingLaneChoices()) {
-    INFO("lanes " << lanes);
+  for (const SensingKernel kernel : SensingKernels()) {
+    INFO("kernel " << SensingKernelName(kernel));
     for (const double spread : {200.0, 40.0}) {
       Swarm swarm(120, spread, 7);
       std::size_t total = 0;
       for (RobotId r = 0; r < swarm.robots.count; ++r) {
         double plain[kProximityRays], fused[kProximityRays];
         std::vector<RobotId> within;
-        SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, plain);
-        SenseProximityWithLanes(lanes, *swarm.world, swarm.robots, swarm.snapshot, r, fused, 32.0,
-                                &within);
+        SenseProximityWithKernel(kernel, *swarm.world, swarm.robots, swarm.snapshot, r, plain);
+        SenseProximityWithKernel(kernel, *swarm.world, swarm.robots, swarm.snapshot, r, fused,
+                                 32.0, &within);
         for (int k = 0; k < kProximityRays; ++k) CHECK(SameBits(plain[k], fused[k]));
         CHECK(within == swarm.ReferenceWithin(r, 32.0));
         total += within.size();
@@ -145,4 +146,25 @@ TEST_CASE("the sensing pass finds the radio neighbours, in snapshot order", "[se
       CHECK(total > 100);
     }
   }
+}
+
+TEST_CASE("every sensing kernel the CPU can run is offered, and so tested above", "[sensors]") {
+  const std::vector<SensingKernel> kernels = SensingKernels();
+  auto offers = [&kernels](SensingKernel k) {
+    return std::find(kernels.begin(), kernels.end(), k) != kernels.end();
+  };
+  CHECK(kernels.back() == SensingKernel::k4Lanes);
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(MEDEA_SENSING_4_LANES_ONLY)
+  __builtin_cpu_init();
+  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+                      __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+  CHECK(offers(SensingKernel::k8LanesAvx2) == (__builtin_cpu_supports("avx2") != 0));
+  CHECK(offers(SensingKernel::k8LanesAvx512) == avx512);
+  CHECK(offers(SensingKernel::k16LanesAvx512) == avx512);
+  if (avx512) CHECK(kernels.front() == SensingKernel::k8LanesAvx512);
+#else
+  CHECK(kernels.size() == 1);
+#endif
 }

@@ -1,19 +1,31 @@
-// The 16-lane (AVX-512) form of neighbour_rays::CastAtRuns, written with intrinsics: internal to
-// sensors.cpp, which calls it only on x86-64 CPUs that have AVX-512 F, VL, BW and DQ (asked at
-// run time; nothing else in the program is compiled for AVX-512).
+// The AVX-512 forms of neighbour_rays::CastAtRuns, written with intrinsics: internal to
+// sensors.cpp, which calls them only on x86-64 CPUs that have AVX-512 F, VL, BW and DQ (asked at
+// run time; nothing else in the program is compiled for AVX-512). CastAtRuns8Avx512 runs on
+// 256-bit registers (8 float lanes), CastAtRuns16 on 512-bit ones (16 lanes); same algorithm.
 //
-// It makes exactly the decisions of CastAtRuns<W> (neighbour_rays.h): the same single-precision
+// They make exactly the decisions of CastAtRuns<W> (neighbour_rays.h): the same single-precision
 // filter operations per lane, in the same order (separate multiplies and adds: no FMA, which
 // would round differently), with the comparisons into mask registers instead of vectors of
-// lanes; then the same exact double-precision ray tests, folded per ray in snapshot order. So
-// its readings and radio receivers are bit for bit those of the 4- and 8-lane kernels
-// (tests/sensors_test.cpp checks every lane count against a brute-force cast).
+// lanes. What reaches a result is decided in double precision with the operations of the scalar
+// code, lane by lane: the radio test dx * dx + dy * dy <= radio2 (run over every candidate, in
+// place of the float prefilter and the scalar test), and RayVsDiscUnbounded on (ray, disc) pairs
+// several at a time, folded into each ray's minimum in snapshot order as std::min does. So the
+// readings and receivers are bit for bit those of the 4- and 8-lane kernels
+// (tests/sensors_test.cpp checks every kernel against a brute-force cast).
 //
 // Why intrinsics: instantiating the generic template with 16 lanes was no faster than 8 lanes;
 // its comparisons produce vectors of lanes and its left-packing runs four lanes at a time
-// through a lookup table. Here a comparison is one mask, a mask combination is one instruction,
-// and the left-packing of 16 lanes is one compress (register form: vpcompressd to memory is slow
-// on Intel) and a popcount.
+// through a lookup table. Here a comparison is one mask, and the left-packing of a register is
+// one compress (register form: vpcompressd to memory is slow on Intel) and a popcount.
+//
+// Why the 256-bit kernel is the default: on this project's development machine (a Xeon with
+// AVX-512, in a VM), 512-bit instructions lower the core's clock for the whole program (a loop
+// of scalar work with a few 512-bit multiplies every 2.5 us ran 8-10% slower; 256-bit ones, 2%),
+// so although CastAtRuns16 is faster on its own (bench_sensing), bench_two_suns, where sensing
+// is about a third of the time, ran 4-10% slower with it than with CastAtRuns8Avx512 in every
+// paired run. A 256-bit kernel taking 16 lanes a step (two registers) was slower too: it
+// wastes more lanes at the end of the short runs. CastAtRuns16 is kept for CPUs without that
+// clock penalty, and tested on every CPU that can run it.
 #pragma once
 
 #include <immintrin.h>
@@ -28,6 +40,54 @@
   __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,bmi,bmi2,popcnt")))
 
 namespace medea::neighbour_rays {
+
+// Pass 2 of both kernels tests (ray, disc) pairs several at a time: ListPairs lists them, disc
+// by disc in snapshot order (the named discs' indices in passing[0, n), their rays in
+// rays_of[index - chunk]), with the disc centres; returns how many.
+[[gnu::always_inline]] inline std::uint32_t ListPairs(const std::uint32_t* passing, std::uint32_t n,
+                                                      const std::uint32_t* rays_of,
+                                                      std::uint32_t chunk, const double* xs,
+                                                      const double* ys, std::uint64_t* pair_ray,
+                                                      double* pair_x, double* pair_y) {
+  std::uint32_t pairs = 0;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const std::uint32_t i = passing[j];
+    const double cx = xs[i], cy = ys[i];
+    std::uint32_t rays = rays_of[i - chunk];
+    do {
+      pair_ray[pairs] = static_cast<std::uint64_t>(__builtin_ctz(rays));
+      pair_x[pairs] = cx;
+      pair_y[pairs] = cy;
+      ++pairs;
+      rays &= rays - 1;
+    } while (rays != 0);
+  }
+  return pairs;
+}
+
+// Folds the pairs' hit parameters into each ray's minimum in list order, as
+// best[k] = std::min(best[k], t) does (it keeps the earlier of equal values, so even +0 and -0
+// come out as in the scalar fold). min_sd(t, b) is t < b ? t : b, that same operation, without
+// the unpredictable branch GCC makes of std::min here.
+[[gnu::always_inline]] inline void FoldPairs(const std::uint64_t* pair_ray, const double* pair_t,
+                                             std::uint32_t pairs, double* best) {
+  for (std::uint32_t j = 0; j < pairs; ++j) {
+    double* b = best + pair_ray[j];
+    _mm_store_sd(b, _mm_min_sd(_mm_load_sd(pair_t + j), _mm_load_sd(b)));
+  }
+}
+
+// Appends ids[0, n) to out, 8 at a time (out->insert would call memmove: slower for so few).
+MEDEA_AVX512_TARGET inline void AppendIds(const RobotId* ids, std::uint32_t n,
+                                          std::vector<RobotId>* out) {
+  const std::size_t old_size = out->size();
+  out->resize(old_size + n);
+  RobotId* write = out->data() + old_size;
+  for (std::uint32_t j = 0; j < n; j += 8) {
+    const __mmask8 lanes = static_cast<__mmask8>(_bzhi_u32(0xff, n - j));
+    _mm256_mask_storeu_epi32(write + j, lanes, _mm256_maskz_loadu_epi32(lanes, ids + j));
+  }
+}
 
 // REQUIRES: the CPU has AVX-512 F, VL, BW, DQ, BMI2 and POPCNT; the snapshot pads its float and
 // id arrays by at least 16 entries.
@@ -61,11 +121,30 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
   const __m512d ppx = _mm512_set1_pd(q.p.x), ppy = _mm512_set1_pd(q.p.y);
   const __m512d exact_radio2 = _mm512_set1_pd(q.radio2);
   const bool radio = q.within != nullptr;
+  // The rays' origins and directions, one coordinate per vector (lane k: ray k).
+  static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
+  const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+  const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+  const double* o = &q.origins[0].x;
+  const double* d = &q.dirs[0].x;
+  const __m512d origin_x = _mm512_permutex2var_pd(_mm512_loadu_pd(o), even, _mm512_loadu_pd(o + 8));
+  const __m512d origin_y = _mm512_permutex2var_pd(_mm512_loadu_pd(o), odd, _mm512_loadu_pd(o + 8));
+  const __m512d dir_x = _mm512_permutex2var_pd(_mm512_loadu_pd(d), even, _mm512_loadu_pd(d + 8));
+  const __m512d dir_y = _mm512_permutex2var_pd(_mm512_loadu_pd(d), odd, _mm512_loadu_pd(d + 8));
+  const __m512d rad = _mm512_set1_pd(q.radius);
+  const __m512d rr = _mm512_mul_pd(rad, rad);
+  const __m512d dzero = _mm512_setzero_pd();
+  const __m512d infinity = _mm512_set1_pd(kInfinity);
   double* best = q.best;
 
   alignas(64) std::uint32_t passing[kMaxChunk + W];
   alignas(64) std::uint32_t rays_of[kMaxChunk + W];  // by index - chunk
   alignas(64) RobotId heard[kMaxChunk + W];
+  // The (ray, disc) pairs of pass 2: at most 8 per candidate of a chunk.
+  alignas(64) std::uint64_t pair_ray[kMaxChunk * kProximityRays + 8];
+  alignas(64) double pair_x[kMaxChunk * kProximityRays + 8];
+  alignas(64) double pair_y[kMaxChunk * kProximityRays + 8];
+  alignas(64) double pair_t[kMaxChunk * kProximityRays + 8];
   for (std::size_t r = 0; r < run_count; ++r) {
     for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
       const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
@@ -118,26 +197,192 @@ MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
           const __m512d dy1 = _mm512_sub_pd(_mm512_maskz_loadu_pd(hi, ys + i + 8), ppy);
           const __m512d e0 = _mm512_add_pd(_mm512_mul_pd(dx0, dx0), _mm512_mul_pd(dy0, dy0));
           const __m512d e1 = _mm512_add_pd(_mm512_mul_pd(dx1, dx1), _mm512_mul_pd(dy1, dy1));
-          const __mmask16 hears = _mm512_kunpackb(_mm512_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ),
-                                                  _mm512_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ));
+          const __mmask16 hears =
+              _mm512_kunpackb(_mm512_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ),
+                              _mm512_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ));
           const __m512i id = _mm512_loadu_si512(ids + i);
           _mm512_storeu_si512(heard + n_heard, _mm512_maskz_compress_epi32(hears, id));
           n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
         }
       }
-      // Pass 2: exact ray tests for the rays named.
-      for (std::uint32_t j = 0; j < n; ++j) {
-        const std::uint32_t i = passing[j];
-        const Vec2 centre{xs[i], ys[i]};
-        std::uint32_t rays = rays_of[i - chunk];
-        do {
-          const int k = __builtin_ctz(rays);
-          rays &= rays - 1;
-          best[k] = std::min(best[k], RayVsDiscUnbounded(q.origins[k], q.dirs[k], centre, q.radius));
-        } while (rays != 0);
+      // Pass 2: exact ray tests for the rays named, 8 (ray, disc) pairs at a time. The pairs
+      // are listed disc by disc in snapshot order, with their centres...
+      const std::uint32_t pairs =
+          ListPairs(passing, n, rays_of, chunk, xs, ys, pair_ray, pair_x, pair_y);
+      // ... then tested with the operations of RayVsDiscUnbounded, lane by lane ...
+      for (std::uint32_t j = 0; j < pairs; j += 8) {
+        const __mmask8 lanes = static_cast<__mmask8>(_bzhi_u32(0xff, pairs - j));
+        const __m512i k = _mm512_maskz_loadu_epi64(lanes, pair_ray + j);
+        const __m512d ox = _mm512_permutexvar_pd(k, origin_x);
+        const __m512d oy = _mm512_permutexvar_pd(k, origin_y);
+        const __m512d dx = _mm512_permutexvar_pd(k, dir_x);
+        const __m512d dy = _mm512_permutexvar_pd(k, dir_y);
+        const __m512d mx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, pair_x + j), ox);
+        const __m512d my = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, pair_y + j), oy);
+        const __mmask8 inside = _mm512_cmp_pd_mask(
+            _mm512_add_pd(_mm512_mul_pd(mx, mx), _mm512_mul_pd(my, my)), rr, _CMP_LE_OQ);
+        const __m512d along = _mm512_add_pd(_mm512_mul_pd(mx, dx), _mm512_mul_pd(my, dy));
+        const __m512d p =
+            _mm512_abs_pd(_mm512_sub_pd(_mm512_mul_pd(dx, my), _mm512_mul_pd(dy, mx)));
+        // max_pd(zero, v) is (0 > v) ? 0 : v, as max_sd in RayVsDiscUnbounded.
+        const __m512d h =
+            _mm512_max_pd(dzero, _mm512_mul_pd(_mm512_sub_pd(rad, p), _mm512_add_pd(rad, p)));
+        const __m512d hit_t = _mm512_max_pd(dzero, _mm512_sub_pd(along, _mm512_sqrt_pd(h)));
+        const __mmask8 miss =
+            _mm512_cmp_pd_mask(along, dzero, _CMP_LT_OQ) | _mm512_cmp_pd_mask(rad, p, _CMP_LT_OQ);
+        const __m512d found = _mm512_mask_mov_pd(hit_t, miss, infinity);
+        _mm512_storeu_pd(pair_t + j, _mm512_mask_mov_pd(found, inside, dzero));  // inside: +0
       }
+      // ... and folded into each ray's minimum in that order, as std::min (which keeps the
+      // earlier of equal values: the same bits whatever the lane count).
+      FoldPairs(pair_ray, pair_t, pairs, best);
       // The receivers, in snapshot order.
-      if (n_heard != 0) q.within->insert(q.within->end(), heard, heard + n_heard);
+      if (n_heard != 0) AppendIds(heard, n_heard, q.within);
+    }
+  }
+}
+
+// The same kernel on 256-bit registers (AVX-512VL: the mask registers and vpcompressd on 8 floats
+// or 4 doubles a register); step by step as CastAtRuns16, whose comments explain it. The default
+// on AVX-512 CPUs (see the top of the file).
+// REQUIRES: as CastAtRuns16.
+MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* runs,
+                                                  std::size_t run_count) {
+  constexpr std::uint32_t W = 8;
+  static_assert(NeighbourSnapshot::kPadding >= W);
+  const NeighbourSnapshot& snapshot = *q.snapshot;
+  const double* xs = snapshot.xs();
+  const double* ys = snapshot.ys();
+  const RobotId* ids = snapshot.ids();
+  const float* fxs = snapshot.xs_float();
+  const float* fys = snapshot.ys_float();
+  const __m256 reach2 = _mm256_set1_ps(q.reach_f * q.reach_f);
+  const __m256 contact2 = _mm256_set1_ps(q.contact_f * q.contact_f);
+  const __m256 t = _mm256_set1_ps(q.strip_f);
+  const __m256 td = _mm256_set1_ps(q.strip_f * 1.41421356f * 1.0001f);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  const __m256 px = _mm256_set1_ps(static_cast<float>(q.p.x));
+  const __m256 py = _mm256_set1_ps(static_cast<float>(q.p.y));
+  const __m256 vc = _mm256_set1_ps(static_cast<float>(q.c));
+  const __m256 vs = _mm256_set1_ps(static_cast<float>(q.s));
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i ray_bits = _mm256_set1_epi32(255);
+  const __m256i r0 = _mm256_set1_epi32(1), r4 = _mm256_set1_epi32(16);
+  const __m256i r1 = _mm256_set1_epi32(2), r5 = _mm256_set1_epi32(32);
+  const __m256i r2 = _mm256_set1_epi32(4), r6 = _mm256_set1_epi32(64);
+  const __m256i r3 = _mm256_set1_epi32(8), r7 = _mm256_set1_epi32(128);
+  const __m256d ppx = _mm256_set1_pd(q.p.x), ppy = _mm256_set1_pd(q.p.y);
+  const __m256d exact_radio2 = _mm256_set1_pd(q.radio2);
+  const bool radio = q.within != nullptr;
+  static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
+  // Rays 0-3 and 4-7 of each coordinate, for permutex2var to pick a pair's ray from.
+  alignas(32) double ray_data[4][8];
+  for (int k = 0; k < kProximityRays; ++k) {
+    ray_data[0][k] = q.origins[k].x;
+    ray_data[1][k] = q.origins[k].y;
+    ray_data[2][k] = q.dirs[k].x;
+    ray_data[3][k] = q.dirs[k].y;
+  }
+  const __m256d ox_lo = _mm256_load_pd(ray_data[0]), ox_hi = _mm256_load_pd(ray_data[0] + 4);
+  const __m256d oy_lo = _mm256_load_pd(ray_data[1]), oy_hi = _mm256_load_pd(ray_data[1] + 4);
+  const __m256d dx_lo = _mm256_load_pd(ray_data[2]), dx_hi = _mm256_load_pd(ray_data[2] + 4);
+  const __m256d dy_lo = _mm256_load_pd(ray_data[3]), dy_hi = _mm256_load_pd(ray_data[3] + 4);
+  const __m256d rad = _mm256_set1_pd(q.radius);
+  const __m256d rr = _mm256_mul_pd(rad, rad);
+  const __m256d dzero = _mm256_setzero_pd();
+  const __m256d dabs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d infinity = _mm256_set1_pd(kInfinity);
+  double* best = q.best;
+
+  alignas(32) std::uint32_t passing[kMaxChunk + W];
+  alignas(32) std::uint32_t rays_of[kMaxChunk + W];
+  alignas(32) RobotId heard[kMaxChunk + W];
+  alignas(32) std::uint64_t pair_ray[kMaxChunk * kProximityRays + 4];
+  alignas(32) double pair_x[kMaxChunk * kProximityRays + 4];
+  alignas(32) double pair_y[kMaxChunk * kProximityRays + 4];
+  alignas(32) double pair_t[kMaxChunk * kProximityRays + 4];
+  for (std::size_t r = 0; r < run_count; ++r) {
+    for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
+      const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
+      std::uint64_t valid_chunk = _bzhi_u64(~std::uint64_t{0}, chunk_end - chunk);
+      const std::uint32_t self_offset = q.self_slot - chunk;
+      valid_chunk &= ~(self_offset < kMaxChunk ? std::uint64_t{1} << self_offset : 0);
+      std::uint32_t n = 0, n_heard = 0;
+      // Pass 1: the filter, and the exact radio test.
+      for (std::uint32_t i = chunk; i < chunk_end; i += W) {
+        const __mmask8 valid = static_cast<__mmask8>(valid_chunk >> (i - chunk));
+        const __m256 fx = _mm256_loadu_ps(fxs + i), fy = _mm256_loadu_ps(fys + i);
+        const __m256 dx = _mm256_sub_ps(fx, px), dy = _mm256_sub_ps(fy, py);
+        const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+        const __m256 x = _mm256_add_ps(_mm256_mul_ps(dx, vc), _mm256_mul_ps(dy, vs));
+        const __m256 y = _mm256_sub_ps(_mm256_mul_ps(dy, vc), _mm256_mul_ps(dx, vs));
+        const __m256 m = _mm256_sub_ps(x, y), s = _mm256_add_ps(x, y);
+        const __mmask8 on_0_4 = _mm256_cmp_ps_mask(_mm256_and_ps(y, abs_mask), t, _CMP_LE_OQ);
+        const __mmask8 on_2_6 = _mm256_cmp_ps_mask(_mm256_and_ps(x, abs_mask), t, _CMP_LE_OQ);
+        const __mmask8 on_1_5 = _mm256_cmp_ps_mask(_mm256_and_ps(m, abs_mask), td, _CMP_LE_OQ);
+        const __mmask8 on_3_7 = _mm256_cmp_ps_mask(_mm256_and_ps(s, abs_mask), td, _CMP_LE_OQ);
+        const __mmask8 x_ge = _mm256_cmp_ps_mask(x, zero, _CMP_GE_OQ);
+        const __mmask8 s_ge = _mm256_cmp_ps_mask(s, zero, _CMP_GE_OQ);
+        const __mmask8 y_ge = _mm256_cmp_ps_mask(y, zero, _CMP_GE_OQ);
+        const __mmask8 m_le = _mm256_cmp_ps_mask(m, zero, _CMP_LE_OQ);
+        const __mmask8 contact = _mm256_cmp_ps_mask(d2, contact2, _CMP_LT_OQ);
+        __m256i rays = _mm256_maskz_mov_epi32(contact, ray_bits);
+        rays = _mm256_mask_or_epi32(rays, on_0_4, rays, _mm256_mask_blend_epi32(x_ge, r4, r0));
+        rays = _mm256_mask_or_epi32(rays, on_1_5, rays, _mm256_mask_blend_epi32(s_ge, r5, r1));
+        rays = _mm256_mask_or_epi32(rays, on_2_6, rays, _mm256_mask_blend_epi32(y_ge, r6, r2));
+        rays = _mm256_mask_or_epi32(rays, on_3_7, rays, _mm256_mask_blend_epi32(m_le, r7, r3));
+        const __mmask8 near = _mm256_mask_cmp_ps_mask(valid, d2, reach2, _CMP_LE_OQ);
+        const __mmask8 named = _mm256_mask_test_epi32_mask(near, rays, rays);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(rays_of + (i - chunk)), rays);
+        const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(i)), iota);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(passing + n),
+                            _mm256_maskz_compress_epi32(named, index));
+        n += static_cast<std::uint32_t>(_mm_popcnt_u32(named));
+        if (radio) {
+          const __mmask8 lo = valid & 15, hi = valid >> 4;
+          const __m256d dx0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, xs + i), ppx);
+          const __m256d dy0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, ys + i), ppy);
+          const __m256d dx1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, xs + i + 4), ppx);
+          const __m256d dy1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, ys + i + 4), ppy);
+          const __m256d e0 = _mm256_add_pd(_mm256_mul_pd(dx0, dx0), _mm256_mul_pd(dy0, dy0));
+          const __m256d e1 = _mm256_add_pd(_mm256_mul_pd(dx1, dx1), _mm256_mul_pd(dy1, dy1));
+          const __mmask8 hears = static_cast<__mmask8>(
+              _mm256_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ) |
+              (_mm256_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ) << 4));
+          const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + i));
+          _mm256_storeu_si256(reinterpret_cast<__m256i*>(heard + n_heard),
+                              _mm256_maskz_compress_epi32(hears, id));
+          n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
+        }
+      }
+      // Pass 2: the named (ray, disc) pairs, tested 4 at a time and folded in order.
+      const std::uint32_t pairs =
+          ListPairs(passing, n, rays_of, chunk, xs, ys, pair_ray, pair_x, pair_y);
+      for (std::uint32_t j = 0; j < pairs; j += 4) {
+        const __mmask8 lanes = static_cast<__mmask8>(_bzhi_u32(0xf, pairs - j));
+        const __m256i k = _mm256_maskz_loadu_epi64(lanes, pair_ray + j);
+        const __m256d ox = _mm256_permutex2var_pd(ox_lo, k, ox_hi);
+        const __m256d oy = _mm256_permutex2var_pd(oy_lo, k, oy_hi);
+        const __m256d dx = _mm256_permutex2var_pd(dx_lo, k, dx_hi);
+        const __m256d dy = _mm256_permutex2var_pd(dy_lo, k, dy_hi);
+        const __m256d mx = _mm256_sub_pd(_mm256_maskz_loadu_pd(lanes, pair_x + j), ox);
+        const __m256d my = _mm256_sub_pd(_mm256_maskz_loadu_pd(lanes, pair_y + j), oy);
+        const __mmask8 inside = _mm256_cmp_pd_mask(
+            _mm256_add_pd(_mm256_mul_pd(mx, mx), _mm256_mul_pd(my, my)), rr, _CMP_LE_OQ);
+        const __m256d along = _mm256_add_pd(_mm256_mul_pd(mx, dx), _mm256_mul_pd(my, dy));
+        const __m256d p =
+            _mm256_and_pd(_mm256_sub_pd(_mm256_mul_pd(dx, my), _mm256_mul_pd(dy, mx)), dabs);
+        const __m256d h =
+            _mm256_max_pd(dzero, _mm256_mul_pd(_mm256_sub_pd(rad, p), _mm256_add_pd(rad, p)));
+        const __m256d hit_t = _mm256_max_pd(dzero, _mm256_sub_pd(along, _mm256_sqrt_pd(h)));
+        const __mmask8 miss =
+            _mm256_cmp_pd_mask(along, dzero, _CMP_LT_OQ) | _mm256_cmp_pd_mask(rad, p, _CMP_LT_OQ);
+        const __m256d found = _mm256_mask_mov_pd(hit_t, miss, infinity);
+        _mm256_storeu_pd(pair_t + j, _mm256_mask_mov_pd(found, inside, dzero));
+      }
+      FoldPairs(pair_ray, pair_t, pairs, best);
+      if (n_heard != 0) AppendIds(heard, n_heard, q.within);
     }
   }
 }

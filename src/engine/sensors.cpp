@@ -36,9 +36,10 @@ constexpr double kHalfSqrt2 = 0.70710678118654752440;
 constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
 constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
 
-// Three kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4
-// lanes everywhere and for 8 where the CPU has AVX2, and the 16-lane AVX-512 one written with
-// intrinsics (neighbour_rays_avx512.h). The widest the CPU runs is chosen once, at run time.
+// Four kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4 lanes
+// everywhere and for 8 where the CPU has AVX2, and the AVX-512 ones written with intrinsics, 8
+// lanes on 256-bit registers and 16 on 512-bit ones (neighbour_rays_avx512.h). Chosen once, at
+// run time (SensingKernels).
 using CastFunction = void (*)(const neighbour_rays::Query&, const neighbour_rays::Run*, std::size_t);
 
 void CastAtRuns4(const neighbour_rays::Query& q, const neighbour_rays::Run* runs, std::size_t n) {
@@ -73,12 +74,26 @@ bool CpuHasAvx2() { return false; }
 bool CpuHasAvx512() { return false; }
 #endif
 
-CastFunction CastForLanes(int lanes) {
+CastFunction CastFor(SensingKernel kernel) {
+  switch (kernel) {
+    case SensingKernel::k4Lanes:
+      return CastAtRuns4;
 #if defined(MEDEA_HAVE_WIDE_KERNELS)
-  if (lanes == 16 && CpuHasAvx512()) return neighbour_rays::CastAtRuns16;
-  if (lanes == 8 && CpuHasAvx2()) return CastAtRuns8;
+    case SensingKernel::k8LanesAvx2:
+      if (CpuHasAvx2()) return CastAtRuns8;
+      break;
+    case SensingKernel::k8LanesAvx512:
+      if (CpuHasAvx512()) return neighbour_rays::CastAtRuns8Avx512;
+      break;
+    case SensingKernel::k16LanesAvx512:
+      if (CpuHasAvx512()) return neighbour_rays::CastAtRuns16;
+      break;
+#else
+    default:
+      break;
 #endif
-  MEDEA_CHECK(lanes == 4);
+  }
+  MEDEA_CHECK(false && "sensing kernel not available on this CPU or build");
   return CastAtRuns4;
 }
 
@@ -88,23 +103,38 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
 
 }  // namespace
 
-std::vector<int> SensingLaneChoices() {
-  if (CpuHasAvx512() && CpuHasAvx2()) return {16, 8, 4};
-  if (CpuHasAvx2()) return {8, 4};
-  return {4};
+const char* SensingKernelName(SensingKernel kernel) {
+  switch (kernel) {
+    case SensingKernel::k4Lanes: return "4 lanes";
+    case SensingKernel::k8LanesAvx2: return "8 lanes (AVX2)";
+    case SensingKernel::k8LanesAvx512: return "8 lanes (AVX-512, 256-bit)";
+    case SensingKernel::k16LanesAvx512: return "16 lanes (AVX-512, 512-bit)";
+  }
+  return "?";
+}
+
+std::vector<SensingKernel> SensingKernels() {
+  std::vector<SensingKernel> kernels;
+  // The 256-bit AVX-512 kernel first: on bench_two_suns it beat both the AVX2 one and the
+  // 512-bit one in every paired run (neighbour_rays_avx512.h).
+  if (CpuHasAvx512()) kernels.push_back(SensingKernel::k8LanesAvx512);
+  if (CpuHasAvx512()) kernels.push_back(SensingKernel::k16LanesAvx512);
+  if (CpuHasAvx2()) kernels.push_back(SensingKernel::k8LanesAvx2);
+  kernels.push_back(SensingKernel::k4Lanes);
+  return kernels;
 }
 
 void SenseProximity(const World& world, const RobotTable& robots,
                     const NeighbourSnapshot& snapshot, RobotId self, double* out,
                     double radio_radius, std::vector<RobotId>* within) {
-  static const CastFunction cast = CastForLanes(SensingLaneChoices().front());
+  static const CastFunction cast = CastFor(SensingKernels().front());
   Sense(cast, world, robots, snapshot, self, out, radio_radius, within);
 }
 
-void SenseProximityWithLanes(int lanes, const World& world, const RobotTable& robots,
-                             const NeighbourSnapshot& snapshot, RobotId self, double* out,
-                             double radio_radius, std::vector<RobotId>* within) {
-  Sense(CastForLanes(lanes), world, robots, snapshot, self, out, radio_radius, within);
+void SenseProximityWithKernel(SensingKernel kernel, const World& world, const RobotTable& robots,
+                              const NeighbourSnapshot& snapshot, RobotId self, double* out,
+                              double radio_radius, std::vector<RobotId>* within) {
+  Sense(CastFor(kernel), world, robots, snapshot, self, out, radio_radius, within);
 }
 
 namespace {
