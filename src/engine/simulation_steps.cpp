@@ -1,6 +1,7 @@
 // One control step of the robots due at a time (sense, think, move, harvest, consume), then
 // their broadcasts.
 #include <algorithm>
+#include <cstring>
 
 #include "common/check.h"
 #include "engine/food_rules.h"
@@ -26,7 +27,10 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
       case InputGroup::kProximity:
         if (proximity_version_[r] == snapshot_version_) {
           // Sensed during this robot's last broadcast, from this same snapshot.
-          std::copy_n(proximity_cache_.data() + std::size_t{r} * kProximityRays, kProximityRays, in);
+          // memcpy, not std::copy_n: GCC makes a memmove call of copy_n's 64 bytes (it cannot
+          // rule out overlap), about 3% of bench_two_suns; a memcpy of a constant size is inlined.
+          std::memcpy(in, proximity_cache_.data() + std::size_t{r} * kProximityRays,
+                      sizeof(double) * kProximityRays);
         } else {
           SenseProximity(world_, robots_, snapshot_, r, in);
         }
