@@ -8,7 +8,7 @@
 #  4. sweeps end to end (tests/sweep: kill and resume, a failing point, plots) on both builds,
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
 #  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
-#     (8-lane AVX2 kernel where the CPU has it) write identical logs (tools/cross_build_check.sh);
+#     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs (cross_build_check.sh);
 #  6. a short libFuzzer session on every reader of outside bytes (tools/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
