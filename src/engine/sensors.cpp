@@ -97,6 +97,14 @@ CastFunction CastFor(SensingKernel kernel) {
   return CastAtRuns4;
 }
 
+// c ? a : b without a branch (GCC turns the ternary into one here, and its direction changes
+// from robot to robot).
+[[gnu::always_inline]] inline double Select(bool c, double a, double b) {
+  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
+                               (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
 void Sense(CastFunction cast, const World& world, const RobotTable& robots,
            const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
            std::vector<RobotId>* within);
@@ -155,9 +163,8 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
     origins[k] = p + radius * dirs[k];
     best[k] = range;
   }
-  auto consider = [&best](int k, double t) {
-    if (t >= 0 && t < best[k]) best[k] = t;
-  };
+  // Keeps t when it is a hit (>= 0) nearer than the ray's best, by bits, not a branch.
+  auto consider = [&best](int k, double t) { best[k] = Select((t >= 0) & (t < best[k]), t, best[k]); };
 
   // Walls. The ray starts inside the arena (or on its border), so it leaves the rectangle
   // through the nearest of the four border lines it crosses going forward: a division per axis,
@@ -165,20 +172,20 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   const double w = world.width(), h = world.height();
   const double wall_reach = radius + range;
   if (p.x <= wall_reach || p.x >= w - wall_reach || p.y <= wall_reach || p.y >= h - wall_reach) {
-    // The border line at `gap` ahead along an axis where the ray advances `rate` (> 0) per unit
-    // is hit at gap / rate. Divisions are slow and most border lines are out of reach, so the
-    // division runs only when it can beat the ray's best: gap > best * rate, with a relative
-    // margin far above the rounding of the product, means gap / rate rounds to more than best.
-    // (-a / b and a / -b are the same IEEE quotient, so the results keep their bits.)
-    auto border = [&](int k, double gap, double rate) {
-      if (gap <= best[k] * rate * (1.0 + 1e-9)) consider(k, gap / rate);
-    };
+    // The border line ahead along an axis is at `gap`, and the ray advances |d| per unit along
+    // it, so it is hit at gap / |d|. Every quotient is computed, without branches: the rays'
+    // signs and which walls are close change from robot to robot, so branches mispredict, and
+    // the loop vectorises. (-a / b and a / -b are the same IEEE quotient, so the bits are those
+    // of dividing by the signed component; d = 0 gives inf or NaN, which are never kept.)
+    double along_x[kProximityRays], along_y[kProximityRays];
     for (int k = 0; k < kProximityRays; ++k) {
       const Vec2 o = origins[k], d = dirs[k];
-      if (d.x < 0) border(k, o.x, -d.x);
-      if (d.x > 0) border(k, w - o.x, d.x);
-      if (d.y < 0) border(k, o.y, -d.y);
-      if (d.y > 0) border(k, h - o.y, d.y);
+      along_x[k] = Select(d.x < 0, o.x, w - o.x) / std::fabs(d.x);
+      along_y[k] = Select(d.y < 0, o.y, h - o.y) / std::fabs(d.y);
+    }
+    for (int k = 0; k < kProximityRays; ++k) {
+      consider(k, along_x[k]);
+      consider(k, along_y[k]);
     }
   }
 
