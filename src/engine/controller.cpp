@@ -53,15 +53,26 @@ void Layer(const double* weights, const double* in, std::uint32_t n_in, double* 
 
 }  // namespace
 
+void EvaluateFirstLayer(const ControllerShape& shape, const double* weights, const double* inputs,
+                        double* first) {
+  Layer(weights, inputs, shape.inputs, first, shape.hidden == 0 ? shape.outputs : shape.hidden);
+}
+
+void EvaluateSecondLayer(const ControllerShape& shape, const double* weights,
+                         const double* hidden, double* outputs) {
+  MEDEA_CHECK(shape.hidden > 0);
+  Layer(weights + static_cast<std::size_t>(shape.inputs + 1) * shape.hidden, hidden, shape.hidden,
+        outputs, shape.outputs);
+}
+
 void EvaluateController(const ControllerShape& shape, const double* weights, const double* inputs,
                         double* outputs, double* scratch) {
   if (shape.hidden == 0) {
-    Layer(weights, inputs, shape.inputs, outputs, shape.outputs);
+    EvaluateFirstLayer(shape, weights, inputs, outputs);
     return;
   }
-  Layer(weights, inputs, shape.inputs, scratch, shape.hidden);
-  Layer(weights + static_cast<std::size_t>(shape.inputs + 1) * shape.hidden, scratch, shape.hidden,
-        outputs, shape.outputs);
+  EvaluateFirstLayer(shape, weights, inputs, scratch);
+  EvaluateSecondLayer(shape, weights, scratch, outputs);
 }
 
 }  // namespace medea

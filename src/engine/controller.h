@@ -34,4 +34,15 @@ std::uint32_t InputGroupWidth(InputGroup group);
 void EvaluateController(const ControllerShape& shape, const double* weights, const double* inputs,
                         double* outputs, double* scratch);
 
+// The same in two halves, for a caller that evaluates many robots: every robot's first layer,
+// then every robot's second. One robot's output layer waits on a long chain (its hidden sums,
+// then their tanh), and robot by robot that chain is most of the controller's time; taking the
+// layers in turn over all robots leaves the CPU independent work. Same operations, same bits.
+// The first layer writes the hidden units (shape.hidden values) or, without hidden units, the
+// outputs; the second, only called when shape.hidden > 0, reads them and writes the outputs.
+void EvaluateFirstLayer(const ControllerShape& shape, const double* weights, const double* inputs,
+                        double* first);
+void EvaluateSecondLayer(const ControllerShape& shape, const double* weights,
+                         const double* hidden, double* outputs);
+
 }  // namespace medea

@@ -158,7 +158,7 @@ class Simulation {
   std::vector<GenomeId> heard_;
   static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
   std::vector<double> inputs_;
-  std::vector<double> hidden_scratch_;
+  std::vector<double> hidden_;  // per robot: its hidden units in this step (scratch)
   std::vector<std::uint32_t> tournament_;
   std::vector<FoodId> contacts_;
 };

@@ -64,15 +64,26 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
   const ControllerShape& shape = world_.controller();
-  // 1. Sense and think, every robot from the same snapshot of the world.
+  // 1. Sense and think, every robot from the same snapshot of the world: every robot's first
+  // layer, then every robot's second (see EvaluateFirstLayer).
   RefreshSnapshot();
+  const bool two_layers = shape.hidden > 0;
   for (const ScheduledEvent& e : batch) {
     const RobotId r = e.entity;
     if (!robots_.active[r]) continue;
     ComputeInputs(r, inputs_.data());
-    EvaluateController(shape, robots_.Weights(r).data(), inputs_.data(),
-                       robots_.outputs.data() + std::size_t{r} * shape.outputs,
-                       hidden_scratch_.data());
+    EvaluateFirstLayer(shape, robots_.Weights(r).data(), inputs_.data(),
+                       two_layers ? hidden_.data() + std::size_t{r} * shape.hidden
+                                  : robots_.outputs.data() + std::size_t{r} * shape.outputs);
+  }
+  if (two_layers) {
+    for (const ScheduledEvent& e : batch) {
+      const RobotId r = e.entity;
+      if (!robots_.active[r]) continue;
+      EvaluateSecondLayer(shape, robots_.Weights(r).data(),
+                          hidden_.data() + std::size_t{r} * shape.hidden,
+                          robots_.outputs.data() + std::size_t{r} * shape.outputs);
+    }
   }
   // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,
   // our own stream): the first robot to reach an item gets it.
