@@ -164,7 +164,9 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
     best[k] = range;
   }
   // Keeps t when it is a hit (>= 0) nearer than the ray's best, by bits, not a branch.
-  auto consider = [&best](int k, double t) { best[k] = Select((t >= 0) & (t < best[k]), t, best[k]); };
+  auto consider = [&best](int k, double t) {
+    best[k] = Select((t >= 0) & (t < best[k]), t, best[k]);
+  };
 
   // Walls. The ray starts inside the arena (or on its border), so it leaves the rectangle
   // through the nearest of the four border lines it crosses going forward: a division per axis,
@@ -174,8 +176,8 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   if (p.x <= wall_reach || p.x >= w - wall_reach || p.y <= wall_reach || p.y >= h - wall_reach) {
     // The border line ahead along an axis is at `gap`, and the ray advances |d| per unit along
     // it, so it is hit at gap / |d|. Every quotient is computed, without branches: the rays'
-    // signs and which walls are close change from robot to robot, so branches mispredict, and
-    // the loop vectorises. (-a / b and a / -b are the same IEEE quotient, so the bits are those
+    // signs and which walls are close change from robot to robot, so branches mispredict.
+    // (-a / b and a / -b are the same IEEE quotient, so the bits are those
     // of dividing by the signed component; d = 0 gives inf or NaN, which are never kept.)
     double along_x[kProximityRays], along_y[kProximityRays];
     for (int k = 0; k < kProximityRays; ++k) {
