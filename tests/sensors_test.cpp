@@ -162,7 +162,6 @@ TEST_CASE("every sensing kernel the CPU can run is offered, and so tested above"
                       __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
   CHECK(offers(SensingKernel::k8LanesAvx2) == (__builtin_cpu_supports("avx2") != 0));
   CHECK(offers(SensingKernel::k8LanesAvx512) == avx512);
-  CHECK(offers(SensingKernel::k16LanesAvx512) == avx512);
   if (avx512) CHECK(kernels.front() == SensingKernel::k8LanesAvx512);
 #else
   CHECK(kernels.size() == 1);

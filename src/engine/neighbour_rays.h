@@ -2,8 +2,8 @@
 // the discs of its neighbours in the snapshot, and optionally the robots within radio range found
 // in the same pass. Internal to sensors.cpp, which compiles it for 4 lanes (SSE2, NEON) and, on
 // x86-64 CPUs that have it, 8 lanes (AVX2). On CPUs with AVX-512 the same algorithm runs from
-// neighbour_rays_avx512.h, written with intrinsics (8 lanes on 256-bit registers by default, or
-// 16 on 512-bit ones), with the exact radio test and the exact ray tests in double vectors.
+// neighbour_rays_avx512.h, written with intrinsics (8 lanes on 256-bit registers), with the
+// exact radio test and the exact ray tests in double vectors.
 //
 // Candidates come from the snapshot's runs around the robot (one per grid row of the square of
 // half-side reach). A filter runs first, in single

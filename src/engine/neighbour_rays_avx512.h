@@ -1,9 +1,9 @@
-// The AVX-512 forms of neighbour_rays::CastAtRuns, written with intrinsics: internal to
-// sensors.cpp, which calls them only on x86-64 CPUs that have AVX-512 F, VL, BW and DQ (asked at
-// run time; nothing else in the program is compiled for AVX-512). CastAtRuns8Avx512 runs on
-// 256-bit registers (8 float lanes), CastAtRuns16 on 512-bit ones (16 lanes); same algorithm.
+// The AVX-512 form of neighbour_rays::CastAtRuns, written with intrinsics: internal to
+// sensors.cpp, which calls it only on x86-64 CPUs that have AVX-512 F, VL, BW and DQ (asked at run
+// time; nothing else in the program is compiled for AVX-512). It runs on 256-bit registers (8
+// float lanes, 4 doubles), with AVX-512's mask registers and compress.
 //
-// They make exactly the decisions of CastAtRuns<W> (neighbour_rays.h): the same single-precision
+// It makes exactly the decisions of CastAtRuns<W> (neighbour_rays.h): the same single-precision
 // filter operations per lane, in the same order (separate multiplies and adds: no FMA, which
 // would round differently), with the comparisons into mask registers instead of vectors of
 // lanes. What reaches a result is decided in double precision with the operations of the scalar
@@ -18,14 +18,13 @@
 // through a lookup table. Here a comparison is one mask, and the left-packing of a register is
 // one compress (register form: vpcompressd to memory is slow on Intel) and a popcount.
 //
-// Why the 256-bit kernel is the default: on this project's development machine (a Xeon with
-// AVX-512, in a VM), 512-bit instructions lower the core's clock for the whole program (a loop
-// of scalar work with a few 512-bit multiplies every 2.5 us ran 8-10% slower; 256-bit ones, 2%),
-// so although CastAtRuns16 is faster on its own (bench_sensing), bench_two_suns, where sensing
-// is about a third of the time, ran 4-10% slower with it than with CastAtRuns8Avx512 in every
-// paired run. A 256-bit kernel taking 16 lanes a step (two registers) was slower too: it
-// wastes more lanes at the end of the short runs. CastAtRuns16 is kept for CPUs without that
-// clock penalty, and tested on every CPU that can run it.
+// Why 256-bit registers: on this project's development machine (a Xeon with AVX-512, in a VM),
+// 512-bit instructions lower the core's clock for the whole program (a loop of scalar work with
+// a few 512-bit multiplies every 2.5 us ran 8-10% slower; 256-bit ones, 2%), so a 16-lane
+// version of this kernel on 512-bit registers, though faster on its own (bench_sensing), made
+// bench_two_suns, where sensing is about a third of the time, 4-10% slower in every paired run.
+// Taking 16 lanes a step on two 256-bit registers was slower too: it wastes more lanes at the
+// end of the short runs.
 #pragma once
 
 #include <immintrin.h>
@@ -41,7 +40,7 @@
 
 namespace medea::neighbour_rays {
 
-// Pass 2 of both kernels tests (ray, disc) pairs several at a time: ListPairs lists them, disc
+// Pass 2 tests (ray, disc) pairs several at a time: ListPairs lists them, disc
 // by disc in snapshot order (the named discs' indices in passing[0, n), their rays in
 // rays_of[index - chunk]), with the disc centres; returns how many.
 [[gnu::always_inline]] inline std::uint32_t ListPairs(const std::uint32_t* passing, std::uint32_t n,
@@ -90,162 +89,7 @@ MEDEA_AVX512_TARGET inline void AppendIds(const RobotId* ids, std::uint32_t n,
 }
 
 // REQUIRES: the CPU has AVX-512 F, VL, BW, DQ, BMI2 and POPCNT; the snapshot pads its float and
-// id arrays by at least 16 entries.
-MEDEA_AVX512_TARGET inline void CastAtRuns16(const Query& q, const Run* runs,
-                                             std::size_t run_count) {
-  constexpr std::uint32_t W = 16;
-  static_assert(NeighbourSnapshot::kPadding >= W);
-  const NeighbourSnapshot& snapshot = *q.snapshot;
-  const double* xs = snapshot.xs();
-  const double* ys = snapshot.ys();
-  const RobotId* ids = snapshot.ids();
-  const float* fxs = snapshot.xs_float();
-  const float* fys = snapshot.ys_float();
-  // The same single-precision bounds as CastAtRuns<W>, computed the same way.
-  const __m512 reach2 = _mm512_set1_ps(q.reach_f * q.reach_f);
-  const __m512 contact2 = _mm512_set1_ps(q.contact_f * q.contact_f);
-  const __m512 t = _mm512_set1_ps(q.strip_f);
-  const __m512 td = _mm512_set1_ps(q.strip_f * 1.41421356f * 1.0001f);
-  const __m512 zero = _mm512_setzero_ps();
-  const __m512 px = _mm512_set1_ps(static_cast<float>(q.p.x));
-  const __m512 py = _mm512_set1_ps(static_cast<float>(q.p.y));
-  const __m512 vc = _mm512_set1_ps(static_cast<float>(q.c));
-  const __m512 vs = _mm512_set1_ps(static_cast<float>(q.s));
-  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const __m512i ray_bits = _mm512_set1_epi32(255);
-  // Per line, the ray bits for an along coordinate of either sign (see CastAtRuns<W>).
-  const __m512i r0 = _mm512_set1_epi32(1), r4 = _mm512_set1_epi32(16);
-  const __m512i r1 = _mm512_set1_epi32(2), r5 = _mm512_set1_epi32(32);
-  const __m512i r2 = _mm512_set1_epi32(4), r6 = _mm512_set1_epi32(64);
-  const __m512i r3 = _mm512_set1_epi32(8), r7 = _mm512_set1_epi32(128);
-  const __m512d ppx = _mm512_set1_pd(q.p.x), ppy = _mm512_set1_pd(q.p.y);
-  const __m512d exact_radio2 = _mm512_set1_pd(q.radio2);
-  const bool radio = q.within != nullptr;
-  // The rays' origins and directions, one coordinate per vector (lane k: ray k).
-  static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
-  const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
-  const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-  const double* o = &q.origins[0].x;
-  const double* d = &q.dirs[0].x;
-  const __m512d origin_x = _mm512_permutex2var_pd(_mm512_loadu_pd(o), even, _mm512_loadu_pd(o + 8));
-  const __m512d origin_y = _mm512_permutex2var_pd(_mm512_loadu_pd(o), odd, _mm512_loadu_pd(o + 8));
-  const __m512d dir_x = _mm512_permutex2var_pd(_mm512_loadu_pd(d), even, _mm512_loadu_pd(d + 8));
-  const __m512d dir_y = _mm512_permutex2var_pd(_mm512_loadu_pd(d), odd, _mm512_loadu_pd(d + 8));
-  const __m512d rad = _mm512_set1_pd(q.radius);
-  const __m512d rr = _mm512_mul_pd(rad, rad);
-  const __m512d dzero = _mm512_setzero_pd();
-  const __m512d infinity = _mm512_set1_pd(kInfinity);
-  double* best = q.best;
-
-  alignas(64) std::uint32_t passing[kMaxChunk + W];
-  alignas(64) std::uint32_t rays_of[kMaxChunk + W];  // by index - chunk
-  alignas(64) RobotId heard[kMaxChunk + W];
-  // The (ray, disc) pairs of pass 2: at most 8 per candidate of a chunk.
-  alignas(64) std::uint64_t pair_ray[kMaxChunk * kProximityRays + 8];
-  alignas(64) double pair_x[kMaxChunk * kProximityRays + 8];
-  alignas(64) double pair_y[kMaxChunk * kProximityRays + 8];
-  alignas(64) double pair_t[kMaxChunk * kProximityRays + 8];
-  for (std::size_t r = 0; r < run_count; ++r) {
-    for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
-      const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
-      // The chunk's lanes that are candidates (1 to 64 of them), the robot itself excluded: one
-      // 64-bit mask per chunk, shifted per block (scalar work, off the vector ports).
-      std::uint64_t valid_chunk = _bzhi_u64(~std::uint64_t{0}, chunk_end - chunk);
-      const std::uint32_t self_offset = q.self_slot - chunk;  // wraps when before the chunk
-      valid_chunk &= ~(self_offset < kMaxChunk ? std::uint64_t{1} << self_offset : 0);
-      std::uint32_t n = 0, n_heard = 0;
-      // Pass 1: filter 16 at a time (the snapshot pads the float arrays, so the reads past the
-      // chunk are safe; those lanes are masked out).
-      for (std::uint32_t i = chunk; i < chunk_end; i += W) {
-        const __mmask16 valid = static_cast<__mmask16>(valid_chunk >> (i - chunk));
-        const __m512 fx = _mm512_loadu_ps(fxs + i), fy = _mm512_loadu_ps(fys + i);
-        const __m512 dx = _mm512_sub_ps(fx, px), dy = _mm512_sub_ps(fy, py);
-        const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
-        // Bearing in the robot's frame: x along the heading, y to its left.
-        const __m512 x = _mm512_add_ps(_mm512_mul_ps(dx, vc), _mm512_mul_ps(dy, vs));
-        const __m512 y = _mm512_sub_ps(_mm512_mul_ps(dy, vc), _mm512_mul_ps(dx, vs));
-        const __m512 m = _mm512_sub_ps(x, y), s = _mm512_add_ps(x, y);
-        const __mmask16 on_0_4 = _mm512_cmp_ps_mask(_mm512_abs_ps(y), t, _CMP_LE_OQ);
-        const __mmask16 on_2_6 = _mm512_cmp_ps_mask(_mm512_abs_ps(x), t, _CMP_LE_OQ);
-        const __mmask16 on_1_5 = _mm512_cmp_ps_mask(_mm512_abs_ps(m), td, _CMP_LE_OQ);
-        const __mmask16 on_3_7 = _mm512_cmp_ps_mask(_mm512_abs_ps(s), td, _CMP_LE_OQ);
-        const __mmask16 x_ge = _mm512_cmp_ps_mask(x, zero, _CMP_GE_OQ);
-        const __mmask16 s_ge = _mm512_cmp_ps_mask(s, zero, _CMP_GE_OQ);
-        const __mmask16 y_ge = _mm512_cmp_ps_mask(y, zero, _CMP_GE_OQ);
-        const __mmask16 m_le = _mm512_cmp_ps_mask(m, zero, _CMP_LE_OQ);
-        const __mmask16 contact = _mm512_cmp_ps_mask(d2, contact2, _CMP_LT_OQ);
-        // Of a line's two rays, the one on the disc's side; every ray when in contact.
-        __m512i rays = _mm512_maskz_mov_epi32(contact, ray_bits);
-        rays = _mm512_mask_or_epi32(rays, on_0_4, rays, _mm512_mask_blend_epi32(x_ge, r4, r0));
-        rays = _mm512_mask_or_epi32(rays, on_1_5, rays, _mm512_mask_blend_epi32(s_ge, r5, r1));
-        rays = _mm512_mask_or_epi32(rays, on_2_6, rays, _mm512_mask_blend_epi32(y_ge, r6, r2));
-        rays = _mm512_mask_or_epi32(rays, on_3_7, rays, _mm512_mask_blend_epi32(m_le, r7, r3));
-        const __mmask16 near = _mm512_mask_cmp_ps_mask(valid, d2, reach2, _CMP_LE_OQ);
-        const __mmask16 named = _mm512_mask_test_epi32_mask(near, rays, rays);
-        _mm512_store_si512(rays_of + (i - chunk), rays);
-        const __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(i)), iota);
-        _mm512_storeu_si512(passing + n, _mm512_maskz_compress_epi32(named, index));
-        n += static_cast<std::uint32_t>(_mm_popcnt_u32(named));
-        if (radio) {
-          // The exact radio test itself, 8 doubles at a time: dx * dx + dy * dy <= radio2 with
-          // the operations of the scalar test, so the same decisions. The double arrays are not
-          // padded; masked loads do not read (or fault on) the lanes they leave out.
-          const __mmask8 lo = static_cast<__mmask8>(valid), hi = static_cast<__mmask8>(valid >> 8);
-          const __m512d dx0 = _mm512_sub_pd(_mm512_maskz_loadu_pd(lo, xs + i), ppx);
-          const __m512d dy0 = _mm512_sub_pd(_mm512_maskz_loadu_pd(lo, ys + i), ppy);
-          const __m512d dx1 = _mm512_sub_pd(_mm512_maskz_loadu_pd(hi, xs + i + 8), ppx);
-          const __m512d dy1 = _mm512_sub_pd(_mm512_maskz_loadu_pd(hi, ys + i + 8), ppy);
-          const __m512d e0 = _mm512_add_pd(_mm512_mul_pd(dx0, dx0), _mm512_mul_pd(dy0, dy0));
-          const __m512d e1 = _mm512_add_pd(_mm512_mul_pd(dx1, dx1), _mm512_mul_pd(dy1, dy1));
-          const __mmask16 hears =
-              _mm512_kunpackb(_mm512_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ),
-                              _mm512_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ));
-          const __m512i id = _mm512_loadu_si512(ids + i);
-          _mm512_storeu_si512(heard + n_heard, _mm512_maskz_compress_epi32(hears, id));
-          n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
-        }
-      }
-      // Pass 2: exact ray tests for the rays named, 8 (ray, disc) pairs at a time. The pairs
-      // are listed disc by disc in snapshot order, with their centres...
-      const std::uint32_t pairs =
-          ListPairs(passing, n, rays_of, chunk, xs, ys, pair_ray, pair_x, pair_y);
-      // ... then tested with the operations of RayVsDiscUnbounded, lane by lane ...
-      for (std::uint32_t j = 0; j < pairs; j += 8) {
-        const __mmask8 lanes = static_cast<__mmask8>(_bzhi_u32(0xff, pairs - j));
-        const __m512i k = _mm512_maskz_loadu_epi64(lanes, pair_ray + j);
-        const __m512d ox = _mm512_permutexvar_pd(k, origin_x);
-        const __m512d oy = _mm512_permutexvar_pd(k, origin_y);
-        const __m512d dx = _mm512_permutexvar_pd(k, dir_x);
-        const __m512d dy = _mm512_permutexvar_pd(k, dir_y);
-        const __m512d mx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, pair_x + j), ox);
-        const __m512d my = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, pair_y + j), oy);
-        const __mmask8 inside = _mm512_cmp_pd_mask(
-            _mm512_add_pd(_mm512_mul_pd(mx, mx), _mm512_mul_pd(my, my)), rr, _CMP_LE_OQ);
-        const __m512d along = _mm512_add_pd(_mm512_mul_pd(mx, dx), _mm512_mul_pd(my, dy));
-        const __m512d p =
-            _mm512_abs_pd(_mm512_sub_pd(_mm512_mul_pd(dx, my), _mm512_mul_pd(dy, mx)));
-        // max_pd(zero, v) is (0 > v) ? 0 : v, as max_sd in RayVsDiscUnbounded.
-        const __m512d h =
-            _mm512_max_pd(dzero, _mm512_mul_pd(_mm512_sub_pd(rad, p), _mm512_add_pd(rad, p)));
-        const __m512d hit_t = _mm512_max_pd(dzero, _mm512_sub_pd(along, _mm512_sqrt_pd(h)));
-        const __mmask8 miss =
-            _mm512_cmp_pd_mask(along, dzero, _CMP_LT_OQ) | _mm512_cmp_pd_mask(rad, p, _CMP_LT_OQ);
-        const __m512d found = _mm512_mask_mov_pd(hit_t, miss, infinity);
-        _mm512_storeu_pd(pair_t + j, _mm512_mask_mov_pd(found, inside, dzero));  // inside: +0
-      }
-      // ... and folded into each ray's minimum in that order, as std::min (which keeps the
-      // earlier of equal values: the same bits whatever the lane count).
-      FoldPairs(pair_ray, pair_t, pairs, best);
-      // The receivers, in snapshot order.
-      if (n_heard != 0) AppendIds(heard, n_heard, q.within);
-    }
-  }
-}
-
-// The same kernel on 256-bit registers (AVX-512VL: the mask registers and vpcompressd on 8 floats
-// or 4 doubles a register); step by step as CastAtRuns16, whose comments explain it. The default
-// on AVX-512 CPUs (see the top of the file).
-// REQUIRES: as CastAtRuns16.
+// id arrays by at least 8 entries.
 MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* runs,
                                                   std::size_t run_count) {
   constexpr std::uint32_t W = 8;
@@ -256,6 +100,7 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const RobotId* ids = snapshot.ids();
   const float* fxs = snapshot.xs_float();
   const float* fys = snapshot.ys_float();
+  // The same single-precision bounds as CastAtRuns<W>, computed the same way.
   const __m256 reach2 = _mm256_set1_ps(q.reach_f * q.reach_f);
   const __m256 contact2 = _mm256_set1_ps(q.contact_f * q.contact_f);
   const __m256 t = _mm256_set1_ps(q.strip_f);
@@ -268,6 +113,7 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const __m256 vs = _mm256_set1_ps(static_cast<float>(q.s));
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i ray_bits = _mm256_set1_epi32(255);
+  // Per line, the ray bits for an along coordinate of either sign (see CastAtRuns<W>).
   const __m256i r0 = _mm256_set1_epi32(1), r4 = _mm256_set1_epi32(16);
   const __m256i r1 = _mm256_set1_epi32(2), r5 = _mm256_set1_epi32(32);
   const __m256i r2 = _mm256_set1_epi32(4), r6 = _mm256_set1_epi32(64);
@@ -296,8 +142,9 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   double* best = q.best;
 
   alignas(32) std::uint32_t passing[kMaxChunk + W];
-  alignas(32) std::uint32_t rays_of[kMaxChunk + W];
+  alignas(32) std::uint32_t rays_of[kMaxChunk + W];  // by index - chunk
   alignas(32) RobotId heard[kMaxChunk + W];
+  // The (ray, disc) pairs of pass 2: at most 8 per candidate of a chunk.
   alignas(32) std::uint64_t pair_ray[kMaxChunk * kProximityRays + 4];
   alignas(32) double pair_x[kMaxChunk * kProximityRays + 4];
   alignas(32) double pair_y[kMaxChunk * kProximityRays + 4];
@@ -305,16 +152,20 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   for (std::size_t r = 0; r < run_count; ++r) {
     for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
       const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
+      // The chunk's lanes that are candidates (1 to 64 of them), the robot itself excluded: one
+      // 64-bit mask per chunk, shifted per block (scalar work, off the vector ports).
       std::uint64_t valid_chunk = _bzhi_u64(~std::uint64_t{0}, chunk_end - chunk);
-      const std::uint32_t self_offset = q.self_slot - chunk;
+      const std::uint32_t self_offset = q.self_slot - chunk;  // wraps when before the chunk
       valid_chunk &= ~(self_offset < kMaxChunk ? std::uint64_t{1} << self_offset : 0);
       std::uint32_t n = 0, n_heard = 0;
-      // Pass 1: the filter, and the exact radio test.
+      // Pass 1: the filter 8 at a time, and the exact radio test (the snapshot pads the float
+      // and id arrays, so the reads past the chunk are safe; those lanes are masked out).
       for (std::uint32_t i = chunk; i < chunk_end; i += W) {
         const __mmask8 valid = static_cast<__mmask8>(valid_chunk >> (i - chunk));
         const __m256 fx = _mm256_loadu_ps(fxs + i), fy = _mm256_loadu_ps(fys + i);
         const __m256 dx = _mm256_sub_ps(fx, px), dy = _mm256_sub_ps(fy, py);
         const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+        // Bearing in the robot's frame: x along the heading, y to its left.
         const __m256 x = _mm256_add_ps(_mm256_mul_ps(dx, vc), _mm256_mul_ps(dy, vs));
         const __m256 y = _mm256_sub_ps(_mm256_mul_ps(dy, vc), _mm256_mul_ps(dx, vs));
         const __m256 m = _mm256_sub_ps(x, y), s = _mm256_add_ps(x, y);
@@ -327,6 +178,7 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
         const __mmask8 y_ge = _mm256_cmp_ps_mask(y, zero, _CMP_GE_OQ);
         const __mmask8 m_le = _mm256_cmp_ps_mask(m, zero, _CMP_LE_OQ);
         const __mmask8 contact = _mm256_cmp_ps_mask(d2, contact2, _CMP_LT_OQ);
+        // Of a line's two rays, the one on the disc's side; every ray when in contact.
         __m256i rays = _mm256_maskz_mov_epi32(contact, ray_bits);
         rays = _mm256_mask_or_epi32(rays, on_0_4, rays, _mm256_mask_blend_epi32(x_ge, r4, r0));
         rays = _mm256_mask_or_epi32(rays, on_1_5, rays, _mm256_mask_blend_epi32(s_ge, r5, r1));
@@ -340,6 +192,9 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
                             _mm256_maskz_compress_epi32(named, index));
         n += static_cast<std::uint32_t>(_mm_popcnt_u32(named));
         if (radio) {
+          // The exact radio test itself, 4 doubles at a time: dx * dx + dy * dy <= radio2 with
+          // the operations of the scalar test, so the same decisions. The double arrays are not
+          // padded; masked loads do not read (or fault on) the lanes they leave out.
           const __mmask8 lo = valid & 15, hi = valid >> 4;
           const __m256d dx0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, xs + i), ppx);
           const __m256d dy0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, ys + i), ppy);
@@ -356,9 +211,11 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
           n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
         }
       }
-      // Pass 2: the named (ray, disc) pairs, tested 4 at a time and folded in order.
+      // Pass 2: exact ray tests for the rays named, 4 (ray, disc) pairs at a time. The pairs
+      // are listed disc by disc in snapshot order, with their centres...
       const std::uint32_t pairs =
           ListPairs(passing, n, rays_of, chunk, xs, ys, pair_ray, pair_x, pair_y);
+      // ... then tested with the operations of RayVsDiscUnbounded, lane by lane ...
       for (std::uint32_t j = 0; j < pairs; j += 4) {
         const __mmask8 lanes = static_cast<__mmask8>(_bzhi_u32(0xf, pairs - j));
         const __m256i k = _mm256_maskz_loadu_epi64(lanes, pair_ray + j);
@@ -373,15 +230,19 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
         const __m256d along = _mm256_add_pd(_mm256_mul_pd(mx, dx), _mm256_mul_pd(my, dy));
         const __m256d p =
             _mm256_and_pd(_mm256_sub_pd(_mm256_mul_pd(dx, my), _mm256_mul_pd(dy, mx)), dabs);
+        // max_pd(zero, v) is (0 > v) ? 0 : v, as max_sd in RayVsDiscUnbounded.
         const __m256d h =
             _mm256_max_pd(dzero, _mm256_mul_pd(_mm256_sub_pd(rad, p), _mm256_add_pd(rad, p)));
         const __m256d hit_t = _mm256_max_pd(dzero, _mm256_sub_pd(along, _mm256_sqrt_pd(h)));
         const __mmask8 miss =
             _mm256_cmp_pd_mask(along, dzero, _CMP_LT_OQ) | _mm256_cmp_pd_mask(rad, p, _CMP_LT_OQ);
         const __m256d found = _mm256_mask_mov_pd(hit_t, miss, infinity);
-        _mm256_storeu_pd(pair_t + j, _mm256_mask_mov_pd(found, inside, dzero));
+        _mm256_storeu_pd(pair_t + j, _mm256_mask_mov_pd(found, inside, dzero));  // inside: +0
       }
+      // ... and folded into each ray's minimum in that order, as std::min (which keeps the
+      // earlier of equal values: the same bits whatever the lane count).
       FoldPairs(pair_ray, pair_t, pairs, best);
+      // The receivers, in snapshot order.
       if (n_heard != 0) AppendIds(heard, n_heard, q.within);
     }
   }

@@ -41,8 +41,8 @@ class NeighbourSnapshot {
 
   // Entries past the last robot, far away: vector loops may read up to kPadding - 1 entries
   // past the end of a run (in the float copies and the ids; the double arrays are not padded,
-  // and the AVX-512 kernels read them with masked loads). 16: the 16-lane kernel's loads.
-  static constexpr std::size_t kPadding = 16;
+  // and the AVX-512 kernel reads them with masked loads).
+  static constexpr std::size_t kPadding = 8;
 
   // Single-precision copies of xs() and ys(), for filters that only need to be conservative.
   const float* xs_float() const { return fxs_.data(); }

@@ -36,10 +36,10 @@ constexpr double kHalfSqrt2 = 0.70710678118654752440;
 constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
 constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
 
-// Four kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4 lanes
-// everywhere and for 8 where the CPU has AVX2, and the AVX-512 ones written with intrinsics, 8
-// lanes on 256-bit registers and 16 on 512-bit ones (neighbour_rays_avx512.h). Chosen once, at
-// run time (SensingKernels).
+// Three kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4
+// lanes everywhere and for 8 where the CPU has AVX2, and the AVX-512 one written with intrinsics,
+// 8 lanes on 256-bit registers (neighbour_rays_avx512.h). Chosen once, at run time
+// (SensingKernels).
 using CastFunction = void (*)(const neighbour_rays::Query&, const neighbour_rays::Run*, std::size_t);
 
 void CastAtRuns4(const neighbour_rays::Query& q, const neighbour_rays::Run* runs, std::size_t n) {
@@ -85,9 +85,6 @@ CastFunction CastFor(SensingKernel kernel) {
     case SensingKernel::k8LanesAvx512:
       if (CpuHasAvx512()) return neighbour_rays::CastAtRuns8Avx512;
       break;
-    case SensingKernel::k16LanesAvx512:
-      if (CpuHasAvx512()) return neighbour_rays::CastAtRuns16;
-      break;
 #else
     default:
       break;
@@ -116,17 +113,14 @@ const char* SensingKernelName(SensingKernel kernel) {
     case SensingKernel::k4Lanes: return "4 lanes";
     case SensingKernel::k8LanesAvx2: return "8 lanes (AVX2)";
     case SensingKernel::k8LanesAvx512: return "8 lanes (AVX-512, 256-bit)";
-    case SensingKernel::k16LanesAvx512: return "16 lanes (AVX-512, 512-bit)";
   }
   return "?";
 }
 
 std::vector<SensingKernel> SensingKernels() {
   std::vector<SensingKernel> kernels;
-  // The 256-bit AVX-512 kernel first: on bench_two_suns it beat both the AVX2 one and the
-  // 512-bit one in every paired run (neighbour_rays_avx512.h).
+  // The AVX-512 kernel first: on bench_two_suns it beat the AVX2 one in every paired run.
   if (CpuHasAvx512()) kernels.push_back(SensingKernel::k8LanesAvx512);
-  if (CpuHasAvx512()) kernels.push_back(SensingKernel::k16LanesAvx512);
   if (CpuHasAvx2()) kernels.push_back(SensingKernel::k8LanesAvx2);
   kernels.push_back(SensingKernel::k4Lanes);
   return kernels;

@@ -24,14 +24,13 @@ void SenseProximity(const World& world, const RobotTable& robots,
 // The kernels that can run the robot pass of SenseProximity (engine/neighbour_rays.h), named by
 // the single-precision lanes their filter takes at a time: 4 (SSE2, NEON: everywhere), 8 on
 // x86-64 CPUs with AVX2, and with AVX-512 (F, VL, BW, DQ) 8 on 256-bit registers with its mask
-// registers and compress, or 16 on 512-bit registers. Every kernel gives the same readings and
+// registers and compress. Every kernel gives the same readings and
 // receivers, bit for bit (tests compare them).
-enum class SensingKernel { k4Lanes, k8LanesAvx2, k8LanesAvx512, k16LanesAvx512 };
+enum class SensingKernel { k4Lanes, k8LanesAvx2, k8LanesAvx512 };
 const char* SensingKernelName(SensingKernel kernel);
 
-// The kernels this machine can run, the default first: on AVX-512 CPUs the 256-bit one, which is
-// faster over a whole run than the 512-bit one (whose wide instructions slow the CPU's clock for
-// the rest of the program too; see neighbour_rays_avx512.h). And SenseProximity with a chosen one.
+// The kernels this machine can run, the widest first (the default). And SenseProximity with a
+// chosen one.
 std::vector<SensingKernel> SensingKernels();
 void SenseProximityWithKernel(SensingKernel kernel, const World& world, const RobotTable& robots,
                               const NeighbourSnapshot& snapshot, RobotId self, double* out,
