@@ -3,6 +3,7 @@
 add_library(medea_numeric STATIC
   numeric/det_math.cpp
   numeric/random_stream.cpp
+  numeric/tanh_array.cpp
 )
 medea_target_defaults(medea_numeric)
 

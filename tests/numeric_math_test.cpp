@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "numeric/det_math.h"
 #include "numeric/random_stream.h"
+#include "numeric/tanh_array.h"
 
 namespace medea {
 namespace {
@@ -104,6 +106,32 @@ TEST_CASE("Tanh is within 2 ulp over [-30, 30]", "[det_math]") {
   }
   INFO("max " << err.ulp << " ulp at " << err.at);
   CHECK(err.ulp < 2.0);
+}
+
+TEST_CASE("TanhArray gives Tanh's bits, element by element, in both forms", "[det_math]") {
+  // Every branch of Tanh and its borders, special values, and random magnitudes; an odd count,
+  // so the last call also covers the partial tail of four lanes.
+  const double dmin = std::numeric_limits<double>::denorm_min();
+  std::vector<double> xs = {0.0,  -0.0, dmin, -dmin, 0x1p-28, std::nextafter(0x1p-28, 0.0),
+                            0.55, std::nextafter(0.55, 0.0), 22.0, std::nextafter(22.0, 0.0),
+                            kInf, -kInf, kNaN, -kNaN, 1e300, -1e300, 1.0, -1.0, 0.5493, 354.9};
+  RandomStream rs(7, RandomPurpose::kEnvironment, 11);
+  for (int i = 0; i < 100000; ++i) xs.push_back((rs.Coin() ? 1 : -1) * RandomScaled(rs, -1074, 8));
+  for (int i = 0; i <= 60001; ++i) xs.push_back(-30.0 + 60.0 * i / 60000);
+  for (const auto form : {&dm::TanhArray, &dm::TanhArrayPortable}) {
+    for (std::size_t n : {xs.size(), std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
+      std::vector<double> ys(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(n));
+      form(ys.data(), ys.size());
+      std::size_t differing = 0, first = n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (Bits(ys[i]) != Bits(dm::Tanh(xs[i]))) {
+          if (differing++ == 0) first = i;
+        }
+      }
+      INFO("n " << n << ", first differing input " << (first < n ? xs[first] : 0.0));
+      CHECK(differing == 0);
+    }
+  }
 }
 
 TEST_CASE("Sin and Cos are within 1 ulp on [-1000, 1000] and near multiples of pi/2",

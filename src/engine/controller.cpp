@@ -1,7 +1,7 @@
 #include "engine/controller.h"
 
 #include "common/check.h"
-#include "numeric/det_math.h"
+#include "numeric/tanh_array.h"
 
 namespace medea {
 
@@ -18,11 +18,12 @@ std::uint32_t InputGroupWidth(InputGroup group) {
 
 namespace {
 
-// One layer: out[j] = tanh(sum_i w[j*(n+1)+i] * in[i] + w[j*(n+1)+n]), each sum in index order.
-// Four units are summed side by side: every sum keeps its own order (so its bits), and the four
-// independent dependency chains keep the CPU busy instead of waiting on one chain of adds.
-void Layer(const double* weights, const double* in, std::uint32_t n_in, double* out,
-           std::uint32_t n_out) {
+// One layer's sums: out[j] = sum_i w[j*(n+1)+i] * in[i] + w[j*(n+1)+n], each sum in index order
+// (the bias unit, value 1.0, last). Four units are summed side by side: every sum keeps its own
+// order (so its bits), and the four independent dependency chains keep the CPU busy instead of
+// waiting on one chain of adds.
+void LayerSums(const double* weights, const double* in, std::uint32_t n_in, double* out,
+               std::uint32_t n_out) {
   const std::size_t stride = std::size_t{n_in} + 1;
   std::uint32_t j = 0;
   for (; j + 4 <= n_out; j += 4) {
@@ -38,41 +39,46 @@ void Layer(const double* weights, const double* in, std::uint32_t n_in, double* 
       s2 += w2[i] * x;
       s3 += w3[i] * x;
     }
-    out[j] = dm::Tanh(s0 + w0[n_in]);  // bias unit, value 1.0
-    out[j + 1] = dm::Tanh(s1 + w1[n_in]);
-    out[j + 2] = dm::Tanh(s2 + w2[n_in]);
-    out[j + 3] = dm::Tanh(s3 + w3[n_in]);
+    out[j] = s0 + w0[n_in];
+    out[j + 1] = s1 + w1[n_in];
+    out[j + 2] = s2 + w2[n_in];
+    out[j + 3] = s3 + w3[n_in];
   }
   for (; j < n_out; ++j) {
     const double* w = weights + j * stride;
     double sum = 0.0;
     for (std::uint32_t i = 0; i < n_in; ++i) sum += w[i] * in[i];
-    out[j] = dm::Tanh(sum + w[n_in]);
+    out[j] = sum + w[n_in];
   }
 }
 
 }  // namespace
 
-void EvaluateFirstLayer(const ControllerShape& shape, const double* weights, const double* inputs,
-                        double* first) {
-  Layer(weights, inputs, shape.inputs, first, shape.hidden == 0 ? shape.outputs : shape.hidden);
+void FirstLayerSums(const ControllerShape& shape, const double* weights, const double* inputs,
+                    double* sums) {
+  LayerSums(weights, inputs, shape.inputs, sums, shape.hidden == 0 ? shape.outputs : shape.hidden);
 }
 
-void EvaluateSecondLayer(const ControllerShape& shape, const double* weights,
-                         const double* hidden, double* outputs) {
+void SecondLayerSums(const ControllerShape& shape, const double* weights, const double* hidden,
+                     double* sums) {
   MEDEA_CHECK(shape.hidden > 0);
-  Layer(weights + static_cast<std::size_t>(shape.inputs + 1) * shape.hidden, hidden, shape.hidden,
-        outputs, shape.outputs);
+  LayerSums(weights + static_cast<std::size_t>(shape.inputs + 1) * shape.hidden, hidden,
+            shape.hidden, sums, shape.outputs);
 }
+
+void Activate(double* values, std::size_t n) { dm::TanhArray(values, n); }
 
 void EvaluateController(const ControllerShape& shape, const double* weights, const double* inputs,
                         double* outputs, double* scratch) {
   if (shape.hidden == 0) {
-    EvaluateFirstLayer(shape, weights, inputs, outputs);
+    FirstLayerSums(shape, weights, inputs, outputs);
+    Activate(outputs, shape.outputs);
     return;
   }
-  EvaluateFirstLayer(shape, weights, inputs, scratch);
-  EvaluateSecondLayer(shape, weights, scratch, outputs);
+  FirstLayerSums(shape, weights, inputs, scratch);
+  Activate(scratch, shape.hidden);
+  SecondLayerSums(shape, weights, scratch, outputs);
+  Activate(outputs, shape.outputs);
 }
 
 }  // namespace medea

@@ -8,6 +8,7 @@
 // the same at every -march level.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -34,15 +35,18 @@ std::uint32_t InputGroupWidth(InputGroup group);
 void EvaluateController(const ControllerShape& shape, const double* weights, const double* inputs,
                         double* outputs, double* scratch);
 
-// The same in two halves, for a caller that evaluates many robots: every robot's first layer,
-// then every robot's second. One robot's output layer waits on a long chain (its hidden sums,
-// then their tanh), and robot by robot that chain is most of the controller's time; taking the
-// layers in turn over all robots leaves the CPU independent work. Same operations, same bits.
-// The first layer writes the hidden units (shape.hidden values) or, without hidden units, the
-// outputs; the second, only called when shape.hidden > 0, reads them and writes the outputs.
-void EvaluateFirstLayer(const ControllerShape& shape, const double* weights, const double* inputs,
-                        double* first);
-void EvaluateSecondLayer(const ControllerShape& shape, const double* weights,
-                         const double* hidden, double* outputs);
+// The same in pieces, for a caller that evaluates many robots: every robot's first-layer sums,
+// then the activation over all of them at once (vector code without branches: see
+// numeric/tanh_array.h), then the second layer likewise. Robot by robot, each output waited on
+// a long chain (its hidden sums, then their tanh, each with an unpredictable branch); in pieces
+// the CPU has independent work. Same operations, same bits as EvaluateController.
+// A layer's sums include its bias. The first layer has shape.hidden units or, without hidden
+// units, shape.outputs; SecondLayerSums is only called when shape.hidden > 0.
+void FirstLayerSums(const ControllerShape& shape, const double* weights, const double* inputs,
+                    double* sums);
+void SecondLayerSums(const ControllerShape& shape, const double* weights, const double* hidden,
+                     double* sums);
+// The activation, tanh, on values[0, n) in place.
+void Activate(double* values, std::size_t n);
 
 }  // namespace medea

@@ -160,7 +160,9 @@ Result<Ok> Simulation::Initialise() {
 
   robots_.Resize(n, shape.WeightCount(), shape.outputs, spec.max_list_size);
   inputs_.assign(shape.inputs, 0.0);
-  hidden_.assign(std::size_t{n} * shape.hidden, 0.0);
+  thinking_.reserve(n);
+  first_sums_.assign(std::size_t{n} * std::max(shape.hidden, shape.outputs), 0.0);
+  second_sums_.assign(std::size_t{n} * shape.outputs, 0.0);
   broadcasting_.assign(n, 0);
   if (n <= kMaxHeardMatrixRobots) heard_.assign(std::size_t{n} * n, kNoGenome);
   step_order_rng_ = RandomStream(seed, RandomPurpose::kStepOrder, 0);

@@ -158,7 +158,11 @@ class Simulation {
   std::vector<GenomeId> heard_;
   static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
   std::vector<double> inputs_;
-  std::vector<double> hidden_;  // per robot: its hidden units in this step (scratch)
+  // Scratch of HandleSteps: the robots that think in this step, in batch order, and their
+  // layers' sums (then activations), robot after robot.
+  std::vector<RobotId> thinking_;
+  std::vector<double> first_sums_;
+  std::vector<double> second_sums_;
   std::vector<std::uint32_t> tournament_;
   std::vector<FoodId> contacts_;
 };

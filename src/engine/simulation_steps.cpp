@@ -64,26 +64,34 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
   const ControllerShape& shape = world_.controller();
-  // 1. Sense and think, every robot from the same snapshot of the world: every robot's first
-  // layer, then every robot's second (see EvaluateFirstLayer).
+  // 1. Sense and think, every robot from the same snapshot of the world, one layer at a time
+  // over all of them (see FirstLayerSums): the sums of every thinking robot, then one
+  // activation call over them all.
   RefreshSnapshot();
-  const bool two_layers = shape.hidden > 0;
+  thinking_.clear();
+  const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
   for (const ScheduledEvent& e : batch) {
     const RobotId r = e.entity;
     if (!robots_.active[r]) continue;
     ComputeInputs(r, inputs_.data());
-    EvaluateFirstLayer(shape, robots_.Weights(r).data(), inputs_.data(),
-                       two_layers ? hidden_.data() + std::size_t{r} * shape.hidden
-                                  : robots_.outputs.data() + std::size_t{r} * shape.outputs);
+    FirstLayerSums(shape, robots_.Weights(r).data(), inputs_.data(),
+                   first_sums_.data() + thinking_.size() * first_width);
+    thinking_.push_back(r);
   }
-  if (two_layers) {
-    for (const ScheduledEvent& e : batch) {
-      const RobotId r = e.entity;
-      if (!robots_.active[r]) continue;
-      EvaluateSecondLayer(shape, robots_.Weights(r).data(),
-                          hidden_.data() + std::size_t{r} * shape.hidden,
-                          robots_.outputs.data() + std::size_t{r} * shape.outputs);
+  Activate(first_sums_.data(), thinking_.size() * first_width);
+  const double* outputs = first_sums_.data();
+  if (shape.hidden > 0) {
+    for (std::size_t i = 0; i < thinking_.size(); ++i) {
+      SecondLayerSums(shape, robots_.Weights(thinking_[i]).data(),
+                      first_sums_.data() + i * shape.hidden,
+                      second_sums_.data() + i * shape.outputs);
     }
+    Activate(second_sums_.data(), thinking_.size() * shape.outputs);
+    outputs = second_sums_.data();
+  }
+  for (std::size_t i = 0; i < thinking_.size(); ++i) {
+    std::memcpy(robots_.outputs.data() + std::size_t{thinking_[i]} * shape.outputs,
+                outputs + i * shape.outputs, shape.outputs * sizeof(double));
   }
   // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,
   // our own stream): the first robot to reach an item gets it.

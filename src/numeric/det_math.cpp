@@ -17,6 +17,7 @@
 // computed in 80-digit arithmetic). Changing any constant or the order of any operation changes
 // output bits and therefore the determinism contract: the pinned values in the tests will fail.
 #include "numeric/det_math.h"
+#include "numeric/det_math_constants.h"
 
 #include <bit>
 #include <cmath>
@@ -43,10 +44,7 @@ double Pow2(int e) { return FromBits(static_cast<std::uint64_t>(e + 1023) << 52)
 
 // Nearest integer (ties to even) for |x| < 2^51: adding 1.5*2^52 pushes the fraction bits out of
 // the significand, so the hardware's round-to-nearest does the rounding.
-double RoundToInt(double x) {
-  constexpr double kShift = 0x1.8p52;
-  return (x + kShift) - kShift;
-}
+double RoundToInt(double x) { return (x + kRoundShift) - kRoundShift; }
 
 // c[0] + z*(c[1] + z*(c[2] + ...)), always in this order.
 template <std::size_t N>
@@ -55,18 +53,6 @@ double Horner(const double (&c)[N], double z) {
   for (std::size_t i = N - 1; i-- > 0;) r = c[i] + z * r;
   return r;
 }
-
-// ln 2 split so that k * kLn2Hi is exact for |k| < 2^21.
-constexpr double kLn2Hi = 0x1.62e42fee00000p-1;
-constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;
-constexpr double kInvLn2 = 0x1.71547652b82fep+0;
-
-// (e^r - 1 - r) / r^2 on |r| <= ln2/2, fit error 1.4e-18.
-constexpr double kExpQ[] = {
-    0x1.0000000000000p-1,  0x1.5555555555557p-3,  0x1.5555555555556p-5,  0x1.11111111100dfp-7,
-    0x1.6c16c16c162d6p-10, 0x1.a01a01abe62ddp-13, 0x1.a01a01a6d7808p-16, 0x1.71de02375656cp-19,
-    0x1.27e4db67b4303p-22, 0x1.af4ddd84882fep-26, 0x1.1f72fc730b4ffp-29,
-};
 
 // (2 atanh(s) - 2s) / (s z) with z = s^2, on z <= (3 - 2 sqrt 2)^2, fit error 3.1e-16 (the term is
 // multiplied by s z <= 0.005 before it reaches the result).
@@ -92,13 +78,6 @@ constexpr double kAtanP[] = {
     0x1.5555555555554p-2,  -0x1.9999999998863p-3, 0x1.24924923b09bfp-3,  -0x1.c71c71366bfc2p-4,
     0x1.745cff64fb1e8p-4,  -0x1.3b1161c0261b4p-4, 0x1.10ed20cc03917p-4,  -0x1.df0bad09fa62cp-5,
     0x1.9c616e7e61a95p-5,  -0x1.35dd3ba3a06adp-5, 0x1.1f7e7048b0a6fp-6,
-};
-
-// (tanh(x) - x) / x^3 in z = x^2 on |x| <= 0.55, fit error 7.7e-18.
-constexpr double kTanhP[] = {
-    -0x1.5555555555555p-2, 0x1.1111111111032p-3,  -0x1.ba1ba1b9fec84p-5, 0x1.664f487713373p-6,
-    -0x1.226e32f00cf0cp-7, 0x1.d6d339333f329p-9,  -0x1.7d97cfd138c28p-10, 0x1.34c5a8a996cd4p-11,
-    -0x1.ec1091436eb2ap-13, 0x1.64fd88e9900a4p-14, -0x1.59a834187ce22p-16,
 };
 
 // pi/2 in 33-bit pieces (so fn * piece is exact for fn < 2^20) and their tails, for Cody-Waite.
@@ -352,12 +331,13 @@ double Log(double x) {
 
 double Tanh(double x) {
   const double ax = std::fabs(x);
-  if (ax < 0.55) {
-    if (ax < 0x1p-28) return x;  // x^3/3 is below half an ulp; keeps the sign of -0
+  if (ax < kTanhSeries) {
+    if (ax < kTanhTiny) return x;  // x^3/3 is below half an ulp; keeps the sign of -0
     const double z = x * x;
     return x + x * (z * Horner(kTanhP, z));
   }
-  if (!(ax < 22.0)) return x != x ? x + x : (x < 0 ? -1.0 : 1.0);  // beyond 22, rounds to 1
+  // From 22 on, tanh rounds to 1.
+  if (!(ax < kTanhSaturated)) return x != x ? x + x : (x < 0 ? -1.0 : 1.0);
   // tanh >= 1/2 here, so 1 - 2/(e^{2x} + 1) loses nothing to cancellation. The result is
   // positive, so x's sign bit is its sign.
   const double t = 1.0 - 2.0 / (ExpNormalRange(2.0 * ax) + 1.0);
