@@ -148,6 +148,39 @@ TEST_CASE("the sensing pass finds the radio neighbours, in snapshot order", "[se
   }
 }
 
+TEST_CASE("robots on the border of radio range are heard exactly as the double test decides",
+          "[sensors]") {
+  // A robot at the centre and rings of robots at distances within a few hundredths of a pixel of
+  // the radio radius, on both sides and exactly on it: single precision cannot tell these apart,
+  // so a kernel that trusts it there would hear the wrong ones.
+  const double radio = 32.0;
+  const double offsets[] = {0.0, 1e-9, -1e-9, 1e-4, -1e-4, 0.01, -0.01, 0.04, -0.04, 0.06, -0.06};
+  const int per_ring = 12;
+  Swarm swarm(1 + per_ring * static_cast<std::uint32_t>(std::size(offsets)), 1.0, 3);
+  const Vec2 centre = swarm.robots.position[0] = {1000.3, 999.7};
+  RobotId next = 1;
+  for (std::size_t ring = 0; ring < std::size(offsets); ++ring) {
+    for (int j = 0; j < per_ring; ++j) {
+      const double angle = (static_cast<double>(j) + 0.1 * static_cast<double>(ring)) * 0.5236;
+      const double d = radio + offsets[ring];
+      swarm.robots.position[next++] = {centre.x + d * std::cos(angle), centre.y + d * std::sin(angle)};
+    }
+  }
+  swarm.robots.position[1] = {centre.x + radio, centre.y};  // d2 exactly radio^2: heard
+  swarm.snapshot.Rebuild(swarm.robots.position);
+  const std::vector<RobotId> want = swarm.ReferenceWithin(0, radio);
+  CHECK(want.size() > 40);
+  CHECK(want.size() < 100);
+  for (const SensingKernel kernel : SensingKernels()) {
+    INFO("kernel " << SensingKernelName(kernel));
+    double readings[kProximityRays];
+    std::vector<RobotId> within;
+    SenseProximityWithKernel(kernel, *swarm.world, swarm.robots, swarm.snapshot, 0, readings, radio,
+                             &within);
+    CHECK(within == want);
+  }
+}
+
 TEST_CASE("every sensing kernel the CPU can run is offered, and so tested above", "[sensors]") {
   const std::vector<SensingKernel> kernels = SensingKernels();
   auto offers = [&kernels](SensingKernel k) {

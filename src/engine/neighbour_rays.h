@@ -48,7 +48,8 @@ struct Query {
   std::uint32_t self_slot;
   float reach_f, strip_f, contact_f;  // filter bounds, margins included
   double radio2 = 0;    // exact radio bound (squared)
-  float radio_f = 0;    // its filter bound
+  float radio_f = 0;    // its filter bound: d2 beyond radio_f^2 is surely out of range
+  float radio_inner_f = 0;  // d2 within radio_inner_f^2 is surely in range
   std::vector<RobotId>* within = nullptr;  // null: no radio pass
   const NeighbourSnapshot* snapshot;
 };

@@ -7,8 +7,8 @@
 // filter operations per lane, in the same order (separate multiplies and adds: no FMA, which
 // would round differently), with the comparisons into mask registers instead of vectors of
 // lanes. What reaches a result is decided in double precision with the operations of the scalar
-// code, lane by lane: the radio test dx * dx + dy * dy <= radio2 (run over every candidate, in
-// place of the float prefilter and the scalar test), and RayVsDiscUnbounded on (ray, disc) pairs
+// code, lane by lane: the radio test dx * dx + dy * dy <= radio2 (for the candidates that single
+// precision cannot settle: see pass 1), and RayVsDiscUnbounded on (ray, disc) pairs
 // several at a time, folded into each ray's minimum in snapshot order as std::min does. So the
 // readings and receivers are bit for bit those of the 4- and 8-lane kernels
 // (tests/sensors_test.cpp checks every kernel against a brute-force cast).
@@ -120,6 +120,8 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const __m256i r3 = _mm256_set1_epi32(8), r7 = _mm256_set1_epi32(128);
   const __m256d ppx = _mm256_set1_pd(q.p.x), ppy = _mm256_set1_pd(q.p.y);
   const __m256d exact_radio2 = _mm256_set1_pd(q.radio2);
+  const __m256 radio_inner2 = _mm256_set1_ps(q.radio_inner_f * q.radio_inner_f);
+  const __m256 radio_outer2 = _mm256_set1_ps(q.radio_f * q.radio_f);
   const bool radio = q.within != nullptr;
   static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
   // Rays 0-3 and 4-7 of each coordinate, for permutex2var to pick a pair's ray from.
@@ -192,19 +194,29 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
                             _mm256_maskz_compress_epi32(named, index));
         n += static_cast<std::uint32_t>(_mm_popcnt_u32(named));
         if (radio) {
-          // The exact radio test itself, 4 doubles at a time: dx * dx + dy * dy <= radio2 with
-          // the operations of the scalar test, so the same decisions. The double arrays are not
-          // padded; masked loads do not read (or fault on) the lanes they leave out.
-          const __mmask8 lo = valid & 15, hi = valid >> 4;
-          const __m256d dx0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, xs + i), ppx);
-          const __m256d dy0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, ys + i), ppy);
-          const __m256d dx1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, xs + i + 4), ppx);
-          const __m256d dy1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, ys + i + 4), ppy);
-          const __m256d e0 = _mm256_add_pd(_mm256_mul_pd(dx0, dx0), _mm256_mul_pd(dy0, dy0));
-          const __m256d e1 = _mm256_add_pd(_mm256_mul_pd(dx1, dx1), _mm256_mul_pd(dy1, dy1));
-          const __mmask8 hears = static_cast<__mmask8>(
-              _mm256_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ) |
-              (_mm256_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ) << 4));
+          // The radio test in single precision where it is certain: a computed float d2 within
+          // the inner bound (radio radius less the margin) is surely within radio range, and one
+          // beyond the outer bound (plus the margin) surely is not; the margin is hundreds of
+          // times the float error of d2. Only a candidate in the band between, about 0.1 px
+          // wide, needs the exact test, dx * dx + dy * dy <= radio2 with the operations of the
+          // scalar test: rare, so behind a branch.
+          __mmask8 hears = _mm256_mask_cmp_ps_mask(valid, d2, radio_inner2, _CMP_LE_OQ);
+          const __mmask8 band =
+              _mm256_mask_cmp_ps_mask(valid, d2, radio_outer2, _CMP_LE_OQ) & ~hears;
+          if (band != 0) {
+            // The double arrays are not padded; masked loads do not read (or fault on) the lanes
+            // they leave out.
+            const __mmask8 lo = band & 15, hi = band >> 4;
+            const __m256d dx0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, xs + i), ppx);
+            const __m256d dy0 = _mm256_sub_pd(_mm256_maskz_loadu_pd(lo, ys + i), ppy);
+            const __m256d dx1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, xs + i + 4), ppx);
+            const __m256d dy1 = _mm256_sub_pd(_mm256_maskz_loadu_pd(hi, ys + i + 4), ppy);
+            const __m256d e0 = _mm256_add_pd(_mm256_mul_pd(dx0, dx0), _mm256_mul_pd(dy0, dy0));
+            const __m256d e1 = _mm256_add_pd(_mm256_mul_pd(dx1, dx1), _mm256_mul_pd(dy1, dy1));
+            hears |= static_cast<__mmask8>(
+                _mm256_mask_cmp_pd_mask(lo, e0, exact_radio2, _CMP_LE_OQ) |
+                (_mm256_mask_cmp_pd_mask(hi, e1, exact_radio2, _CMP_LE_OQ) << 4));
+          }
           const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + i));
           _mm256_storeu_si256(reinterpret_cast<__m256i*>(heard + n_heard),
                               _mm256_maskz_compress_epi32(hears, id));

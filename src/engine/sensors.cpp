@@ -217,7 +217,11 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   query.strip_f = static_cast<float>(radius) + margin;
   query.contact_f = static_cast<float>(2 * radius) + margin;
   query.radio2 = radio_radius * radio_radius;
-  query.radio_f = static_cast<float>(radio_radius) + margin;
+  // The radio bounds decide, not only filter (the AVX-512 kernel counts a robot within the inner
+  // one as heard), so their margin also grows with the radius, for float's error on d2.
+  const float radio_margin = margin + static_cast<float>(1e-5 * radio_radius);
+  query.radio_f = static_cast<float>(radio_radius) + radio_margin;
+  query.radio_inner_f = std::max(0.0f, static_cast<float>(radio_radius) - radio_margin);
   query.within = within;
   query.snapshot = &snapshot;
   // The runs are gathered first and filtered together (a few per query: one per grid row).
