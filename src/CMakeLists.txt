@@ -4,6 +4,7 @@ add_library(medea_numeric STATIC
   numeric/det_math.cpp
   numeric/random_stream.cpp
   numeric/tanh_array.cpp
+  numeric/angle_arrays.cpp
 )
 medea_target_defaults(medea_numeric)
 

@@ -11,6 +11,7 @@
 
 #include "numeric/det_math.h"
 #include "numeric/random_stream.h"
+#include "numeric/angle_arrays.h"
 #include "numeric/tanh_array.h"
 
 namespace medea {
@@ -130,6 +131,75 @@ TEST_CASE("TanhArray gives Tanh's bits, element by element, in both forms", "[de
       }
       INFO("n " << n << ", first differing input " << (first < n ? xs[first] : 0.0));
       CHECK(differing == 0);
+    }
+  }
+}
+
+// Inputs for the angle arrays: the special values, values on and next to every border the
+// scalar functions branch on, and random ones of every magnitude; n mod 4 = 3 so that the last
+// group of four is partial.
+std::vector<double> AngleInputs(std::uint64_t seed) {
+  const double dmin = std::numeric_limits<double>::denorm_min();
+  std::vector<double> xs = {0.0, -0.0, dmin, -dmin, kInf, -kInf, kNaN, 1e300, -1e300, 1.6e6, -1.6e6,
+                            0x1p-26, 0x1p-27, 0.4375, 0.6875, 1.1875, 2.4375};
+  for (const double border : {dm::kPi / 4, dm::kPi, 3 * dm::kPi, dm::kPi / 2, 0.4375, 2.4375}) {
+    for (const double v : {border, -border}) {
+      xs.push_back(v);
+      xs.push_back(std::nextafter(v, kInf));
+      xs.push_back(std::nextafter(v, -kInf));
+    }
+  }
+  RandomStream rs(seed, RandomPurpose::kEnvironment, 5);
+  for (int i = 0; i < 60000; ++i) xs.push_back(rs.Uniform(-4 * dm::kPi, 4 * dm::kPi));
+  for (int i = 0; i < 30000; ++i) xs.push_back((rs.Coin() ? 1 : -1) * RandomScaled(rs, -1074, 1024));
+  // Next to multiples of pi/2, where SinCos reduces in more than one step.
+  for (int k = -40; k <= 40; ++k) {
+    const double m = k * (dm::kPi / 2);
+    for (int j = 1; j <= 20; ++j) xs.push_back(m + j * 1e-12 * (rs.Coin() ? 1 : -1));
+  }
+  while (xs.size() % 4 != 3) xs.push_back(rs.Uniform(-1, 1));
+  return xs;
+}
+
+TEST_CASE("WrapAngleArray, SinCosArray and Atan2Array give the scalar bits, in both forms",
+          "[det_math]") {
+  const std::vector<double> xs = AngleInputs(3);
+  const std::vector<double> ys = AngleInputs(4);
+  REQUIRE(xs.size() == ys.size());
+  const std::size_t n = xs.size();
+  for (const bool portable : {false, true}) {
+    INFO((portable ? "portable" : "dispatched") << " form");
+    std::size_t wrap_bad = 0, sin_bad = 0, cos_bad = 0, atan_bad = 0;
+    std::vector<double> wrapped = xs, s(n), c(n), a(n);
+    (portable ? dm::WrapAngleArrayPortable : dm::WrapAngleArray)(wrapped.data(), n);
+    (portable ? dm::SinCosArrayPortable : dm::SinCosArray)(xs.data(), s.data(), c.data(), n);
+    (portable ? dm::Atan2ArrayPortable : dm::Atan2Array)(ys.data(), xs.data(), a.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double ws, wc;
+      dm::SinCos(xs[i], &ws, &wc);
+      wrap_bad += Bits(wrapped[i]) != Bits(dm::WrapAngle(xs[i]));
+      sin_bad += Bits(s[i]) != Bits(ws);
+      cos_bad += Bits(c[i]) != Bits(wc);
+      atan_bad += Bits(a[i]) != Bits(dm::Atan2(ys[i], xs[i]));
+    }
+    CHECK(wrap_bad == 0);
+    CHECK(sin_bad == 0);
+    CHECK(cos_bad == 0);
+    CHECK(atan_bad == 0);
+    // Every pairing of signs, zeros and infinities for Atan2, and ratios on both sides of 2^60.
+    const double specials[] = {0.0, -0.0, 1.0, -1.0, kInf, -kInf, kNaN, 0x1p70, -0x1p-70, 3e-310};
+    std::vector<double> sy, sx;
+    for (const double y : specials) {
+      for (const double x : specials) {
+        sy.push_back(y);
+        sx.push_back(x);
+      }
+    }
+    std::vector<double> sa(sy.size());
+    (portable ? dm::Atan2ArrayPortable : dm::Atan2Array)(sy.data(), sx.data(), sa.data(), sy.size());
+    for (std::size_t i = 0; i < sy.size(); ++i) {
+      INFO("Atan2(" << sy[i] << ", " << sx[i] << ")");
+      CHECK(Bits(sa[i]) == Bits(dm::Atan2(sy[i], sx[i])));
     }
   }
 }

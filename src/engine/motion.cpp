@@ -1,5 +1,6 @@
 #include "engine/motion.h"
 
+#include "numeric/angle_arrays.h"
 #include "numeric/det_math.h"
 
 namespace medea {
@@ -11,6 +12,30 @@ bool DiscCollides(const World& world, const SpatialGrid& grid, Vec2 p, RobotId s
 void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
                double translation, double rotation) {
   robots.SetHeading(self, dm::WrapAngle(robots.heading[self] + rotation * world.w_max_rad()));
+  TranslateRobot(world, robots, grid, self, translation);
+}
+
+void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std::size_t n,
+                const double* rotations, std::size_t stride, TurnScratch* scratch) {
+  scratch->heading.resize(n);
+  scratch->sin.resize(n);
+  scratch->cos.resize(n);
+  double* heading = scratch->heading.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    heading[i] = robots.heading[ids[i]] + rotations[i * stride] * world.w_max_rad();
+  }
+  dm::WrapAngleArray(heading, n);
+  dm::SinCosArray(heading, scratch->sin.data(), scratch->cos.data(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const RobotId r = ids[i];
+    robots.heading[r] = heading[i];
+    robots.heading_sin[r] = scratch->sin[i];
+    robots.heading_cos[r] = scratch->cos[i];
+  }
+}
+
+void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
+                    double translation) {
   const Vec2 dir{robots.heading_cos[self], robots.heading_sin[self]};
   const double speed = translation * world.spec().v_max;
   const double sign = speed > 0 ? 1.0 : -1.0;

@@ -3,6 +3,9 @@
 // robot stays where it is (the rotation stands).
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "engine/robot_table.h"
 #include "engine/spatial_grid.h"
 #include "engine/world.h"
@@ -16,5 +19,18 @@ bool DiscCollides(const World& world, const SpatialGrid& grid, Vec2 p, RobotId s
 // translation and rotation are the controller outputs in [-1, 1].
 void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
                double translation, double rotation);
+
+// MoveRobot in two parts, for a step of many robots. The turn depends on no other robot, so
+// TurnRobots turns robots ids[0, n) at once (rotations[i * stride] is robot ids[i]'s output),
+// with the new headings' WrapAngle and SinCos as array code without branches
+// (numeric/angle_arrays.h); TranslateRobot then moves each along its new heading, in the order
+// of moves. Together they give MoveRobot's bits.
+struct TurnScratch {
+  std::vector<double> heading, sin, cos;
+};
+void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std::size_t n,
+                const double* rotations, std::size_t stride, TurnScratch* scratch);
+void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
+                    double translation);
 
 }  // namespace medea

@@ -25,6 +25,7 @@
 #include "engine/neighbour_rays_avx512.h"
 #endif
 #include "geometry/ray_cast.h"
+#include "numeric/angle_arrays.h"
 #include "numeric/det_math.h"
 
 namespace medea {
@@ -250,12 +251,23 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
 
 }  // namespace
 
-void SenseLandmark(const World& world, Vec2 position, double heading, Vec2 target, double* out) {
-  const Vec2 d = target - position;
-  const double bearing = dm::WrapAngle(dm::Atan2(d.y, d.x) - heading);
-  out[0] = bearing / dm::kPi;
-  const double distance = Length(d) / world.diagonal();
-  out[1] = distance > 1.0 ? 1.0 : distance;
+void SenseLandmark(const World& world, const RobotTable& robots, const RobotId* ids, std::size_t n,
+                   Vec2 target, double* out, std::size_t stride, LandmarkScratch* scratch) {
+  scratch->dx.resize(n);
+  scratch->dy.resize(n);
+  scratch->bearing.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 d = target - robots.position[ids[i]];
+    scratch->dx[i] = d.x;
+    scratch->dy[i] = d.y;
+    const double distance = Length(d) / world.diagonal();
+    out[i * stride + 1] = distance > 1.0 ? 1.0 : distance;
+  }
+  double* bearing = scratch->bearing.data();
+  dm::Atan2Array(scratch->dy.data(), scratch->dx.data(), bearing, n);
+  for (std::size_t i = 0; i < n; ++i) bearing[i] -= robots.heading[ids[i]];
+  dm::WrapAngleArray(bearing, n);
+  for (std::size_t i = 0; i < n; ++i) out[i * stride] = bearing[i] / dm::kPi;
 }
 
 }  // namespace medea

@@ -1,6 +1,7 @@
 // Sensing: the eight proximity rays and the landmark inputs (SPEC 3, 4).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "engine/robot_table.h"
@@ -36,7 +37,14 @@ void SenseProximityWithKernel(SensingKernel kernel, const World& world, const Ro
                               const NeighbourSnapshot& snapshot, RobotId self, double* out,
                               double radio_radius = 0.0, std::vector<RobotId>* within = nullptr);
 
-// Bearing of target relative to the heading / pi in [-1, 1], and distance / diagonal in [0, 1].
-void SenseLandmark(const World& world, Vec2 position, double heading, Vec2 target, double* out);
+// The landmark inputs of robots ids[0, n): the bearing of target relative to the heading / pi in
+// [-1, 1], and the distance / the arena's diagonal, capped at 1, written to out[i * stride] and
+// out[i * stride + 1]. All robots at once, so that the bearings' Atan2 and WrapAngle run as
+// array code without branches (numeric/angle_arrays.h): the same bits as one by one.
+struct LandmarkScratch {
+  std::vector<double> dx, dy, bearing;
+};
+void SenseLandmark(const World& world, const RobotTable& robots, const RobotId* ids, std::size_t n,
+                   Vec2 target, double* out, std::size_t stride, LandmarkScratch* scratch);
 
 }  // namespace medea

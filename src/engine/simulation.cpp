@@ -159,8 +159,13 @@ Result<Ok> Simulation::Initialise() {
   next_genome_id_ = options_.first_genome_id;
 
   robots_.Resize(n, shape.WeightCount(), shape.outputs, spec.max_list_size);
-  inputs_.assign(shape.inputs, 0.0);
   thinking_.reserve(n);
+  inputs_.assign(std::size_t{n} * shape.inputs, 0.0);
+  std::size_t column = 0;
+  for (InputGroup group : spec.inputs) {
+    if (group == InputGroup::kSun) sun_input_column_ = column;
+    column += InputGroupWidth(group);
+  }
   first_sums_.assign(std::size_t{n} * std::max(shape.hidden, shape.outputs), 0.0);
   second_sums_.assign(std::size_t{n} * shape.outputs, 0.0);
   broadcasting_.assign(n, 0);

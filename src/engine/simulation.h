@@ -19,6 +19,8 @@
 #include "common/result.h"
 #include "engine/coverage_map.h"
 #include "engine/event_queue.h"
+#include "engine/motion.h"
+#include "engine/sensors.h"
 #include "engine/food_field.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/robot_table.h"
@@ -157,12 +159,17 @@ class Simulation {
   // the receiver's current generation. Row by sender, as a broadcast reads it.
   std::vector<GenomeId> heard_;
   static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
-  std::vector<double> inputs_;
   // Scratch of HandleSteps: the robots that think in this step, in batch order, and their
-  // layers' sums (then activations), robot after robot.
+  // inputs and layers' sums (then activations), robot after robot.
   std::vector<RobotId> thinking_;
+  std::vector<double> inputs_;
   std::vector<double> first_sums_;
   std::vector<double> second_sums_;
+  LandmarkScratch landmark_scratch_;
+  TurnScratch turn_scratch_;
+  // The sun's bearing in each row of inputs_ (the distance follows), or kNoColumn.
+  static constexpr std::size_t kNoColumn = ~std::size_t{0};
+  std::size_t sun_input_column_ = kNoColumn;
   std::vector<std::uint32_t> tournament_;
   std::vector<FoodId> contacts_;
 };

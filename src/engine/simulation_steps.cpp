@@ -35,9 +35,7 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
           SenseProximity(world_, robots_, snapshot_, r, in);
         }
         break;
-      case InputGroup::kSun:
-        SenseLandmark(world_, robots_.position[r], robots_.heading[r],
-                      spec.sun_positions[sun_index_], in);
+      case InputGroup::kSun:  // filled for all robots at once by HandleSteps
         break;
       case InputGroup::kFood: {
         // Nearest available item within sensor range; none: bearing 0, distance 1.
@@ -64,35 +62,45 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
   const ControllerShape& shape = world_.controller();
-  // 1. Sense and think, every robot from the same snapshot of the world, one layer at a time
-  // over all of them (see FirstLayerSums): the sums of every thinking robot, then one
-  // activation call over them all.
+  // 1. Sense and think, every robot from the same snapshot of the world, and each part over all
+  // of them at once: the inputs of every thinking robot (their landmark bearings as array code),
+  // every robot's first-layer sums, one activation call over them all (see FirstLayerSums), the
+  // second layer likewise; then every robot turns (see TurnRobots).
   RefreshSnapshot();
   thinking_.clear();
-  const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
   for (const ScheduledEvent& e : batch) {
-    const RobotId r = e.entity;
-    if (!robots_.active[r]) continue;
-    ComputeInputs(r, inputs_.data());
-    FirstLayerSums(shape, robots_.Weights(r).data(), inputs_.data(),
-                   first_sums_.data() + thinking_.size() * first_width);
-    thinking_.push_back(r);
+    if (robots_.active[e.entity]) thinking_.push_back(e.entity);
   }
-  Activate(first_sums_.data(), thinking_.size() * first_width);
+  const std::size_t thinkers = thinking_.size();
+  const std::uint32_t n_in = shape.inputs;
+  for (std::size_t i = 0; i < thinkers; ++i) ComputeInputs(thinking_[i], inputs_.data() + i * n_in);
+  if (sun_input_column_ != kNoColumn) {
+    SenseLandmark(world_, robots_, thinking_.data(), thinkers,
+                  world_.spec().sun_positions[sun_index_], inputs_.data() + sun_input_column_, n_in,
+                  &landmark_scratch_);
+  }
+  const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
+  for (std::size_t i = 0; i < thinkers; ++i) {
+    FirstLayerSums(shape, robots_.Weights(thinking_[i]).data(), inputs_.data() + i * n_in,
+                   first_sums_.data() + i * first_width);
+  }
+  Activate(first_sums_.data(), thinkers * first_width);
   const double* outputs = first_sums_.data();
   if (shape.hidden > 0) {
-    for (std::size_t i = 0; i < thinking_.size(); ++i) {
+    for (std::size_t i = 0; i < thinkers; ++i) {
       SecondLayerSums(shape, robots_.Weights(thinking_[i]).data(),
                       first_sums_.data() + i * shape.hidden,
                       second_sums_.data() + i * shape.outputs);
     }
-    Activate(second_sums_.data(), thinking_.size() * shape.outputs);
+    Activate(second_sums_.data(), thinkers * shape.outputs);
     outputs = second_sums_.data();
   }
-  for (std::size_t i = 0; i < thinking_.size(); ++i) {
+  for (std::size_t i = 0; i < thinkers; ++i) {
     std::memcpy(robots_.outputs.data() + std::size_t{thinking_[i]} * shape.outputs,
                 outputs + i * shape.outputs, shape.outputs * sizeof(double));
   }
+  TurnRobots(world_, robots_, thinking_.data(), thinkers, outputs + kRotationOutput,
+             shape.outputs, &turn_scratch_);
   // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,
   // our own stream): the first robot to reach an item gets it.
   order_.clear();
@@ -104,7 +112,7 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   for (const RobotId r : order_) {
     if (!robots_.active[r]) continue;
     const double* out = robots_.outputs.data() + std::size_t{r} * shape.outputs;
-    MoveRobot(world_, robots_, grid_, r, out[kTranslationOutput], out[kRotationOutput]);
+    TranslateRobot(world_, robots_, grid_, r, out[kTranslationOutput]);
     snapshot_stale_ = true;
     coverage_.Visit(r, robots_.position[r]);
     ++robots_.active_steps[r];

@@ -32,6 +32,7 @@ using u128 = unsigned __int128;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+static_assert(kPi == 0x1.921fb54442d18p+1);  // the kPiLo, kTwoPiLo tails are for this value
 
 std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 double FromBits(std::uint64_t b) { return std::bit_cast<double>(b); }
@@ -60,45 +61,6 @@ constexpr double kLogR[] = {
     0x1.5555555555558p-1, 0x1.99999999952e2p-2, 0x1.2492492df148dp-2, 0x1.c71c62e5800a1p-3,
     0x1.7462b4ab2ef6bp-3, 0x1.39fe606542ddep-3, 0x1.2b584aae78a57p-3,
 };
-
-// (sin(x) - x) / x^3 as a polynomial in z = x^2 on z <= (pi/4)^2, fit error 2.0e-17.
-constexpr double kSinS[] = {
-    -0x1.5555555555555p-3, 0x1.1111111110bb2p-7,  -0x1.a01a019e83aaep-13,
-    0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33,
-};
-
-// (cos(x) - 1 + x^2/2) / x^4 in z = x^2 on z <= (pi/4)^2, fit error 1.3e-18.
-constexpr double kCosC[] = {
-    0x1.5555555555555p-5,  -0x1.6c16c16c16967p-10, 0x1.a01a019f4eb01p-16,
-    -0x1.27e4fa17da09ep-22, 0x1.1eeb68e93b64cp-29,  -0x1.907da367a37cbp-37,
-};
-
-// (t - atan(t)) / t^3 in z = t^2 on |t| <= 7/16, fit error 9.6e-17.
-constexpr double kAtanP[] = {
-    0x1.5555555555554p-2,  -0x1.9999999998863p-3, 0x1.24924923b09bfp-3,  -0x1.c71c71366bfc2p-4,
-    0x1.745cff64fb1e8p-4,  -0x1.3b1161c0261b4p-4, 0x1.10ed20cc03917p-4,  -0x1.df0bad09fa62cp-5,
-    0x1.9c616e7e61a95p-5,  -0x1.35dd3ba3a06adp-5, 0x1.1f7e7048b0a6fp-6,
-};
-
-// pi/2 in 33-bit pieces (so fn * piece is exact for fn < 2^20) and their tails, for Cody-Waite.
-constexpr double kInvPio2 = 0x1.45f306dc9c883p-1;
-constexpr double kPio2_1 = 0x1.921fb54400000p+0;
-constexpr double kPio2_1t = 0x1.0b4611a626331p-34;
-constexpr double kPio2_2 = 0x1.0b4611a600000p-34;
-constexpr double kPio2_2t = 0x1.3198a2e037073p-69;
-constexpr double kPio2_3 = 0x1.3198a2e000000p-69;
-constexpr double kPio2_3t = 0x1.b839a252049c1p-104;
-constexpr double kPio2Hi = 0x1.921fb54442d18p+0;
-constexpr double kPio2Lo = 0x1.1a62633145c07p-54;
-constexpr double kPio4 = 0x1.921fb54442d18p-1;
-constexpr double kPiLo = 0x1.1a62633145c07p-53;
-constexpr double kTwoPiHi = 0x1.921fb54442d18p+2;
-constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;
-constexpr double k3Pio4 = 0x1.2d97c7f3321d2p+1;
-static_assert(kPi == 0x1.921fb54442d18p+1);
-
-// Above this, fn = round(x * 2/pi) may exceed 2^20 and Cody-Waite is no longer exact.
-constexpr double kMediumLimit = 1.6e6;
 
 // Bits of 2/pi: word 0 holds the (zero) integer part, word j >= 1 bits 64(j-1)+1 .. 64j after
 // the binary point. 1216 fraction bits cover every double exponent with a 192-bit window.
@@ -233,10 +195,6 @@ double KernelCos(double x, double y) {
 // atan(x) for x >= 0 (including +inf): atan(x) = atan(c) + atan((x - c) / (1 + x c)) with c in
 // {0, 1/2, 1, 3/2, inf} leaves |t| <= 7/16 for the polynomial. x - c is exact in each range.
 double AtanNonNegative(double x) {
-  static constexpr double kAtanHi[] = {0x1.dac670561bb4fp-2, 0x1.921fb54442d18p-1,
-                                       0x1.f730bd281f69bp-1, 0x1.921fb54442d18p+0};
-  static constexpr double kAtanLo[] = {0x1.a2b7f222f65e2p-56, 0x1.1a62633145c07p-55,
-                                       0x1.007887af0cbbdp-56, 0x1.1a62633145c07p-54};
   int id;
   double t;
   if (x < 0.4375) {
