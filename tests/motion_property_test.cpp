@@ -24,19 +24,32 @@ void RequireNoOverlap(const Simulation& sim) {
 }  // namespace
 
 TEST_CASE("no robot ever ends inside an obstacle, a wall or another robot", "[motion]") {
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    ScenarioSpec spec = testing::SmallTwoSuns(250, 3);
-    spec.obstacles = testing::ObstacleMap();
-    spec.radio_radius = 16;
-    Result<World> world = World::Compile(spec);
-    REQUIRE(world.ok());
-    RunOptions options;
-    options.seed = seed;
-    auto sim = Simulation::Create(std::move(world.value()), options, nullptr);
-    REQUIRE(sim.ok());
-    RequireNoOverlap(**sim);
-    for (Time t = kStep; (*sim)->RunUntil(t); t += 5 * kStep) RequireNoOverlap(**sim);
-    RequireNoOverlap(**sim);
+  // Contact tests read the nearby lists of the sensing passes (Simulation's nearby_ids_) or, when
+  // there are none, the grid: with proximity inputs and the radio (the lists of the fused pass),
+  // without the radio, without proximity inputs (no lists), and with asynchronous clocks (lists
+  // made stale by other robots' steps between a robot's own).
+  enum Variant { kFused, kNoRadio, kNoProximity, kAsynchronous };
+  for (const Variant variant : {kFused, kNoRadio, kNoProximity, kAsynchronous}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      INFO("variant " << variant << ", seed " << seed);
+      ScenarioSpec spec = testing::SmallTwoSuns(250, 2);
+      spec.obstacles = testing::ObstacleMap();
+      spec.radio_radius = variant == kNoRadio ? 0 : 16;
+      if (variant == kNoProximity) spec.inputs = {InputGroup::kSun};
+      if (variant == kAsynchronous) {
+        spec.generation_mode = GenerationMode::kAsynchronous;
+        spec.period_drift = 0.3;
+      }
+      Result<World> world = World::Compile(spec);
+      REQUIRE(world.ok());
+      RunOptions options;
+      options.seed = seed;
+      auto sim = Simulation::Create(std::move(world.value()), options, nullptr);
+      REQUIRE(sim.ok());
+      RequireNoOverlap(**sim);
+      for (Time t = kStep; (*sim)->RunUntil(t); t += kStep) RequireNoOverlap(**sim);
+      RequireNoOverlap(**sim);
+    }
   }
 }
 

@@ -181,6 +181,52 @@ TEST_CASE("robots on the border of radio range are heard exactly as the double t
   }
 }
 
+TEST_CASE("the sensing pass lists the robots nearby: all within the radius, few beyond",
+          "[sensors]") {
+  for (const SensingKernel kernel : SensingKernels()) {
+    INFO("kernel " << SensingKernelName(kernel));
+    // Spread out, then packed tighter than robots can be (more than the list's capacity).
+    for (const double spread : {100.0, 30.0, 8.0}) {
+      Swarm swarm(150, spread, 5);
+      std::size_t listed = 0, overflowed = 0;
+      for (RobotId r = 0; r < swarm.robots.count; ++r) {
+        RobotId ids[NearbyRobots::kRoom];
+        NearbyRobots nearby;
+        nearby.radius = 9.0;
+        nearby.ids = ids;
+        double readings[kProximityRays];
+        SenseProximityWithKernel(kernel, *swarm.world, swarm.robots, swarm.snapshot, r, readings,
+                                 32.0, nullptr, &nearby);
+        // The exact reference, in snapshot order: within 9 surely listed, beyond 9.2 never.
+        std::vector<RobotId> must, may;
+        const Vec2 p = swarm.robots.position[r];
+        for (std::uint32_t slot = 0; slot < swarm.robots.count; ++slot) {
+          const RobotId o = swarm.snapshot.ids()[slot];
+          const double d2 = LengthSquared(swarm.robots.position[o] - p);
+          if (o == r) continue;
+          if (d2 < 9.0 * 9.0) must.push_back(o);
+          if (d2 < 9.2 * 9.2) may.push_back(o);
+        }
+        CHECK(nearby.count >= must.size());
+        CHECK(nearby.count <= may.size());
+        if (nearby.count > NearbyRobots::kCapacity) {
+          ++overflowed;
+          continue;
+        }
+        const std::vector<RobotId> got(ids, ids + nearby.count);
+        CHECK(std::includes(may.begin(), may.end(), got.begin(), got.end(),
+                            [&](RobotId a, RobotId b) {
+                              return swarm.snapshot.slot_of(a) < swarm.snapshot.slot_of(b);
+                            }));
+        for (const RobotId o : must) CHECK(std::find(got.begin(), got.end(), o) != got.end());
+        listed += got.size();
+      }
+      if (spread > 8.0) CHECK(listed > 0);
+      if (spread == 8.0) CHECK(overflowed > 0);  // the capacity is reached, and reported
+    }
+  }
+}
+
 TEST_CASE("every sensing kernel the CPU can run is offered, and so tested above", "[sensors]") {
   const std::vector<SensingKernel> kernels = SensingKernels();
   auto offers = [&kernels](SensingKernel k) {

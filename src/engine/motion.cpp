@@ -34,15 +34,35 @@ void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std:
   }
 }
 
+namespace {
+
+// DiscCollides against the robots of a nearby list instead of the grid: the same test on the
+// same positions (the grid's are the robot table's), over a superset of the robots it finds.
+bool DiscCollidesAmong(const World& world, const std::vector<Vec2>& positions,
+                       const NearbyRobots& nearby, Vec2 p) {
+  if (world.DiscHitsStatic(p)) return true;
+  const double distance = 2 * world.robot_radius();
+  const double limit = distance * distance;
+  bool hit = false;  // no early exit: the list is short and its hits are unpredictable
+  for (std::uint32_t i = 0; i < nearby.count; ++i) {
+    hit |= LengthSquared(positions[nearby.ids[i]] - p) < limit;
+  }
+  return hit;
+}
+
+}  // namespace
+
 void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
-                    double translation) {
+                    double translation, const NearbyRobots* nearby) {
   const Vec2 dir{robots.heading_cos[self], robots.heading_sin[self]};
   const double speed = translation * world.spec().v_max;
   const double sign = speed > 0 ? 1.0 : -1.0;
   const Vec2 from = robots.position[self];
   for (double v = speed; v * sign > 0; v -= sign) {
     const Vec2 to = from + v * dir;
-    if (!DiscCollides(world, grid, to, self)) {
+    const bool collides = nearby != nullptr ? DiscCollidesAmong(world, robots.position, *nearby, to)
+                                            : DiscCollides(world, grid, to, self);
+    if (!collides) {
       robots.position[self] = to;
       grid.Move(self, to);
       return;

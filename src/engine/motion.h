@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/robot_table.h"
+#include "engine/sensors.h"
 #include "engine/spatial_grid.h"
 #include "engine/world.h"
 
@@ -30,7 +31,9 @@ struct TurnScratch {
 };
 void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std::size_t n,
                 const double* rotations, std::size_t stride, TurnScratch* scratch);
+// With `nearby`, the contact tests look only at its robots (a superset of every robot this move
+// can touch: see Simulation's nearby lists), otherwise they ask the grid; the answer is the same.
 void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
-                    double translation);
+                    double translation, const NearbyRobots* nearby = nullptr);
 
 }  // namespace medea

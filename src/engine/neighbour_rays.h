@@ -51,6 +51,11 @@ struct Query {
   float radio_f = 0;    // its filter bound: d2 beyond radio_f^2 is surely out of range
   float radio_inner_f = 0;  // d2 within radio_inner_f^2 is surely in range
   std::vector<RobotId>* within = nullptr;  // null: no radio pass
+  // The nearby list (NearbyRobots in sensors.h): candidates with float d2 < nearby_f^2 are
+  // stored at nearby[*nearby_count ...] while the count is below kNearbyCapacity, and counted.
+  float nearby_f = 0;
+  RobotId* nearby = nullptr;  // null: no list; room for kNearbyCapacity + 8
+  std::uint32_t* nearby_count = nullptr;
   const NeighbourSnapshot* snapshot;
 };
 
@@ -59,6 +64,7 @@ struct Run {
 };
 
 inline constexpr std::uint32_t kMaxChunk = 64;  // candidates filtered per chunk
+inline constexpr std::uint32_t kNearbyCapacity = 24;  // NearbyRobots::kCapacity
 
 using F4 = float __attribute__((vector_size(16)));
 using I4 = int __attribute__((vector_size(16)));
@@ -167,16 +173,18 @@ template <int W>
   const I self_slot = L::SplatI(static_cast<int>(q.self_slot));
   const I iota = L::Iota();
   const bool radio = q.within != nullptr;
+  const F nearby2 = L::Splat(q.nearby_f * q.nearby_f);
   double* best = q.best;
 
   std::uint32_t passing[kMaxChunk + W];
   std::uint32_t rays_of[kMaxChunk + W];  // by index - chunk
   std::uint32_t heard[kMaxChunk + W];
+  std::uint32_t near[kMaxChunk + W];
   for (std::size_t r = 0; r < run_count; ++r) {
     for (std::uint32_t chunk = runs[r].begin; chunk < runs[r].end; chunk += kMaxChunk) {
       const std::uint32_t chunk_end = std::min(runs[r].end, chunk + kMaxChunk);
       const I last = L::SplatI(static_cast<int>(chunk_end));
-      std::uint32_t n = 0, n_heard = 0;
+      std::uint32_t n = 0, n_heard = 0, n_near = 0;
       // Pass 1: filter W at a time. Lanes past the chunk (the snapshot pads its arrays, so the
       // reads are safe) and the robot itself are masked out.
       for (std::uint32_t i = chunk; i < chunk_end; i += W) {
@@ -204,6 +212,12 @@ template <int W>
         std::memcpy(rays_of + (i - chunk), &named, sizeof named);
         L::Append(named != 0, i, passing, &n);
         if (radio) L::Append((d2 <= radio2) & valid, i, heard, &n_heard);
+        if (q.nearby != nullptr) L::Append((d2 < nearby2) & valid, i, near, &n_near);
+      }
+      // The nearby list, in snapshot order, as far as it has room.
+      for (std::uint32_t j = 0; j < n_near; ++j) {
+        const std::uint32_t at = (*q.nearby_count)++;
+        if (at < kNearbyCapacity) q.nearby[at] = ids[near[j]];
       }
       // Pass 2: exact ray tests for the rays named.
       for (std::uint32_t j = 0; j < n; ++j) {

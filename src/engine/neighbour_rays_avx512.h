@@ -123,6 +123,9 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const __m256 radio_inner2 = _mm256_set1_ps(q.radio_inner_f * q.radio_inner_f);
   const __m256 radio_outer2 = _mm256_set1_ps(q.radio_f * q.radio_f);
   const bool radio = q.within != nullptr;
+  const bool nearby = q.nearby != nullptr;
+  const __m256 nearby2 = _mm256_set1_ps(q.nearby_f * q.nearby_f);
+  std::uint32_t n_nearby = nearby ? *q.nearby_count : 0;
   static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
   // Rays 0-3 and 4-7 of each coordinate, for permutex2var to pick a pair's ray from.
   alignas(32) double ray_data[4][8];
@@ -222,6 +225,16 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
                               _mm256_maskz_compress_epi32(hears, id));
           n_heard += static_cast<std::uint32_t>(_mm_popcnt_u32(hears));
         }
+        if (nearby) {
+          // The nearby list: stored while it has room (the last store may reach 8 past
+          // kNearbyCapacity: the caller's buffer has that room), counted always.
+          const __mmask8 close = _mm256_mask_cmp_ps_mask(valid, d2, nearby2, _CMP_LT_OQ);
+          const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + i));
+          _mm256_storeu_si256(
+              reinterpret_cast<__m256i*>(q.nearby + std::min(n_nearby, kNearbyCapacity)),
+              _mm256_maskz_compress_epi32(close, id));
+          n_nearby += static_cast<std::uint32_t>(_mm_popcnt_u32(close));
+        }
       }
       // Pass 2: exact ray tests for the rays named, 4 (ray, disc) pairs at a time. The pairs
       // are listed disc by disc in snapshot order, with their centres...
@@ -258,6 +271,7 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
       if (n_heard != 0) AppendIds(heard, n_heard, q.within);
     }
   }
+  if (nearby) *q.nearby_count = n_nearby;
 }
 
 }  // namespace medea::neighbour_rays

@@ -29,6 +29,8 @@
 #include "numeric/det_math.h"
 
 namespace medea {
+static_assert(NearbyRobots::kCapacity == neighbour_rays::kNearbyCapacity);
+
 namespace {
 
 // Ray directions relative to the heading, k * 45 degrees: exact constants, so rotating the
@@ -105,7 +107,7 @@ CastFunction CastFor(SensingKernel kernel) {
 
 void Sense(CastFunction cast, const World& world, const RobotTable& robots,
            const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
-           std::vector<RobotId>* within);
+           std::vector<RobotId>* within, NearbyRobots* nearby);
 
 }  // namespace
 
@@ -129,22 +131,23 @@ std::vector<SensingKernel> SensingKernels() {
 
 void SenseProximity(const World& world, const RobotTable& robots,
                     const NeighbourSnapshot& snapshot, RobotId self, double* out,
-                    double radio_radius, std::vector<RobotId>* within) {
+                    double radio_radius, std::vector<RobotId>* within, NearbyRobots* nearby) {
   static const CastFunction cast = CastFor(SensingKernels().front());
-  Sense(cast, world, robots, snapshot, self, out, radio_radius, within);
+  Sense(cast, world, robots, snapshot, self, out, radio_radius, within, nearby);
 }
 
 void SenseProximityWithKernel(SensingKernel kernel, const World& world, const RobotTable& robots,
                               const NeighbourSnapshot& snapshot, RobotId self, double* out,
-                              double radio_radius, std::vector<RobotId>* within) {
-  Sense(CastFor(kernel), world, robots, snapshot, self, out, radio_radius, within);
+                              double radio_radius, std::vector<RobotId>* within,
+                              NearbyRobots* nearby) {
+  Sense(CastFor(kernel), world, robots, snapshot, self, out, radio_radius, within, nearby);
 }
 
 namespace {
 
 void Sense(CastFunction cast, const World& world, const RobotTable& robots,
            const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
-           std::vector<RobotId>* within) {
+           std::vector<RobotId>* within, NearbyRobots* nearby) {
   const double range = world.spec().sensor_range;
   const double radius = world.robot_radius();
   const Vec2 p = robots.position[self];
@@ -224,6 +227,13 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   query.radio_f = static_cast<float>(radio_radius) + radio_margin;
   query.radio_inner_f = std::max(0.0f, static_cast<float>(radio_radius) - radio_margin);
   query.within = within;
+  if (nearby != nullptr) {
+    // A superset, so the margin only widens it.
+    nearby->count = 0;
+    query.nearby_f = static_cast<float>(nearby->radius) + margin;
+    query.nearby = nearby->ids;
+    query.nearby_count = &nearby->count;
+  }
   query.snapshot = &snapshot;
   // The runs are gathered first and filtered together (a few per query: one per grid row).
   neighbour_rays::Run runs[8];

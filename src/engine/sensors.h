@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "engine/robot_table.h"
@@ -16,11 +17,27 @@ namespace medea {
 //
 // When `within` is given, the same pass also appends to it the robots whose centre lies within
 // radio_radius of self's (self excluded), in snapshot order: the receivers of its broadcast.
+// When `nearby` is given, the pass also lists the robots whose centre may lie within
+// nearby->radius of self's (see NearbyRobots).
 // REQUIRES: snapshot holds the current positions; within == nullptr or
-// radio_radius <= sensor_range + 2 * robot radius.
+// radio_radius <= sensor_range + 2 * robot radius; likewise nearby->radius.
+struct NearbyRobots;
 void SenseProximity(const World& world, const RobotTable& robots,
                     const NeighbourSnapshot& snapshot, RobotId self, double* out,
-                    double radio_radius = 0.0, std::vector<RobotId>* within = nullptr);
+                    double radio_radius = 0.0, std::vector<RobotId>* within = nullptr,
+                    NearbyRobots* nearby = nullptr);
+
+// Every robot (self excluded) whose centre lies within `radius` of self's, and a few more a
+// little beyond (the test is in single precision with a margin), in snapshot order: the
+// candidates for the contact tests of self's next move (see Simulation::HandleSteps). Only the
+// first kCapacity are stored; when count exceeds it the list is incomplete and must not be used.
+struct NearbyRobots {
+  static constexpr std::uint32_t kCapacity = 24;
+  static constexpr std::uint32_t kRoom = kCapacity + 8;  // what `ids` must hold: kernels store 8 at a time
+  double radius = 0;
+  RobotId* ids = nullptr;
+  std::uint32_t count = 0;
+};
 
 // The kernels that can run the robot pass of SenseProximity (engine/neighbour_rays.h), named by
 // the single-precision lanes their filter takes at a time: 4 (SSE2, NEON: everywhere), 8 on
@@ -35,7 +52,8 @@ const char* SensingKernelName(SensingKernel kernel);
 std::vector<SensingKernel> SensingKernels();
 void SenseProximityWithKernel(SensingKernel kernel, const World& world, const RobotTable& robots,
                               const NeighbourSnapshot& snapshot, RobotId self, double* out,
-                              double radio_radius = 0.0, std::vector<RobotId>* within = nullptr);
+                              double radio_radius = 0.0, std::vector<RobotId>* within = nullptr,
+                              NearbyRobots* nearby = nullptr);
 
 // The landmark inputs of robots ids[0, n): the bearing of target relative to the heading / pi in
 // [-1, 1], and the distance / the arena's diagonal, capped at 1, written to out[i * stride] and

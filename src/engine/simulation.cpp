@@ -189,6 +189,11 @@ Result<Ok> Simulation::Initialise() {
       std::find(spec.inputs.begin(), spec.inputs.end(), InputGroup::kProximity) != spec.inputs.end();
   proximity_cache_.assign(std::size_t{n} * kProximityRays, 1.0);
   proximity_version_.assign(n, ~std::uint64_t{0});  // never a snapshot's version
+  const double nearby_radius = 2 * r + 2 * spec.v_max;
+  nearby_radius_ = nearby_radius <= reach ? nearby_radius : 0.0;
+  nearby_ids_.assign(nearby_radius_ > 0 ? std::size_t{n} * NearbyRobots::kRoom : 0, 0);
+  nearby_count_.assign(n, 0);
+  nearby_version_.assign(n, ~std::uint64_t{0});
 
   if (Result<Ok> placed = PlaceRobots(); !placed) return placed;
   if (Result<Ok> placed = PlaceFood(); !placed) return placed;

@@ -101,6 +101,10 @@ class Simulation {
   void HandleSteps(const std::vector<ScheduledEvent>& batch);
   void HandleBroadcasts(const std::vector<ScheduledEvent>& batch);
   void ComputeInputs(RobotId r, double* inputs);
+  // SenseProximity for r, with r's nearby list when lists are on.
+  void SenseRobot(RobotId r, double* out, double radio_radius, std::vector<RobotId>* within);
+  // r's nearby list, or null when it cannot be used now.
+  const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
   void Harvest(RobotId r, Time time);
   void ConsumeEnergy(RobotId r, Time time);
   void Receive(RobotId receiver, RobotId sender, Time time);
@@ -135,6 +139,15 @@ class Simulation {
   bool fuse_sensing_with_radio_ = false;
   std::vector<double> proximity_cache_;
   std::vector<std::uint64_t> proximity_version_;
+  // Every sensing pass also lists the robots near the sensing one (NearbyRobots, sensors.h), the
+  // only ones its next move can touch: a robot moves at most v_max a step, so robots further
+  // than 2 radii + 2 v_max apart in the snapshot cannot meet before it is rebuilt. Robot r's
+  // list is nearby_ids_[r * NearbyRobots::kRoom ..], valid while nearby_version_[r] is the
+  // snapshot's version and it did not overflow; otherwise its moves ask the grid.
+  double nearby_radius_ = 0;  // 0: no lists (2 v_max beyond sensor reach)
+  std::vector<RobotId> nearby_ids_;
+  std::vector<std::uint32_t> nearby_count_;
+  std::vector<std::uint64_t> nearby_version_;
   std::vector<RobotId> receivers_;
   FoodField food_;
   std::vector<Time> regrow_at_;      // per item: when it comes back (meaningful while away)

@@ -32,7 +32,7 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
           std::memcpy(in, proximity_cache_.data() + std::size_t{r} * kProximityRays,
                       kProximityRays * sizeof(double));
         } else {
-          SenseProximity(world_, robots_, snapshot_, r, in);
+          SenseRobot(r, in, 0.0, nullptr);
         }
         break;
       case InputGroup::kSun:  // filled for all robots at once by HandleSteps
@@ -112,7 +112,8 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   for (const RobotId r : order_) {
     if (!robots_.active[r]) continue;
     const double* out = robots_.outputs.data() + std::size_t{r} * shape.outputs;
-    TranslateRobot(world_, robots_, grid_, r, out[kTranslationOutput]);
+    NearbyRobots nearby;
+    TranslateRobot(world_, robots_, grid_, r, out[kTranslationOutput], UsableNearby(r, &nearby));
     snapshot_stale_ = true;
     coverage_.Visit(r, robots_.position[r]);
     ++robots_.active_steps[r];
@@ -192,9 +193,8 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     if (fuse_sensing_with_radio_) {
       // The sender's next proximity reading comes from this same snapshot unless a robot moves
       // first, so one query serves both; ComputeInputs checks the snapshot version.
-      SenseProximity(world_, robots_, snapshot_, sender,
-                     proximity_cache_.data() + std::size_t{sender} * kProximityRays, radius,
-                     &receivers_);
+      SenseRobot(sender, proximity_cache_.data() + std::size_t{sender} * kProximityRays, radius,
+                 &receivers_);
       proximity_version_[sender] = snapshot_version_;
     } else {
       snapshot_.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
@@ -214,6 +214,33 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     if (kept > 1) std::sort(receivers_.begin(), receivers_.end());
     for (const RobotId receiver : receivers_) Receive(receiver, sender, time);
   }
+}
+
+void Simulation::SenseRobot(RobotId r, double* out, double radio_radius,
+                            std::vector<RobotId>* within) {
+  if (nearby_radius_ == 0) {
+    SenseProximity(world_, robots_, snapshot_, r, out, radio_radius, within);
+    return;
+  }
+  NearbyRobots nearby;
+  nearby.radius = nearby_radius_;
+  nearby.ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+  SenseProximity(world_, robots_, snapshot_, r, out, radio_radius, within, &nearby);
+  nearby_count_[r] = nearby.count;
+  nearby_version_[r] = snapshot_version_;
+}
+
+const NearbyRobots* Simulation::UsableNearby(RobotId r, NearbyRobots* storage) {
+  // The list holds the robots near r in the snapshot of this step's start: r has not moved
+  // since (each robot moves once a step) and no other robot has moved more than v_max.
+  if (nearby_radius_ == 0 || nearby_version_[r] != snapshot_version_ ||
+      nearby_count_[r] > NearbyRobots::kCapacity) {
+    return nullptr;
+  }
+  storage->radius = nearby_radius_;
+  storage->ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+  storage->count = nearby_count_[r];
+  return storage;
 }
 
 void Simulation::RefreshSnapshot() {
