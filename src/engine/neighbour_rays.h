@@ -37,10 +37,19 @@
 
 namespace medea::neighbour_rays {
 
+// One robot's eight rays, coordinate by coordinate (origins on the body edge, unit directions).
+struct RaySet {
+  alignas(32) double ox[kProximityRays];
+  alignas(32) double oy[kProximityRays];
+  alignas(32) double dx[kProximityRays];
+  alignas(32) double dy[kProximityRays];
+  Vec2 Origin(int k) const { return {ox[k], oy[k]}; }
+  Vec2 Direction(int k) const { return {dx[k], dy[k]}; }
+};
+
 // Everything the pass reads: one robot's rays and its view of the snapshot.
 struct Query {
-  const Vec2* origins;  // kProximityRays each
-  const Vec2* dirs;
+  const RaySet* rays;
   double* best;         // in: current minimum per ray; out: updated
   Vec2 p;
   double c, s;          // heading cosine and sine
@@ -227,7 +236,8 @@ template <int W>
         do {
           const int k = __builtin_ctz(rays);
           rays &= rays - 1;
-          best[k] = std::min(best[k], RayVsDiscUnbounded(q.origins[k], q.dirs[k], centre, q.radius));
+          best[k] = std::min(best[k], RayVsDiscUnbounded(q.rays->Origin(k), q.rays->Direction(k),
+                                                         centre, q.radius));
         } while (rays != 0);
       }
       // Exact radio test, in snapshot order, compacted without branches.

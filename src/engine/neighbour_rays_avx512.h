@@ -126,19 +126,13 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const bool nearby = q.nearby != nullptr;
   const __m256 nearby2 = _mm256_set1_ps(q.nearby_f * q.nearby_f);
   std::uint32_t n_nearby = nearby ? *q.nearby_count : 0;
-  static_assert(kProximityRays == 8 && sizeof(Vec2) == 2 * sizeof(double));
+  static_assert(kProximityRays == 8);
   // Rays 0-3 and 4-7 of each coordinate, for permutex2var to pick a pair's ray from.
-  alignas(32) double ray_data[4][8];
-  for (int k = 0; k < kProximityRays; ++k) {
-    ray_data[0][k] = q.origins[k].x;
-    ray_data[1][k] = q.origins[k].y;
-    ray_data[2][k] = q.dirs[k].x;
-    ray_data[3][k] = q.dirs[k].y;
-  }
-  const __m256d ox_lo = _mm256_load_pd(ray_data[0]), ox_hi = _mm256_load_pd(ray_data[0] + 4);
-  const __m256d oy_lo = _mm256_load_pd(ray_data[1]), oy_hi = _mm256_load_pd(ray_data[1] + 4);
-  const __m256d dx_lo = _mm256_load_pd(ray_data[2]), dx_hi = _mm256_load_pd(ray_data[2] + 4);
-  const __m256d dy_lo = _mm256_load_pd(ray_data[3]), dy_hi = _mm256_load_pd(ray_data[3] + 4);
+  const neighbour_rays::RaySet& rays = *q.rays;
+  const __m256d ox_lo = _mm256_load_pd(rays.ox), ox_hi = _mm256_load_pd(rays.ox + 4);
+  const __m256d oy_lo = _mm256_load_pd(rays.oy), oy_hi = _mm256_load_pd(rays.oy + 4);
+  const __m256d dx_lo = _mm256_load_pd(rays.dx), dx_hi = _mm256_load_pd(rays.dx + 4);
+  const __m256d dy_lo = _mm256_load_pd(rays.dy), dy_hi = _mm256_load_pd(rays.dy + 4);
   const __m256d rad = _mm256_set1_pd(q.radius);
   const __m256d rr = _mm256_mul_pd(rad, rad);
   const __m256d dzero = _mm256_setzero_pd();

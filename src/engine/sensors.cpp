@@ -15,6 +15,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 
 #include "common/check.h"
@@ -36,8 +37,8 @@ namespace {
 // Ray directions relative to the heading, k * 45 degrees: exact constants, so rotating the
 // heading's (cos, sin) by them costs no transcendental call.
 constexpr double kHalfSqrt2 = 0.70710678118654752440;
-constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
-constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
+alignas(32) constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
+alignas(32) constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
 
 // Three kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4
 // lanes everywhere and for 8 where the CPU has AVX2, and the AVX-512 one written with intrinsics,
@@ -99,10 +100,21 @@ CastFunction CastFor(SensingKernel kernel) {
 
 // c ? a : b without a branch (GCC turns the ternary into one here, and its direction changes
 // from robot to robot).
-[[gnu::always_inline]] inline double Select(bool c, double a, double b) {
+[[gnu::always_inline]] inline double SelectBits(bool c, double a, double b) {
   const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(c);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
                                (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+// Two doubles and their comparison masks (GCC and Clang vector extensions).
+using F64x2 = double __attribute__((vector_size(16)));
+using I64x2 = std::int64_t __attribute__((vector_size(16)));
+[[gnu::always_inline]] inline F64x2 Select2(I64x2 mask, F64x2 a, F64x2 b) {
+  return reinterpret_cast<F64x2>((reinterpret_cast<I64x2>(a) & mask) |
+                                 (reinterpret_cast<I64x2>(b) & ~mask));
+}
+[[gnu::always_inline]] inline F64x2 Abs2(F64x2 v) {
+  return reinterpret_cast<F64x2>(reinterpret_cast<I64x2>(v) & 0x7fffffffffffffff);
 }
 
 void Sense(CastFunction cast, const World& world, const RobotTable& robots,
@@ -153,41 +165,61 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   const Vec2 p = robots.position[self];
   const double s = robots.heading_sin[self], c = robots.heading_cos[self];
 
-  Vec2 dirs[kProximityRays];
-  Vec2 origins[kProximityRays];
-  double best[kProximityRays];
-  for (int k = 0; k < kProximityRays; ++k) {
-    dirs[k] = Vec2{c * kRayCos[k] - s * kRaySin[k], s * kRayCos[k] + c * kRaySin[k]};
-    origins[k] = p + radius * dirs[k];
-    best[k] = range;
+  // The rays, two at a time: 16-byte vectors are native on every x86-64 and ARM64 CPU (wider
+  // generic vectors went through the stack on SSE2), with element-wise IEEE operations, the
+  // scalar ones per ray.
+  neighbour_rays::RaySet rays;
+  F64x2 best_v[kProximityRays / 2];
+  for (int pair = 0; pair < kProximityRays / 2; ++pair) {
+    F64x2 rc, rs;
+    std::memcpy(&rc, kRayCos + 2 * pair, sizeof rc);
+    std::memcpy(&rs, kRaySin + 2 * pair, sizeof rs);
+    const F64x2 dx = c * rc - s * rs, dy = s * rc + c * rs;
+    const F64x2 ox = p.x + radius * dx, oy = p.y + radius * dy;
+    std::memcpy(rays.dx + 2 * pair, &dx, sizeof dx);
+    std::memcpy(rays.dy + 2 * pair, &dy, sizeof dy);
+    std::memcpy(rays.ox + 2 * pair, &ox, sizeof ox);
+    std::memcpy(rays.oy + 2 * pair, &oy, sizeof oy);
+    best_v[pair] = F64x2{range, range};
   }
-  // Keeps t when it is a hit (>= 0) nearer than the ray's best, by bits, not a branch.
-  auto consider = [&best](int k, double t) {
-    best[k] = Select((t >= 0) & (t < best[k]), t, best[k]);
-  };
 
   // Walls. The ray starts inside the arena (or on its border), so it leaves the rectangle
   // through the nearest of the four border lines it crosses going forward: a division per axis,
-  // no segment test. Only when a wall is within reach.
+  // no segment test, and only for an axis whose walls are within reach (otherwise every such
+  // quotient is at least the gap, beyond the range, and would not be kept).
   const double w = world.width(), h = world.height();
   const double wall_reach = radius + range;
-  if (p.x <= wall_reach || p.x >= w - wall_reach || p.y <= wall_reach || p.y >= h - wall_reach) {
+  const bool near_x = p.x <= wall_reach || p.x >= w - wall_reach;
+  const bool near_y = p.y <= wall_reach || p.y >= h - wall_reach;
+  if (near_x || near_y) {
     // The border line ahead along an axis is at `gap`, and the ray advances |d| per unit along
-    // it, so it is hit at gap / |d|. Every quotient is computed, without branches: the rays'
-    // signs and which walls are close change from robot to robot, so branches mispredict.
-    // (-a / b and a / -b are the same IEEE quotient, so the bits are those
-    // of dividing by the signed component; d = 0 gives inf or NaN, which are never kept.)
-    double along_x[kProximityRays], along_y[kProximityRays];
-    for (int k = 0; k < kProximityRays; ++k) {
-      const Vec2 o = origins[k], d = dirs[k];
-      along_x[k] = Select(d.x < 0, o.x, w - o.x) / std::fabs(d.x);
-      along_y[k] = Select(d.y < 0, o.y, h - o.y) / std::fabs(d.y);
-    }
-    for (int k = 0; k < kProximityRays; ++k) {
-      consider(k, along_x[k]);
-      consider(k, along_y[k]);
+    // it, so it is hit at gap / |d|, kept when it is a hit (>= 0) nearer than the ray's best:
+    // without branches, since the rays' signs change from robot to robot. (-a / b and a / -b
+    // are the same IEEE quotient, so the bits are those of dividing by the signed component;
+    // d = 0 gives inf or NaN, which are never kept.) Per ray, x before y, as one by one.
+    for (int pair = 0; pair < kProximityRays / 2; ++pair) {
+      F64x2 ox, oy, dx, dy;
+      std::memcpy(&ox, rays.ox + 2 * pair, sizeof ox);
+      std::memcpy(&oy, rays.oy + 2 * pair, sizeof oy);
+      std::memcpy(&dx, rays.dx + 2 * pair, sizeof dx);
+      std::memcpy(&dy, rays.dy + 2 * pair, sizeof dy);
+      F64x2& b = best_v[pair];
+      if (near_x) {
+        const F64x2 t = Select2(dx < 0.0, ox, w - ox) / Abs2(dx);
+        b = Select2((t >= 0.0) & (t < b), t, b);
+      }
+      if (near_y) {
+        const F64x2 t = Select2(dy < 0.0, oy, h - oy) / Abs2(dy);
+        b = Select2((t >= 0.0) & (t < b), t, b);
+      }
     }
   }
+  alignas(32) double best[kProximityRays];
+  std::memcpy(best, best_v, sizeof best);
+  // Keeps t when it is a hit (>= 0) nearer than the ray's best, by bits, not a branch.
+  auto consider = [&best](int k, double t) {
+    best[k] = SelectBits((t >= 0) & (t < best[k]), t, best[k]);
+  };
 
   // Obstacles (an open arena has none: no grid lookup).
   const auto& obstacles = world.obstacles();
@@ -199,7 +231,8 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
       const double limit = radius + range + cap.half_width;
       if (PointSegmentDistanceSquared(p, cap.a, cap.b) > limit * limit) continue;
       for (int k = 0; k < kProximityRays; ++k) {
-        consider(k, RayVsCapsule(origins[k], dirs[k], best[k], cap.a, cap.b, cap.half_width));
+        consider(k, RayVsCapsule(rays.Origin(k), rays.Direction(k), best[k], cap.a, cap.b,
+                                 cap.half_width));
       }
     }
   }
@@ -209,8 +242,7 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   const double reach = range + 2 * radius;
   const float margin = static_cast<float>(0.05 + 1e-5 * std::max(world.width(), world.height()));
   neighbour_rays::Query query;
-  query.origins = origins;
-  query.dirs = dirs;
+  query.rays = &rays;
   query.best = best;
   query.p = p;
   query.c = c;
