@@ -1,6 +1,6 @@
 // The robots part of proximity sensing (engine/sensors.cpp): the eight rays of one robot cast at
-// the discs of its neighbours in the snapshot, and optionally the robots within radio range found
-// in the same pass. Internal to sensors.cpp, which compiles it for 4 lanes (SSE2, NEON) and, on
+// the discs of its neighbours in the snapshot, and optionally, found in the same pass, the robots
+// within radio range and the robots nearby (candidates for contact tests). Internal to sensors.cpp, which compiles it for 4 lanes (SSE2, NEON) and, on
 // x86-64 CPUs that have it, 8 lanes (AVX2). On CPUs with AVX-512 the same algorithm runs from
 // neighbour_rays_avx512.h, written with intrinsics (8 lanes on 256-bit registers), with the
 // exact radio test and the exact ray tests in double vectors.
