@@ -37,8 +37,8 @@ namespace {
 // Ray directions relative to the heading, k * 45 degrees: exact constants, so rotating the
 // heading's (cos, sin) by them costs no transcendental call.
 constexpr double kHalfSqrt2 = 0.70710678118654752440;
-alignas(32) constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
-alignas(32) constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
+constexpr double kRayCos[kProximityRays] = {1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2, 0, kHalfSqrt2};
+constexpr double kRaySin[kProximityRays] = {0, kHalfSqrt2, 1, kHalfSqrt2, 0, -kHalfSqrt2, -1, -kHalfSqrt2};
 
 // Three kernels give the same readings (see neighbour_rays.h): CastAtRuns<W> compiled for 4
 // lanes everywhere and for 8 where the CPU has AVX2, and the AVX-512 one written with intrinsics,
