@@ -1,6 +1,6 @@
-// Constants shared by det_math.cpp and tanh_array.cpp (internal to src/numeric): one definition
-// of each, so that the scalar and the array forms of a function cannot drift apart. Changing any
-// of them changes output bits (see det_math.cpp).
+// Constants shared by det_math.cpp and the array forms (tanh_array.cpp, angle_arrays.cpp;
+// internal to src/numeric): one definition of each, so that the scalar and the array forms of
+// a function cannot drift apart. Changing any of them changes output bits (see det_math.cpp).
 #pragma once
 
 #include <cstdint>
