@@ -19,6 +19,7 @@
 #include <iterator>
 
 #include "common/check.h"
+#include "common/cpu_features.h"
 #include "engine/neighbour_rays.h"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
     !defined(MEDEA_SENSING_4_LANES_ONLY)
@@ -55,28 +56,23 @@ __attribute__((target("avx2"))) void CastAtRuns8(const neighbour_rays::Query& q,
                                                  const neighbour_rays::Run* runs, std::size_t n) {
   neighbour_rays::CastAtRuns<8>(q, runs, n);
 }
-// Asked once, on first use (function-local statics, so no static-initialisation order issue).
-// __builtin_cpu_supports also checks that the OS saves the vector registers.
-bool CpuHasAvx2() {
-  static const bool has = [] {
-    __builtin_cpu_init();  // required before __builtin_cpu_supports outside main's lifetime
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return has;
-}
-bool CpuHasAvx512() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
-  }();
-  return has;
-}
-#else
-bool CpuHasAvx2() { return false; }
-bool CpuHasAvx512() { return false; }
 #endif
+
+// The wide kernels only where this build has them (MEDEA_SENSING_4_LANES_ONLY leaves them out).
+bool CanRunAvx2Kernel() {
+#if defined(MEDEA_HAVE_WIDE_KERNELS)
+  return CpuHasAvx2();
+#else
+  return false;
+#endif
+}
+bool CanRunAvx512Kernel() {
+#if defined(MEDEA_HAVE_WIDE_KERNELS)
+  return CpuHasAvx512Kernels();
+#else
+  return false;
+#endif
+}
 
 CastFunction CastFor(SensingKernel kernel) {
   switch (kernel) {
@@ -84,10 +80,10 @@ CastFunction CastFor(SensingKernel kernel) {
       return CastAtRuns4;
 #if defined(MEDEA_HAVE_WIDE_KERNELS)
     case SensingKernel::k8LanesAvx2:
-      if (CpuHasAvx2()) return CastAtRuns8;
+      if (CanRunAvx2Kernel()) return CastAtRuns8;
       break;
     case SensingKernel::k8LanesAvx512:
-      if (CpuHasAvx512()) return neighbour_rays::CastAtRuns8Avx512;
+      if (CanRunAvx512Kernel()) return neighbour_rays::CastAtRuns8Avx512;
       break;
 #else
     default:
@@ -135,8 +131,8 @@ const char* SensingKernelName(SensingKernel kernel) {
 std::vector<SensingKernel> SensingKernels() {
   std::vector<SensingKernel> kernels;
   // The AVX-512 kernel first: on bench_two_suns it beat the AVX2 one in every paired run.
-  if (CpuHasAvx512()) kernels.push_back(SensingKernel::k8LanesAvx512);
-  if (CpuHasAvx2()) kernels.push_back(SensingKernel::k8LanesAvx2);
+  if (CanRunAvx512Kernel()) kernels.push_back(SensingKernel::k8LanesAvx512);
+  if (CanRunAvx2Kernel()) kernels.push_back(SensingKernel::k8LanesAvx2);
   kernels.push_back(SensingKernel::k4Lanes);
   return kernels;
 }

@@ -1,7 +1,6 @@
 #include "numeric/angle_arrays.h"
 
 #include <limits>
-#include <type_traits>
 
 #include "numeric/det_math.h"
 #include "numeric/det_math_constants.h"
@@ -114,28 +113,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // stored with fixed-size copies, so that only the tail pays for a variable one. (Plain
 // functions, not lambdas: a lambda would not inherit the AVX2 target of its caller.)
 
-// A group of four, or the partial tail (Count is std::size_t only for the tail).
-using Four = std::integral_constant<std::size_t, 4>;
-
-template <typename Count>
-[[gnu::always_inline]] inline F64x4 Load(const double* p, Count count) {
-  if constexpr (std::is_same_v<Count, Four>) {
-    F64x4 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  } else {
-    return LoadPartial(p, count);
-  }
-}
-template <typename Count>
-[[gnu::always_inline]] inline void Store(double* p, Count count, F64x4 v) {
-  if constexpr (std::is_same_v<Count, Four>) {
-    std::memcpy(p, &v, sizeof v);
-  } else {
-    StorePartial(p, count, v);
-  }
-}
-
 template <typename Count>
 [[gnu::always_inline]] inline void WrapAngleGroup(double* angles, Count count) {
   F64x4 r;
@@ -198,7 +175,7 @@ template <typename Count>
   if (i < n) Atan2Group(y + i, x + i, out + i, n - i);
 }
 
-#if defined(MEDEA_LANES_AVX2)
+#if defined(MEDEA_X86_DISPATCH)
 __attribute__((target("avx2"))) void WrapAngleAvx2(double* angles, std::size_t n) {
   WrapAngleIn4s(angles, n);
 }
@@ -223,21 +200,21 @@ void Atan2ArrayPortable(const double* y, const double* x, double* out, std::size
 }
 
 void WrapAngleArray(double* angles, std::size_t n) {
-#if defined(MEDEA_LANES_AVX2)
+#if defined(MEDEA_X86_DISPATCH)
   if (CpuHasAvx2()) return WrapAngleAvx2(angles, n);
 #endif
   WrapAngleArrayPortable(angles, n);
 }
 
 void SinCosArray(const double* x, double* s, double* c, std::size_t n) {
-#if defined(MEDEA_LANES_AVX2)
+#if defined(MEDEA_X86_DISPATCH)
   if (CpuHasAvx2()) return SinCosAvx2(x, s, c, n);
 #endif
   SinCosArrayPortable(x, s, c, n);
 }
 
 void Atan2Array(const double* y, const double* x, double* out, std::size_t n) {
-#if defined(MEDEA_LANES_AVX2)
+#if defined(MEDEA_X86_DISPATCH)
   if (CpuHasAvx2()) return Atan2Avx2(y, x, out, n);
 #endif
   Atan2ArrayPortable(y, x, out, n);

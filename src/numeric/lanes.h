@@ -11,6 +11,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
+
+#include "common/cpu_features.h"
 
 // The helpers are always inlined into their callers, so no vector crosses a call and GCC's note
 // about the ABI of 32-byte vectors (given at the end of each file that includes this) does not
@@ -72,17 +75,32 @@ template <std::size_t N>
   std::memcpy(p, tail, count * sizeof(double));
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define MEDEA_LANES_AVX2 1
-// Asked once. AVX2 only widens the registers (AVX alone lacks the integer lanes); it brings no
-// FMA, and -ffp-contract=off would forbid fusing anyway, so the choice changes speed, not bits.
-inline bool CpuHasAvx2() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return has;
+// A driver takes four elements at a time with fixed-size copies (Count = Four), and the last one
+// to three with LoadPartial and StorePartial (Count = std::size_t).
+using Four = std::integral_constant<std::size_t, 4>;
+
+template <typename Count>
+[[gnu::always_inline]] inline F64x4 Load(const double* p, Count count) {
+  if constexpr (std::is_same_v<Count, Four>) {
+    F64x4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  } else {
+    return LoadPartial(p, count);
+  }
 }
-#endif
+template <typename Count>
+[[gnu::always_inline]] inline void Store(double* p, Count count, F64x4 v) {
+  if constexpr (std::is_same_v<Count, Four>) {
+    std::memcpy(p, &v, sizeof v);
+  } else {
+    StorePartial(p, count, v);
+  }
+}
+
+// Four-lane code is also compiled with AVX2 registers where MEDEA_X86_DISPATCH is defined, and
+// chosen when CpuHasAvx2() (common/cpu_features.h). AVX2 only widens the registers (AVX alone
+// lacks the integer lanes); it brings no FMA, and -ffp-contract=off would forbid fusing anyway,
+// so the choice changes speed, not bits.
 
 }  // namespace medea::dm::lanes

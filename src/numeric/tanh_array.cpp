@@ -43,18 +43,18 @@ constexpr std::uint64_t kOneBits = 0x3ff0000000000000;
   return Select(Mask(ax < kTanhTiny), x, result);
 }
 
-[[gnu::always_inline]] inline void TanhArrayIn4s(double* values, std::size_t n) {
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    F64x4 x;
-    std::memcpy(&x, values + i, sizeof x);
-    x = Tanh4(x);
-    std::memcpy(values + i, &x, sizeof x);
-  }
-  if (i < n) StorePartial(values + i, n - i, Tanh4(LoadPartial(values + i, n - i)));
+template <typename Count>
+[[gnu::always_inline]] inline void TanhGroup(double* values, Count count) {
+  Store(values, count, Tanh4(Load(values, count)));
 }
 
-#if defined(MEDEA_LANES_AVX2)
+[[gnu::always_inline]] inline void TanhArrayIn4s(double* values, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) TanhGroup(values + i, Four{});
+  if (i < n) TanhGroup(values + i, n - i);
+}
+
+#if defined(MEDEA_X86_DISPATCH)
 __attribute__((target("avx2"))) void TanhArrayAvx2(double* values, std::size_t n) {
   TanhArrayIn4s(values, n);
 }
@@ -65,7 +65,7 @@ __attribute__((target("avx2"))) void TanhArrayAvx2(double* values, std::size_t n
 void TanhArrayPortable(double* values, std::size_t n) { TanhArrayIn4s(values, n); }
 
 void TanhArray(double* values, std::size_t n) {
-#if defined(MEDEA_LANES_AVX2)
+#if defined(MEDEA_X86_DISPATCH)
   if (CpuHasAvx2()) {
     TanhArrayAvx2(values, n);
     return;
