@@ -64,12 +64,15 @@ find_package(zstd CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# zlib: the replay page's gzip blobs, which browsers inflate with DecompressionStream.
+find_package(ZLIB REQUIRED)
 
 # The engine version is part of every log header and of the determinism contract.
 set(MEDEA_ENGINE_VERSION "${PROJECT_VERSION}")
 
 add_subdirectory(src)
 add_subdirectory(events)
+add_subdirectory(viewer)  # the replay page's source, bundled into one HTML file for replay/
 add_subdirectory(replay)
 add_subdirectory(cli)
 

@@ -7,9 +7,10 @@ add_library(medea_commands STATIC
   replay_commands.cpp
   run_command.cpp
   scenario_files.cpp
+  view_command.cpp
 )
 medea_target_defaults(medea_commands)
-target_link_libraries(medea_commands PUBLIC medea_engine medea_scenario medea_replay medea_replayer medea_genealogy medea_log fmt::fmt)
+target_link_libraries(medea_commands PUBLIC medea_view medea_engine medea_scenario medea_replay medea_replayer medea_genealogy medea_log fmt::fmt)
 
 # Sweeps: sweep files, local and SLURM runners, collect and plot (docs/sweeps.md).
 add_library(medea_sweep STATIC

@@ -12,6 +12,7 @@
 #include "cli/sweep_collect.h"
 #include "cli/sweep_command.h"
 #include "cli/sweep_plot.h"
+#include "cli/view_command.h"
 #include "engine/simulation.h"
 #include "events/event.h"
 
@@ -183,6 +184,29 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--width", plot.width, "Width in pixels")->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "Height in pixels")->capture_default_str();
 
+  medea::ViewCommandOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "Re-run a log, checking it as it goes, and write its replay page: one HTML file\n"
+              "with everything inside (no network), for Chromium or Firefox (docs/viewer.md).\n"
+              "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+  view_cmd->add_option("log", view.log_path, "Log file, e.g. out/run.mlog")->required();
+  view_cmd->add_option("--out", view.out, "The page (default: view.html beside the log)");
+  view_cmd->add_option("--from", view.from_generation, "First generation shown (default 0)");
+  view_cmd->add_option("--to", view.to_generation, "Show up to the end of this generation (default: the last)");
+  view_cmd->add_option("--every", view.every,
+                       "Steps between frames (default: 1 if the page fits 20 MB, else the smallest that does)")
+      ->check(CLI::PositiveNumber);
+
+  medea::FrameCommandOptions frame;
+  CLI::App* frame_cmd = app.add_subcommand(
+      "frame", "The arena at one step of a logged run, as SVG in the replay page's colours.\n"
+               "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+  frame_cmd->add_option("log", frame.log_path, "Log file, e.g. out/run.mlog")->required();
+  frame_cmd->add_option("--at", frame.at_step, "The step shown (0 to the run's last)")->required();
+  frame_cmd->add_option("--out", frame.out, "The SVG file to write")->required();
+  frame_cmd->add_option("--colour", frame.colour, "Robots coloured by state, lineage, sigma or energy")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -210,6 +234,11 @@ int main(int argc, char** argv) {
     collect.mrca = !no_mrca;
     return medea::CollectCommand(collect, std::cout, std::cerr);
   }
+  if (view_cmd->parsed()) {
+    view.progress = isatty(STDERR_FILENO) != 0;
+    return medea::ViewCommand(view, std::cout, std::cerr);
+  }
+  if (frame_cmd->parsed()) return medea::FrameCommand(frame, std::cout, std::cerr);
   if (plot_cmd->parsed()) {
     if (plot.kind == "success-vs-population" && plot.y.empty()) plot.y = "outcome";
     return medea::PlotCommand(plot, std::cout, std::cerr);

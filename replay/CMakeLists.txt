@@ -12,6 +12,7 @@ add_library(medea_replayer STATIC
   divergence.cpp
   diff.cpp
   dump.cpp
+  rerun.cpp
   verify.cpp
 )
 medea_target_defaults(medea_replayer)
@@ -32,3 +33,30 @@ add_library(medea_genealogy STATIC
 medea_target_defaults(medea_genealogy)
 target_link_libraries(medea_genealogy
   PUBLIC medea_log medea_engine medea_scenario medea_event_vocabulary fmt::fmt Threads::Threads)
+
+# The replay page and stills (medea view, medea frame): a re-run recorded frame by frame, with
+# the viewer's page (viewer/, bundled by the build) compiled in.
+set(MEDEA_PAGE_TEMPLATE_CPP ${CMAKE_CURRENT_BINARY_DIR}/viewer_page_template.cpp)
+add_custom_command(
+  OUTPUT ${MEDEA_PAGE_TEMPLATE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${MEDEA_VIEWER_BUNDLE} -DOUTPUT=${MEDEA_PAGE_TEMPLATE_CPP}
+          -DFUNCTION=medea::ViewerPageTemplate -DHEADER=replay/view_page.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${MEDEA_VIEWER_BUNDLE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake medea_viewer_bundle
+  COMMENT "Embedding the viewer's page")
+add_library(medea_view STATIC
+  frame_svg.cpp
+  json_writer.cpp
+  lineage_branches.cpp
+  page_blobs.cpp
+  view.cpp
+  view_page.cpp
+  view_palette.cpp
+  view_recording.cpp
+  weight_names.cpp
+  ${MEDEA_PAGE_TEMPLATE_CPP}
+)
+medea_target_defaults(medea_view)
+target_link_libraries(medea_view
+  PUBLIC medea_replayer medea_genealogy medea_replay medea_engine fmt::fmt
+  PRIVATE ZLIB::ZLIB)

@@ -66,3 +66,8 @@ medea_test(genealogy_tests
 medea_test(sweep_tests
   SOURCES sweep_test.cpp
   LIBS medea_sweep medea_commands)
+
+# The replay page's data and medea frame's stills (replay/view*.h).
+medea_test(view_tests
+  SOURCES view_test.cpp
+  LIBS medea_view medea_log ZLIB::ZLIB)

@@ -1,0 +1,105 @@
+#include "replay/rerun.h"
+
+#include <fmt/format.h>
+
+#include "common/check.h"
+#include "scenario/scenario_parse.h"
+#include "scenario/scenario_text.h"
+
+namespace medea {
+
+// Compares the re-run's events, as the engine emits them, with the log's next events, and
+// passes the matching ones on to the observer.
+class LogRerun::Comparer final : public EventSink {
+ public:
+  Comparer(LogReader* log, EventSink* observer) : log_(log), observer_(observer) {}
+
+  void Record(const Event& event) override {
+    if (stopped_) return;
+    Event logged;
+    if (log_->Next(&logged)) {
+      if (!finder_.Match(&logged, &event)) {
+        stopped_ = true;
+      } else if (observer_ != nullptr) {
+        observer_->Record(event);
+      }
+      return;
+    }
+    // The log ended before the re-run. A complete log that ends early is a divergence; a cut or
+    // damaged one just ends what can be checked.
+    stopped_ = true;
+    if (log_->status().end == LogEnd::kComplete) finder_.Match(nullptr, &event);
+  }
+
+  void FinishRun() {
+    if (stopped_) return;
+    stopped_ = true;
+    Event logged;
+    if (log_->Next(&logged)) finder_.Match(&logged, nullptr);
+  }
+
+  bool stopped() const { return stopped_; }
+  const DivergenceFinder& finder() const { return finder_; }
+
+ private:
+  LogReader* log_;
+  EventSink* observer_;
+  DivergenceFinder finder_;
+  bool stopped_ = false;
+};
+
+LogRerun::~LogRerun() = default;
+
+Result<std::unique_ptr<LogRerun>> LogRerun::Open(const std::string& log_path,
+                                                 const std::vector<std::string>& overrides) {
+  Result<std::unique_ptr<LogReader>> opened = LogReader::Open(log_path);
+  if (!opened) return Error{opened.error()};
+  std::unique_ptr<LogRerun> rerun(new LogRerun());
+  rerun->reader_ = std::move(opened.value());
+  rerun->header_ = rerun->reader_->header();
+  const LogHeader& header = rerun->header_;
+
+  const std::uint64_t hash = ScenarioTextHash(header.scenario_text);
+  if (hash != header.scenario_hash) {
+    return Error{fmt::format(
+        "{}: the header's scenario hash 0x{:016x} does not match its scenario text (0x{:016x})",
+        log_path, header.scenario_hash, hash)};
+  }
+  rerun->scenario_name_ = log_path + " (header scenario)";
+  ScenarioSource source;
+  source.text = header.scenario_text;
+  source.name = rerun->scenario_name_;
+  source.overrides = overrides;
+  Result<ScenarioSpec> spec = ParseScenario(source);
+  if (!spec) return Error{spec.error()};
+  Result<World> world = World::Compile(*spec);
+  if (!world) return Error{fmt::format("{}: {}", rerun->scenario_name_, world.error())};
+  rerun->world_.emplace(std::move(world.value()));
+  return rerun;
+}
+
+Result<Ok> LogRerun::Start(EventSink* observer) {
+  MEDEA_CHECK(simulation_ == nullptr);
+  comparer_ = std::make_unique<Comparer>(reader_.get(), observer);
+  RunOptions run_options;
+  run_options.seed = header_.seed;
+  run_options.pose_every = header_.pose_every;
+  Result<std::unique_ptr<Simulation>> sim = Simulation::Create(*world_, run_options, comparer_.get());
+  if (!sim) return Error{fmt::format("{}: {}", scenario_name_, sim.error())};
+  simulation_ = std::move(sim.value());
+  return Ok{};
+}
+
+bool LogRerun::RunUntil(Time limit) {
+  if (comparer_->stopped()) return false;
+  const bool more = simulation_->RunUntil(limit);
+  return more && !comparer_->stopped();
+}
+
+void LogRerun::Finish() { comparer_->FinishRun(); }
+
+bool LogRerun::stopped() const { return comparer_->stopped(); }
+
+const DivergenceFinder& LogRerun::finder() const { return comparer_->finder(); }
+
+}  // namespace medea
