@@ -1,0 +1,169 @@
+// The run's embedded data (docs/viewer_format.md) decoded into plain typed arrays.
+//
+// Each blob is base64 of a gzip stream of a little-endian array. Poses, headings and genomes are
+// delta-coded per robot (robot-major: element r * frames + i is robot r at frame i); decoding
+// turns them back into absolute values once, at load, so that drawing a frame only indexes.
+
+export const FORMAT_VERSION = 1;
+
+const BLOB_TYPES = {
+  int8: Int8Array, uint8: Uint8Array, int16: Int16Array, uint16: Uint16Array,
+  int32: Int32Array, uint32: Uint32Array, float32: Float32Array, float64: Float64Array,
+};
+
+// Base64 character -> 6-bit value; 64 for whitespace (skipped), 65 for anything else.
+const BASE64_VALUES = (() => {
+  const table = new Uint8Array(256).fill(65);
+  const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  for (let i = 0; i < alphabet.length; i++) table[alphabet.charCodeAt(i)] = i;
+  for (const c of " \t\r\n\f") table[c.charCodeAt(0)] = 64;
+  return table;
+})();
+
+// Standard base64 (with or without '=' padding, whitespace ignored) -> bytes.
+export function base64ToBytes(text) {
+  const out = new Uint8Array(Math.floor((text.length * 3) / 4) + 3);
+  let bits = 0, nbits = 0, n = 0;
+  for (let i = 0; i < text.length; i++) {
+    const code = text.charCodeAt(i);
+    if (code === 61) break;  // '=': padding ends the data
+    const v = code < 256 ? BASE64_VALUES[code] : 65;
+    if (v === 64) continue;
+    if (v === 65) throw new Error(`base64: unexpected character ${JSON.stringify(text[i])} at ${i}`);
+    bits = ((bits << 6) | v) & 0xffffff;
+    nbits += 6;
+    if (nbits >= 8) {
+      nbits -= 8;
+      out[n++] = (bits >> nbits) & 0xff;
+    }
+  }
+  return out.subarray(0, n);
+}
+
+// Inflates a gzip stream (RFC 1952) with the platform's DecompressionStream.
+export async function gunzip(bytes) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+// A typed array of `type` over the inflated bytes, checked against the expected element count.
+export function typedView(bytes, type, length, name = "blob") {
+  const Type = BLOB_TYPES[type];
+  if (!Type) throw new Error(`${name}: unknown element type ${JSON.stringify(type)}`);
+  if (bytes.byteLength !== length * Type.BYTES_PER_ELEMENT) {
+    throw new Error(`${name}: ${bytes.byteLength} bytes inflated, ` +
+                    `expected ${length} x ${type} (${length * Type.BYTES_PER_ELEMENT})`);
+  }
+  // Inflated buffers start at offset 0, so every element type is aligned; copy otherwise.
+  const aligned = bytes.byteOffset % Type.BYTES_PER_ELEMENT === 0 ? bytes : bytes.slice();
+  return new Type(aligned.buffer, aligned.byteOffset, length);
+}
+
+// Inflates and types the blob `name` of the page, given its base64 text.
+export async function decodeBlob(meta, name, base64Text) {
+  const spec = meta.blobs && meta.blobs[name];
+  if (!spec) throw new Error(`blob ${name} is not described in meta.blobs`);
+  return typedView(await gunzip(base64ToBytes(base64Text)), spec.type, spec.length, name);
+}
+
+// Positions: running sum modulo 2^16 along each robot's frames, then divided by `scale`.
+export function undeltaUint16(deltas, robots, frames, scale) {
+  const out = new Float32Array(robots * frames);
+  const inv = 1 / scale;
+  for (let r = 0; r < robots; r++) {
+    const base = r * frames;
+    let q = 0;
+    for (let i = 0; i < frames; i++) {
+      q = (q + deltas[base + i]) & 0xffff;
+      out[base + i] = q * inv;
+    }
+  }
+  return out;
+}
+
+// Headings in radians, [0, 2 pi): the same running sum, with 65536 steps to a turn.
+export function undeltaHeading(deltas, robots, frames) {
+  return undeltaUint16(deltas, robots, frames, 65536 / (2 * Math.PI));
+}
+
+// Genome rows: ordinary int32 running sums per robot.
+export function undeltaInt32(deltas, robots, frames) {
+  const out = new Int32Array(robots * frames);
+  for (let r = 0; r < robots; r++) {
+    const base = r * frames;
+    let g = 0;
+    for (let i = 0; i < frames; i++) {
+      g = (g + deltas[base + i]) | 0;
+      out[base + i] = g;
+    }
+  }
+  return out;
+}
+
+function checkMeta(meta) {
+  if (!meta || meta.format !== FORMAT_VERSION) {
+    throw new Error(`page data format ${meta && meta.format} is not ${FORMAT_VERSION}: ` +
+                    "the page and its data come from different medea versions");
+  }
+}
+
+const BIRTH_BLOBS = ["birth_id", "birth_parent", "birth_time", "birth_robot", "birth_depth",
+                     "birth_sigma", "birth_cause", "birth_branch", "weights"];
+
+// The whole run: `blobText(name)` returns the base64 text of blob `name` (or null if absent).
+export async function decodeRun(meta, blobText) {
+  checkMeta(meta);
+  const robots = meta.robots.count, frames = meta.frames.count;
+  const names = ["x", "y", "heading", "state", "genome", ...BIRTH_BLOBS];
+  if (meta.energy) names.push("energy");
+  if (meta.food) names.push("food_item", "food_from", "food_to");
+  const raw = {};
+  await Promise.all(names.map(async (name) => {
+    const text = blobText(name);
+    if (text == null) throw new Error(`the page has no blob ${name}`);
+    raw[name] = await decodeBlob(meta, name, text);
+  }));
+  for (const name of ["x", "y", "heading", "state", "genome", "energy"]) {
+    if (raw[name] && raw[name].length !== robots * frames) {
+      throw new Error(`blob ${name}: ${raw[name].length} elements, expected ${robots} x ${frames}`);
+    }
+  }
+  const scale = meta.quant.pos_scale;
+  return {
+    meta, robots, frames,
+    times: Float64Array.from(meta.frames.times),
+    x: undeltaUint16(raw.x, robots, frames, scale),
+    y: undeltaUint16(raw.y, robots, frames, scale),
+    heading: undeltaHeading(raw.heading, robots, frames),
+    state: raw.state,
+    genome: undeltaInt32(raw.genome, robots, frames),
+    energy: raw.energy || null,
+    births: {
+      count: raw.birth_id.length,
+      id: raw.birth_id, parent: raw.birth_parent, time: raw.birth_time, robot: raw.birth_robot,
+      depth: raw.birth_depth, sigma: raw.birth_sigma, cause: raw.birth_cause,
+      branch: raw.birth_branch, weights: raw.weights,
+    },
+    food: meta.food ? { item: raw.food_item, from: raw.food_from, to: raw.food_to } : null,
+  };
+}
+
+// The weights of birth row `row`, scaled back to floats.
+export function weightsOfBirth(run, row) {
+  const count = run.meta.weights.count, scale = run.meta.weights.scale;
+  const out = new Float64Array(count);
+  const q = run.births.weights;
+  for (let k = 0; k < count; k++) out[k] = q[row * count + k] * scale;
+  return out;
+}
+
+// Reads the data scripts of a page document (ids medea-meta and medea-blob-NAME) and decodes.
+export function decodeDocument(doc) {
+  const metaNode = doc.getElementById("medea-meta");
+  if (!metaNode) throw new Error("this page has no run data (no medea-meta script)");
+  const meta = JSON.parse(metaNode.textContent);
+  return decodeRun(meta, (name) => {
+    const node = doc.getElementById(`medea-blob-${name}`);
+    return node ? node.textContent : null;
+  });
+}
