@@ -1,0 +1,133 @@
+// Colours of the page, all from meta.palette (the same ones `medea frame` writes in its SVG).
+//
+// Robots are drawn in batches, one path per colour, so each colouring maps a robot to a bucket
+// (a small integer) and a bucket to a colour. Sigma and energy are continuous: they are
+// quantised to RAMP_LEVELS buckets along the ramp, finer than the eye separates.
+
+export const RAMP_LEVELS = 48;
+export const COLOUR_MODES = ["state", "lineage", "sigma", "energy"];
+
+export function clamp01(t) {
+  return t < 0 ? 0 : t > 1 ? 1 : t;  // NaN stays NaN
+}
+
+export function parseHex(hex) {
+  const m = /^#([0-9a-f]{6})$/i.exec(hex);
+  if (!m) throw new Error(`not a #rrggbb colour: ${hex}`);
+  const v = parseInt(m[1], 16);
+  return [(v >> 16) & 255, (v >> 8) & 255, v & 255];
+}
+
+export function toHex(rgb) {
+  return "#" + rgb.map((c) => Math.round(c).toString(16).padStart(2, "0")).join("");
+}
+
+// Linear interpolation in RGB between the ramp's stops, t in [0, 1] (clamped).
+export function rampColour(ramp, t) {
+  const stops = ramp.map(parseHex);
+  const segments = stops.length - 1;
+  const pos = clamp01(t) * segments;
+  const k = Math.min(Math.floor(pos), segments - 1);
+  const f = pos - k;
+  return toHex(stops[k].map((c, j) => c + (stops[k + 1][j] - c) * f));
+}
+
+// Where sigma sits on the ramp: logarithmic between meta.sigma.min and max, clamped.
+export function sigmaFraction(sigma, min, max) {
+  return clamp01((Math.log(sigma) - Math.log(min)) / (Math.log(max) - Math.log(min)));
+}
+
+// Energy blob codes are round(level / max * 255), so the ramp's t is code / 255.
+export function energyFraction(code) {
+  return clamp01(code / 255);
+}
+
+export function branchColour(palette, branch) {
+  return branch >= 0 ? palette.branches[branch % palette.branches.length] : palette.no_branch;
+}
+
+// The colour scaled towards black: robot outlines and heading ticks.
+export function darker(hex, factor = 0.55) {
+  return toHex(parseHex(hex).map((c) => c * factor));
+}
+
+function rampBuckets(ramp) {
+  return Array.from({ length: RAMP_LEVELS }, (_, k) => rampColour(ramp, k / (RAMP_LEVELS - 1)));
+}
+
+function rampBucket(t) {
+  return Math.round(clamp01(t) * (RAMP_LEVELS - 1));
+}
+
+// A colouring of the robots: `colours[b]` for bucket b, and `assign(frame, out)` filling out[r]
+// with robot r's bucket at that frame. Lineage, sigma and energy of a robot without a genome
+// use the palette's no_branch colour (bucket 0).
+export function makeColouring(mode, run) {
+  const { meta, frames, robots, state, genome, births, energy } = run;
+  const palette = meta.palette;
+  if (mode === "state" || (mode === "energy" && !energy)) {
+    return {
+      mode: "state", colours: palette.state.slice(),
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) out[r] = state[r * frames + frame];
+      },
+    };
+  }
+  if (mode === "lineage") {
+    const n = palette.branches.length;
+    return {
+      mode, colours: [palette.no_branch, ...palette.branches],
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) {
+          const g = genome[r * frames + frame];
+          const b = g >= 0 ? births.branch[g] : -1;
+          out[r] = b >= 0 ? 1 + (b % n) : 0;
+        }
+      },
+    };
+  }
+  if (mode === "sigma") {
+    const { min, max } = meta.sigma;
+    const bucketOfRow = Uint16Array.from(births.sigma, (s) => 1 + rampBucket(sigmaFraction(s, min, max)));
+    return {
+      mode, colours: [palette.no_branch, ...rampBuckets(palette.ramp)],
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) {
+          const g = genome[r * frames + frame];
+          out[r] = g >= 0 ? bucketOfRow[g] : 0;
+        }
+      },
+    };
+  }
+  if (mode === "energy") {
+    return {
+      mode, colours: [palette.no_branch, ...rampBuckets(palette.ramp)],
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) {
+          const k = r * frames + frame;
+          out[r] = genome[k] >= 0 ? 1 + rampBucket(energyFraction(energy[k])) : 0;
+        }
+      },
+    };
+  }
+  throw new Error(`unknown colour mode ${mode}`);
+}
+
+// Legend entries: {label, colour} swatches, or {ramp, low, high} for a continuous scale.
+export function legendOf(mode, run) {
+  const { meta } = run;
+  const palette = meta.palette;
+  if (mode === "state" || (mode === "energy" && !run.energy)) {
+    return palette.state.map((colour, k) => ({ label: palette.state_names[k], colour }));
+  }
+  if (mode === "lineage") {
+    const branches = meta.genealogy.branches.map((row, b) => ({
+      label: `branch ${b} (genome ${run.births.id[row]})`, colour: branchColour(palette, b),
+    }));
+    return [...branches, { label: "no branch / no genome", colour: palette.no_branch }];
+  }
+  const ramp = mode === "sigma"
+    ? { ramp: palette.ramp, low: `σ ${meta.sigma.min}`, high: `σ ${meta.sigma.max}`, log: true }
+    : { ramp: palette.ramp, low: "energy 0", high: `energy ${meta.energy.max}` };
+  return [ramp, { label: "no genome", colour: palette.no_branch }];
+}

@@ -1,0 +1,76 @@
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { branchColour, darker, energyFraction, legendOf, makeColouring, parseHex, rampColour,
+         RAMP_LEVELS, sigmaFraction } from "../colours.js";
+import { PALETTE, smallRun } from "./small_run.js";
+
+test("the ramp interpolates linearly in RGB between its stops", () => {
+  assert.equal(rampColour(["#000000", "#ffffff"], 0.5), "#808080");
+  assert.equal(rampColour(PALETTE.ramp, 0), "#440154");
+  assert.equal(rampColour(PALETTE.ramp, 0.5), "#21918c");   // the middle stop exactly
+  assert.equal(rampColour(PALETTE.ramp, 1), "#fde725");
+  // Halfway between stops 0 and 1: (0x44+0x3b)/2, (0x01+0x52)/2, (0x54+0x8b)/2, rounded.
+  assert.equal(rampColour(PALETTE.ramp, 0.125), "#402a70");
+  assert.equal(rampColour(PALETTE.ramp, -3), "#440154");     // clamped
+  assert.equal(rampColour(PALETTE.ramp, 7), "#fde725");
+});
+
+test("sigma sits on the ramp logarithmically, energy linearly", () => {
+  assert.equal(sigmaFraction(0.01, 0.01, 0.5), 0);
+  assert.equal(sigmaFraction(0.5, 0.01, 0.5), 1);
+  assert.ok(Math.abs(sigmaFraction(Math.sqrt(0.01 * 0.5), 0.01, 0.5) - 0.5) < 1e-12);
+  assert.equal(sigmaFraction(0.001, 0.01, 0.5), 0);
+  assert.equal(sigmaFraction(2, 0.01, 0.5), 1);
+  assert.equal(energyFraction(0), 0);
+  assert.equal(energyFraction(51), 0.2);
+  assert.equal(energyFraction(255), 1);
+});
+
+test("branch b takes branches[b % length]; no branch its own colour", () => {
+  assert.equal(branchColour(PALETTE, 0), "#1f77b4");
+  assert.equal(branchColour(PALETTE, 1), "#ff7f0e");
+  assert.equal(branchColour(PALETTE, 10), "#1f77b4");
+  assert.equal(branchColour(PALETTE, 13), "#d62728");
+  assert.equal(branchColour(PALETTE, -1), "#b9bec7");
+  assert.deepEqual(parseHex(darker("#804020", 0.5)), [64, 32, 16]);
+});
+
+// The colour each robot gets at a frame under a colouring.
+function coloursAt(run, mode, frame) {
+  const colouring = makeColouring(mode, run);
+  const buckets = new Uint8Array(run.robots);
+  colouring.assign(frame, buckets);
+  return Array.from(buckets, (b) => colouring.colours[b]);
+}
+
+test("robots are coloured by their genome's branch of the final tree", () => {
+  const run = { ...smallRun(), robots: 3, frames: 5 };
+  // Frame 4: rows 6 (branch 0), 7 and 8 (branch 1). Frame 3: robot 2 has no genome.
+  assert.deepEqual(coloursAt(run, "lineage", 4), ["#1f77b4", "#ff7f0e", "#ff7f0e"]);
+  assert.deepEqual(coloursAt(run, "lineage", 3), ["#1f77b4", "#ff7f0e", "#b9bec7"]);
+  // Frame 0: the roots, which belong to no branch.
+  assert.deepEqual(coloursAt(run, "lineage", 0), Array(3).fill("#b9bec7"));
+});
+
+test("state, sigma and energy colourings follow the data", () => {
+  const run = { ...smallRun(), robots: 3, frames: 5 };
+  assert.deepEqual(coloursAt(run, "state", 3), ["#2e9e4f", "#2e9e4f", "#e0a526"]);
+  // Sigma of rows 0, 1, 2 (0.1, 0.2, 0.3) quantised to the ramp's levels.
+  const level = (s) => Math.round(sigmaFraction(s, 0.01, 0.5) * (RAMP_LEVELS - 1)) / (RAMP_LEVELS - 1);
+  assert.deepEqual(coloursAt(run, "sigma", 0),
+                   [0.1, 0.2, 0.3].map((s) => rampColour(PALETTE.ramp, level(Math.fround(s)))));
+  // Energy codes at frame 0: 255, 0, 128.
+  assert.deepEqual(coloursAt(run, "energy", 0),
+                   ["#fde725", "#440154", rampColour(PALETTE.ramp, 24 / 47)]);
+  // Without energy data, the energy mode falls back to states.
+  assert.deepEqual(coloursAt({ ...run, energy: null }, "energy", 3), coloursAt(run, "state", 3));
+});
+
+test("legends name the states and the branches with their top genomes", () => {
+  const run = smallRun();
+  assert.deepEqual(legendOf("state", run).map((e) => e.label),
+                   ["active", "listening", "deaf", "exhausted"]);
+  assert.deepEqual(legendOf("lineage", run).map((e) => [e.label, e.colour]),
+                   [["branch 0 (genome 10)", "#1f77b4"], ["branch 1 (genome 11)", "#ff7f0e"],
+                    ["no branch / no genome", "#b9bec7"]]);
+});
