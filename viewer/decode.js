@@ -20,8 +20,14 @@ const BASE64_VALUES = (() => {
   return table;
 })();
 
-// Standard base64 (with or without '=' padding, whitespace ignored) -> bytes.
+// Standard base64 (with or without '=' padding, whitespace ignored) -> bytes: natively where
+// the platform has Uint8Array.fromBase64 (which skips ASCII whitespace), else in JS.
 export function base64ToBytes(text) {
+  if (typeof Uint8Array.fromBase64 === "function") return Uint8Array.fromBase64(text);
+  return base64ToBytesJs(text);
+}
+
+export function base64ToBytesJs(text) {
   const out = new Uint8Array(Math.floor((text.length * 3) / 4) + 3);
   let bits = 0, nbits = 0, n = 0;
   for (let i = 0; i < text.length; i++) {
@@ -40,10 +46,33 @@ export function base64ToBytes(text) {
   return out.subarray(0, n);
 }
 
-// Inflates a gzip stream (RFC 1952) with the platform's DecompressionStream.
-export async function gunzip(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
-  return new Uint8Array(await new Response(stream).arrayBuffer());
+// Inflates a gzip stream (RFC 1952) with the platform's DecompressionStream. Given the
+// inflated size, the chunks go straight into one buffer of that size (no concatenation).
+export async function gunzip(bytes, expectedBytes = -1) {
+  const inflater = new DecompressionStream("gzip");
+  const writer = inflater.writable.getWriter();
+  const written = writer.write(bytes).then(() => writer.close());
+  written.catch(() => {});  // a corrupt stream is reported by the reader below
+  const reader = inflater.readable.getReader();
+  if (expectedBytes < 0) {
+    const chunks = [];
+    for (let r = await reader.read(); !r.done; r = await reader.read()) chunks.push(r.value);
+    const out = new Uint8Array(chunks.reduce((n, c) => n + c.length, 0));
+    let at = 0;
+    for (const c of chunks) { out.set(c, at); at += c.length; }
+    return out;
+  }
+  const out = new Uint8Array(expectedBytes);
+  let at = 0;
+  for (let r = await reader.read(); !r.done; r = await reader.read()) {
+    if (at + r.value.length > expectedBytes) {
+      reader.cancel().catch(() => {});
+      throw new Error(`more than the ${expectedBytes} bytes expected`);
+    }
+    out.set(r.value, at);
+    at += r.value.length;
+  }
+  return at === expectedBytes ? out : out.subarray(0, at);
 }
 
 // A typed array of `type` over the inflated bytes, checked against the expected element count.
@@ -63,7 +92,15 @@ export function typedView(bytes, type, length, name = "blob") {
 export async function decodeBlob(meta, name, base64Text) {
   const spec = meta.blobs && meta.blobs[name];
   if (!spec) throw new Error(`blob ${name} is not described in meta.blobs`);
-  return typedView(await gunzip(base64ToBytes(base64Text)), spec.type, spec.length, name);
+  const Type = BLOB_TYPES[spec.type];
+  if (!Type) throw new Error(`${name}: unknown element type ${JSON.stringify(spec.type)}`);
+  let bytes;
+  try {
+    bytes = await gunzip(base64ToBytes(base64Text), spec.length * Type.BYTES_PER_ELEMENT);
+  } catch (error) {
+    throw new Error(`${name}: ${error.message}`);
+  }
+  return typedView(bytes, spec.type, spec.length, name);
 }
 
 // Positions: running sum modulo 2^16 along each robot's frames, then divided by `scale`.

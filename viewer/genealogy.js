@@ -100,7 +100,8 @@ export function layoutTree(roots) {
 // The node to highlight for a lineage (genome ids, the genome first): the first id of the
 // lineage that is a node of the tree, or -1.
 export function treeNodeOfLineage(layout, lineageIds) {
-  const index = new Map(layout.label.map((l, k) => [l, k]));
+  if (!layout.index) layout.index = new Map(layout.label.map((l, k) => [l, k]));
+  const index = layout.index;
   for (const id of lineageIds) {
     const k = index.get(String(id));
     if (k !== undefined) return k;

@@ -1,7 +1,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { gzipSync } from "node:zlib";
-import { base64ToBytes, decodeBlob, decodeRun, gunzip, typedView, undeltaHeading, undeltaInt32,
+import { base64ToBytes, base64ToBytesJs, decodeBlob, decodeRun, gunzip, typedView, undeltaHeading, undeltaInt32,
          undeltaUint16, weightsOfBirth } from "../decode.js";
 import { encodeRun } from "../tools/page_writer.mjs";
 import { smallRun } from "./small_run.js";
@@ -13,15 +13,19 @@ test("base64 decodes like Buffer, ignoring whitespace and padding", () => {
   for (const n of [0, 1, 2, 3, 4, 5, 999, 1000]) {
     const text = Buffer.from(bytes.subarray(0, n)).toString("base64");
     const wrapped = text.replace(/.{10}/g, "$&\n ");
-    assert.deepEqual(base64ToBytes(wrapped), bytes.subarray(0, n), `length ${n}`);
+    assert.deepEqual(base64ToBytesJs(wrapped), bytes.subarray(0, n), `length ${n}`);
+    assert.deepEqual(base64ToBytes(wrapped), bytes.subarray(0, n), `length ${n} (native if any)`);
   }
-  assert.throws(() => base64ToBytes("AB*C"), /unexpected character/);
+  assert.throws(() => base64ToBytesJs("AB*C"), /unexpected character/);
 });
 
-test("gunzip inflates a node:zlib gzip stream", async () => {
-  const text = "medea ".repeat(5000);
-  const out = await gunzip(gzipSync(Buffer.from(text)));
-  assert.equal(new TextDecoder().decode(out), text);
+test("gunzip inflates a node:zlib gzip stream, with or without its size", async () => {
+  const text = "medea ".repeat(50000);
+  const packed = gzipSync(Buffer.from(text));
+  assert.equal(new TextDecoder().decode(await gunzip(packed)), text);
+  assert.equal(new TextDecoder().decode(await gunzip(packed, text.length)), text);
+  await assert.rejects(gunzip(packed, 1000), /more than the 1000 bytes expected/);
+  await assert.rejects(gunzip(packed.subarray(0, 100), text.length));  // cut short
 });
 
 test("typedView reads little-endian elements and checks the length", () => {
@@ -87,5 +91,7 @@ test("decodeRun refuses another format or a missing or short blob", async () => 
   await assert.rejects(decodeRun(page.meta, (n) => (n === "state" ? null : text(n))),
                        /no blob state/);
   const short = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int16", length: 14 } } };
-  await assert.rejects(decodeRun(short, text), /x: 30 bytes inflated, expected 14 x int16/);
+  await assert.rejects(decodeRun(short, text), /x: more than the 28 bytes expected/);
+  const long = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int16", length: 16 } } };
+  await assert.rejects(decodeRun(long, text), /x: 30 bytes inflated, expected 16 x int16/);
 });

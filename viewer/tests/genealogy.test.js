@@ -18,8 +18,8 @@ test("newick: labels, branch lengths and nesting", () => {
   assert.equal(rest.length, 0);
   assert.equal(root.label, "0");
   assert.equal(root.length, null);
-  assert.deepEqual(root.children.map((c) => [c.label, c.length]), [["20", 2], ["11", 1]]);
-  assert.deepEqual(root.children[1].children.map((c) => [c.label, c.length, c.children.length]),
+  assert.deepEqual(root.children.map((c) => [c.label, c.length]), [["11", 1], ["20", 2]]);
+  assert.deepEqual(root.children[0].children.map((c) => [c.label, c.length, c.children.length]),
                    [["21", 1, 0], ["22", 1, 0]]);
 });
 
@@ -42,11 +42,11 @@ test("the tree layout puts leaves in order and depths by branch length", () => {
   assert.equal(layout.count, 5);
   assert.equal(layout.leaves, 3);
   assert.equal(layout.maxX, 2);
-  assert.deepEqual(at("20"), [2, 0]);
-  assert.deepEqual(at("21"), [2, 1]);
-  assert.deepEqual(at("22"), [2, 2]);
-  assert.deepEqual(at("11"), [1, 1.5]);
-  assert.deepEqual(at("0"), [0, 0.75]);
+  assert.deepEqual(at("21"), [2, 0]);
+  assert.deepEqual(at("22"), [2, 1]);
+  assert.deepEqual(at("20"), [2, 2]);
+  assert.deepEqual(at("11"), [1, 0.5]);
+  assert.deepEqual(at("0"), [0, 1.25]);
   assert.equal(layout.parent[layout.label.indexOf("22")], layout.label.indexOf("11"));
 });
 

@@ -6,7 +6,7 @@
 //    1:   1    -       0     -1              genomes (rows 3 and 4): branch 0 is row 3's,
 //    2:   2    -       0     -1              branch 1 row 4's.
 //    3:  10    0       1      0
-//    4:  11    0       1      1              newick: (20:2,(21:1,22:1)11:1)0;
+//    4:  11    0       1      1              newick: ((21:1,22:1)11:1,20:2)0;
 //    5:  12    1       1     -1
 //    6:  20    3       2      0
 //    7:  21    4       2      1
@@ -51,7 +51,7 @@ export function smallRun() {
       frames: { count: frames, every: 1, first: 0, times: [0, 1000, 2000, 3000, 4000] },
       quant: { pos_scale: 64 },
       weights: { count: 2, scale: 0.001, names: ["proximity_0->translation", "bias->rotation"] },
-      genealogy: { extant: [6, 7, 8], branches: [3, 4], newick: "(20:2,(21:1,22:1)11:1)0;\n" },
+      genealogy: { extant: [6, 7, 8], branches: [3, 4], newick: "((21:1,22:1)11:1,20:2)0;\n" },
       indicators: {
         columns: ["generation", "end_time", "active_robots", "mean_list_size", "sigma_q1",
                   "sigma_median", "sigma_q3", "energy_balance", "altruism_cost_mean"],
