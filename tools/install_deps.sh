@@ -9,20 +9,32 @@ packages=(
   # medea sweep --slurm and its test (tests/slurm: a single-node cluster on localhost), medea
   # plot (gnuplot's pngcairo and svg terminals), the plot test's SVG check (xmllint)
   slurm-wlm munge gnuplot-nox libxml2-utils
+  # medea view's page (zlib for its gzip blobs); the page's unit tests (node) and its browser
+  # test (Debian's Chromium, driven by playwright-core from viewer/package-lock.json)
+  zlib1g-dev chromium
 )
+# node and npm: Debian's, unless a node is already installed (its own npm comes with it).
+command -v node > /dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: missing packages: ${missing[*]}; run as root (or: sudo $0)" >&2
+    exit 1
+  fi
+  echo "install_deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install_deps: missing packages: ${missing[*]}; run as root (or: sudo $0)" >&2
-  exit 1
+
+# The browser test's driver, at the version the lock file pins (no browser download: it drives
+# Debian's /usr/bin/chromium).
+viewer_dir="$(dirname "$0")/../viewer"
+if [ ! -d "$viewer_dir/node_modules/playwright-core" ]; then
+  echo "install_deps: npm ci in viewer/ (playwright-core)"
+  (cd "$viewer_dir" && npm ci --no-audit --no-fund --loglevel=error)
 fi
-echo "install_deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
