@@ -16,18 +16,22 @@ std::int32_t WrappedDifference(std::uint32_t a, std::uint32_t b, std::uint32_t m
 
 }  // namespace
 
-DeltaColumn DeltaCode(std::string name, const std::vector<std::uint32_t>& quantised,
+DeltaColumn DeltaCode(std::string name, const std::vector<std::uint16_t>& quantised,
                       std::size_t robots, std::uint32_t modulus) {
   const std::size_t frames = robots == 0 ? 0 : quantised.size() / robots;
-  std::vector<std::int32_t> deltas(quantised.size(), 0);
+  std::vector<std::int16_t> deltas(quantised.size());
   std::vector<std::uint16_t> starts(robots, 0);
   bool fits_int8 = true;
   for (std::size_t r = 0; r < robots; ++r) {
-    if (frames > 0) starts[r] = static_cast<std::uint16_t>(quantised[r]);
+    std::int16_t* out = deltas.data() + r * frames;
+    if (frames > 0) {
+      starts[r] = quantised[r];
+      out[0] = 0;
+    }
     for (std::size_t i = 1; i < frames; ++i) {
       const std::int32_t d =
           WrappedDifference(quantised[(i - 1) * robots + r], quantised[i * robots + r], modulus);
-      deltas[r * frames + i] = d;
+      out[i] = static_cast<std::int16_t>(d);  // in [-2^15, 2^15) for any modulus up to 2^16
       fits_int8 = fits_int8 && d >= -128 && d <= 127;
     }
   }
@@ -37,9 +41,7 @@ DeltaColumn DeltaCode(std::string name, const std::vector<std::uint32_t>& quanti
     std::vector<std::int8_t> narrow(deltas.begin(), deltas.end());
     column.deltas = MakeBlob<std::int8_t>(std::move(name), "int8", narrow);
   } else {
-    // A difference in [-2^15, 2^15) fits int16 whatever the modulus (at most 2^16).
-    std::vector<std::int16_t> wide(deltas.begin(), deltas.end());
-    column.deltas = MakeBlob<std::int16_t>(std::move(name), "int16", wide);
+    column.deltas = MakeBlob<std::int16_t>(std::move(name), "int16", deltas);
   }
   return column;
 }

@@ -41,7 +41,7 @@ struct DeltaColumn {
   PageBlob deltas;
   PageBlob starts;
 };
-DeltaColumn DeltaCode(std::string name, const std::vector<std::uint32_t>& quantised,
+DeltaColumn DeltaCode(std::string name, const std::vector<std::uint16_t>& quantised,
                       std::size_t robots, std::uint32_t modulus);
 
 // Robot-major ordinary differences of an int32 frame-major column (frame 0 from 0).

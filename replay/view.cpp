@@ -67,6 +67,8 @@ void RecordFrames(LogRerun& rerun, const Observers& observers, Window window, st
                   const ViewProgress& progress, ViewFrames* frames) {
   const Time stride = StepsToTime(every);
   const Time run_end = rerun.world().end_time();
+  const std::size_t expected = static_cast<std::size_t>((window.end - window.start) / stride) + 2;
+  frames->Reserve(expected, rerun.world().spec().robot_count, rerun.world().spec().energy_enabled);
   const Time lifetime = rerun.world().lifetime_time();
   Time next_report = 0;
   for (Time t = window.start;; t = std::min(t + stride, window.end)) {

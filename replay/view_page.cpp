@@ -25,21 +25,23 @@ double PositionScale(const World& world) {
   return std::min(kFinestPositionScale, 65535.0 / std::max(world.width(), world.height()));
 }
 
-std::vector<std::uint32_t> QuantisePositions(const std::vector<float>& values, double scale) {
-  std::vector<std::uint32_t> q(values.size());
+std::vector<std::uint16_t> QuantisePositions(const std::vector<float>& values, double scale) {
+  std::vector<std::uint16_t> q(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const long v = std::lround(static_cast<double>(values[i]) * scale);
-    q[i] = static_cast<std::uint32_t>(std::clamp(v, 0L, 65535L));
+    const double v = std::clamp(static_cast<double>(values[i]) * scale, 0.0, 65535.0);
+    q[i] = static_cast<std::uint16_t>(v + 0.5);
   }
   return q;
 }
 
-std::vector<std::uint32_t> QuantiseHeadings(const std::vector<float>& values) {
-  std::vector<std::uint32_t> q(values.size());
+std::vector<std::uint16_t> QuantiseHeadings(const std::vector<float>& values) {
+  std::vector<std::uint16_t> q(values.size());
   const double per_radian = kHeadingSteps / (2.0 * std::numbers::pi);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const long v = std::lround(static_cast<double>(values[i]) * per_radian);
-    q[i] = static_cast<std::uint32_t>(((v % long{kHeadingSteps}) + kHeadingSteps) % kHeadingSteps);
+    // Headings lie in [-pi, pi): shifted by a whole turn they are positive, and rounding by
+    // adding a half is exact enough for a display quantity.
+    const double turns = static_cast<double>(values[i]) * per_radian + kHeadingSteps;
+    q[i] = static_cast<std::uint16_t>(static_cast<std::uint32_t>(turns + 0.5) % kHeadingSteps);
   }
   return q;
 }

@@ -43,6 +43,17 @@ void ViewFrames::Thin(std::uint32_t factor) {
   ThinColumn(&energy, robots, kept);
 }
 
+void ViewFrames::Reserve(std::size_t frames, std::uint32_t robot_count, bool with_energy) {
+  const std::size_t n = frames * robot_count;
+  times.reserve(frames);
+  x.reserve(n);
+  y.reserve(n);
+  heading.reserve(n);
+  state.reserve(n);
+  genome.reserve(n);
+  if (with_energy) energy.reserve(n);
+}
+
 void ViewEventRecorder::Record(const Event& event) {
   if (also_ != nullptr) also_->Record(event);
   if (const auto* birth = std::get_if<BirthEvent>(&event)) {

@@ -40,6 +40,8 @@ struct ViewFrames {
   std::size_t At(std::size_t frame, RobotId r) const { return frame * robots + r; }
   // Keeps every `factor`-th frame, and the last one.
   void Thin(std::uint32_t factor);
+  // Room for `frames` frames of `robot_count` robots, so that sampling never reallocates.
+  void Reserve(std::size_t frames, std::uint32_t robot_count, bool with_energy);
 };
 
 struct ViewBirth {

@@ -28,7 +28,7 @@ const std::string kGoldenTwoSuns = std::string(MEDEA_SOURCE_DIR) + "/golden/two_
 const std::string kGoldenCommons = std::string(MEDEA_SOURCE_DIR) + "/golden/commons_30x8.mlog";
 
 // Decodes a robot-major delta column as the page does (docs/viewer_format.md).
-std::vector<std::uint32_t> DecodeDeltas(const DeltaColumn& column, std::size_t robots,
+std::vector<std::uint16_t> DecodeDeltas(const DeltaColumn& column, std::size_t robots,
                                         std::uint32_t modulus) {
   const std::size_t n = column.deltas.length;
   const std::size_t frames = n / robots;
@@ -42,14 +42,14 @@ std::vector<std::uint32_t> DecodeDeltas(const DeltaColumn& column, std::size_t r
       deltas[i] = v;
     }
   }
-  std::vector<std::uint32_t> frame_major(n);
+  std::vector<std::uint16_t> frame_major(n);
   for (std::size_t r = 0; r < robots; ++r) {
     std::uint16_t start;
     std::memcpy(&start, &column.starts.bytes[2 * r], 2);
     std::int64_t q = start;
     for (std::size_t i = 0; i < frames; ++i) {
       q = ((q + deltas[r * frames + i]) % modulus + modulus) % modulus;
-      frame_major[i * robots + r] = static_cast<std::uint32_t>(q);
+      frame_major[i * robots + r] = static_cast<std::uint16_t>(q);
     }
   }
   return frame_major;
@@ -79,12 +79,12 @@ std::size_t Count(const std::string& text, const std::string& needle) {
 
 TEST_CASE("delta-coded columns decode to the quantised values, across the wrap") {
   // Two robots, four frames (frame-major): robot 0 crosses 0 <-> 65535, robot 1 jumps far.
-  const std::vector<std::uint32_t> q = {65534, 100, 1, 30000, 3, 29990, 65535, 0};
+  const std::vector<std::uint16_t> q = {65534, 100, 1, 30000, 3, 29990, 65535, 0};
   DeltaColumn coded = DeltaCode("x", q, 2, 65536);
   CHECK(coded.deltas.type == "int16");  // robot 1's jump of 29890 does not fit int8
   CHECK(DecodeDeltas(coded, 2, 65536) == q);
 
-  const std::vector<std::uint32_t> small = {1020, 5, 3, 6, 1, 1000};  // 3 frames, 2 robots
+  const std::vector<std::uint16_t> small = {1020, 5, 3, 6, 1, 1000};  // 3 frames, 2 robots
   DeltaColumn heading = DeltaCode("heading", small, 2, 1024);
   CHECK(heading.deltas.type == "int8");  // 1020 -> 3 -> 1 wraps by 7 and -2
   CHECK(DecodeDeltas(heading, 2, 1024) == small);

@@ -12,6 +12,8 @@ packages=(
   # medea view's page (zlib for its gzip blobs); the page's unit tests (node) and its browser
   # test (Debian's Chromium, driven by playwright-core from viewer/package-lock.json)
   zlib1g-dev chromium
+  # bench/bench_view.sh times commands with /usr/bin/time
+  time
 )
 # node and npm: Debian's, unless a node is already installed (its own npm comes with it).
 command -v node > /dev/null || packages+=(nodejs npm)
