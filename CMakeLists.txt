@@ -9,8 +9,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Release (-O3) by default: about 14% faster than -O2 on the benchmarks, and results do not
-# depend on the optimisation level (SPEC 7). Our invariant checks (MEDEA_CHECK) stay on anyway.
+# Release (-O3) by default: about 14% faster than -O2 on the benchmarks, and results do not depend
+# on the optimisation level (README.md, "Determinism contract"). Our invariant checks (MEDEA_CHECK)
+# stay on anyway.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -29,9 +30,9 @@ set(MEDEA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undef
 # so that the kernels are compared end to end (they must write identical logs).
 option(MEDEA_SENSING_4_LANES_ONLY "Never pick a wider (AVX2, AVX-512) sensing kernel" OFF)
 
-# Determinism (SPEC 7): never fuse a*b+c into FMA, on every target, ours or not.
-# Fast-math style options (value-changing FP reassociation, reciprocal tricks) are forbidden
-# anywhere in this project: see SPEC 7.
+# Determinism (README.md, "Determinism contract"): never fuse a*b+c into FMA, on every target, ours
+# or not. Fast-math style options (value-changing FP reassociation, reciprocal tricks) are forbidden
+# anywhere in this project: see README.md, "Determinism contract".
 add_compile_options(-ffp-contract=off)
 # We never read errno after a math call; without it sqrt is one instruction, with no libm
 # fallback branch for negative inputs. No value changes.

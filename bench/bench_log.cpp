@@ -1,7 +1,6 @@
-// Benchmark of the event log: writes a synthetic stream shaped like a run (SPEC 11 scale:
-// ~95% receptions, ~5% births with 67 weights, a checkpoint every 40,000 events), then reads it
-// back. Prints events/s written (Record + Finish, file I/O included), bytes per event, and
-// events/s read.
+// Benchmark of the event log: writes a synthetic stream shaped like a run (~95% receptions, ~5%
+// births with 67 weights, a checkpoint every 40,000 events), then reads it back. Prints events/s
+// written (Record + Finish, file I/O included), bytes per event, and events/s read.
 //
 //   build/bench/bench_log [--events N] [--level L] [--path FILE]
 //

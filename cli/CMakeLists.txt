@@ -1,5 +1,5 @@
-# The `medea` program: thin subcommands over the libraries (STYLE practice 14). The command
-# implementations are a library so that tests can run them without a process.
+# The `medea` program: thin subcommands over the libraries. The command implementations are a
+# library so that tests can run them without a process.
 
 add_library(medea_commands STATIC
   battle_command.cpp

@@ -1,7 +1,7 @@
-// `medea battle LOG`: the post-mortem battle experiment (replay/battle.h, SPEC 10 item 4,
-// docs/genealogy.md). Prints the summary CSV (or writes it to --out) and, with --detail, one row
-// per battle and source. Exit 0; 1 if an output file cannot be written; 2 on bad input (a log that
-// cannot be read, a generation without births, fewer robots than sources).
+// `medea battle LOG`: the post-mortem battle experiment (replay/battle.h, docs/genealogy.md).
+// Prints the summary CSV (or writes it to --out) and, with --detail, one row per battle and source.
+// Exit 0; 1 if an output file cannot be written; 2 on bad input (a log that cannot be read, a
+// generation without births, fewer robots than sources).
 #pragma once
 
 #include <iosfwd>

@@ -1,5 +1,6 @@
-// The `medea` program. Each subcommand parses its flags here and calls one library function
-// (STYLE practice 14); CLI11 is included in this file only because it is slow to compile.
+// The `medea` program. Each subcommand parses its flags here and calls one library function, so
+// that tests can do what a command does without a process; CLI11 is included in this file only
+// because it is slow to compile.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,5 @@
-// The event vocabulary: everything the engine tells the outside world (SPEC 8).
+// The event vocabulary: everything the engine tells the outside world
+// (docs/model.md, "What the log records"; stored as docs/log_format.md describes).
 //
 // The engine emits these, in event order, to an EventSink (events/event_sink.h). The log writer
 // stores them, the reader gives them back, and verify compares a re-run with a log event by

@@ -1,5 +1,5 @@
 // Where the engine sends its events. Observers never mutate the simulation: a sink sees a const
-// event and has no handle on the state (SPEC 7).
+// event and has no handle on the state, so recording a run cannot change it.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
-// The medea event log format: every constant and the byte grammar, in one place (STYLE
-// practice 6). The prose spec with the reasons is docs/log_format.md; the messages inside the
-// frames are events/medea_log.capnp.
+// The medea event log format: every constant and the byte grammar, in one place. The prose spec
+// with the reasons is docs/log_format.md; the messages inside the frames are
+// events/medea_log.capnp.
 //
 // All integers are little-endian. CRC32C is the Castagnoli CRC (events/crc32c.h), unmasked.
 //

@@ -1,7 +1,8 @@
 // LogReader: streams the events of a log (events/log_format.h, docs/log_format.md) frame by
 // frame, and says how the log ends.
 //
-// A log ends in one of three ways (STYLE practice 9: truncated is not corrupt):
+// A log ends in one of three ways (truncated is not corrupt: docs/log_format.md,
+// "How a reader ends"):
 //   complete   the trailer was read and nothing follows it;
 //   truncated  the file stops early (a crash, a full disk, a copy in progress): every complete
 //              frame before the cut was read, and `offset` is where the incomplete tail starts;

@@ -1,7 +1,7 @@
 # The Cap'n Proto schema of a medea event log (docs/log_format.md; constants and the byte
 # grammar around these messages are in events/log_format.h).
 #
-# Evolution rules (STYLE practice 7), checked in review:
+# Evolution rules (docs/log_format.md, "Versioning"), checked in review:
 # - Field numbers (@N) and union members only grow. A field is never renumbered, retyped or
 #   reused; a retired field stays here as a comment ("# @5 retired: ...") so its number is
 #   never taken again.

@@ -1,4 +1,5 @@
-# libFuzzer targets for every reader of outside bytes (STYLE practice 10). Needs clang:
+# libFuzzer targets for every reader of outside bytes (a file may be damaged or hostile). Needs
+# clang:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DMEDEA_BUILD_FUZZ=ON && cmake --build build-fuzz
 #   tools/fuzz.sh build-fuzz 60        # one minute per target
 

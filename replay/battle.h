@@ -1,4 +1,4 @@
-// The post-mortem battle experiment (SPEC 10 item 4): which of a run's genomes were really
+// The post-mortem battle experiment (docs/genealogy.md): which of a run's genomes were really
 // better? From a finished log, take one random genome from each of several source generations,
 // fill the scenario's robots with copies of them (robot i gets source i mod S, so copies differ
 // by at most one when S does not divide the robot count), turn mutation off and run the log's own

@@ -1,5 +1,6 @@
-// `medea diff A B`: compares two logs without re-running either (SPEC 9): whether their headers
-// describe the same run, the first event where they part, and how far they drift afterwards.
+// `medea diff A B`: compares two logs without re-running either (docs/replay.md): whether their
+// headers describe the same run, the first event where they part, and how far they drift
+// afterwards.
 //
 // Finding the divergence is cheap: frames close at every checkpoint and at deterministic event
 // counts, so two logs with the same events up to a point have byte-identical frames up to it.

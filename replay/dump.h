@@ -1,5 +1,5 @@
 // `medea dump`: a log as stable text, one event per line (replay/event_text.h), optionally
-// filtered by kind and time; what golden files hold (SPEC 9).
+// filtered by kind and time; what golden files hold (docs/replay.md).
 #pragma once
 
 #include <bitset>

@@ -1,5 +1,5 @@
-// The stable text form of events and log headers: what `medea dump` prints and golden files
-// hold (SPEC 9). One event per line, exact (doubles in shortest round-trip form, every weight
+// The stable text form of events and log headers: what `medea dump` prints and golden files hold
+// (docs/replay.md). One event per line, exact (doubles in shortest round-trip form, every weight
 // listed, ids in full), so two dumps are equal exactly when the events are.
 //
 // Grammar of an event line: `t=<time> <kind>` then ` <field>=<value>` for every field of the

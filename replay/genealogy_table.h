@@ -1,4 +1,4 @@
-// The lineage table of a run (SPEC 6, STYLE practice 12): one row per genome, in columns.
+// The lineage table of a run (docs/genealogy.md): one row per genome, in columns.
 //
 // Rows are in birth order, which is id order (the engine assigns ids in event order), so a
 // genome's row is found from its id in O(1) when the ids are dense (every log the engine writes:

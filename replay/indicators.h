@@ -1,5 +1,5 @@
-// Indicators per generation (SPEC 9), computed from the event stream alone, so that the same
-// code serves a live run (as an EventSink) and a log read back later.
+// Indicators per generation (README.md, "indicators.csv"), computed from the event stream alone, so
+// that the same code serves a live run (as an EventSink) and a log read back later.
 //
 // Generation k of a run with lifetime L (in time units, G = L * kStep) collects:
 //  - lifetime ends (lifetime, selection, inactive) at times in (kG, (k+1)G]: the lifetimes that

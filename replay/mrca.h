@@ -1,4 +1,5 @@
-// Most recent common ancestors over a GenealogyTable (SPEC 6, STYLE practice 12).
+// Most recent common ancestors over a GenealogyTable (docs/model.md, "Identity and genealogy";
+// docs/genealogy.md).
 //
 // The MRCA of a set of genomes is found as tskit does it: keep the set of distinct lineages,
 // repeatedly replace the deepest one by its parent (lineages that meet merge), and stop when one

@@ -1,4 +1,4 @@
-// A GenealogyTable in the standard forms of phylogenetics tools (SPEC 9).
+// A GenealogyTable in the standard forms of phylogenetics tools (docs/genealogy.md).
 //
 // ALife data standard phylogeny CSV (https://alife-data-standards.github.io/alife-data-standards/
 // phylogeny.html), one row per genome in id order:

@@ -1,5 +1,5 @@
-// Genotypic relatedness per generation (SPEC 9; the study ties altruism to relatedness): the mean
-// Euclidean distance between the weights of
+// Genotypic relatedness per generation (docs/genealogy.md; the study ties altruism to relatedness):
+// the mean Euclidean distance between the weights of
 //  - robots within communication range: for every reception (a first reception of a genome id
 //    by a robot in a generation), the sender's genome against the receiver's current genome,
 //    when the receiver is active; receptions in (g L, (g + 1) L] count for generation g (a

@@ -1,5 +1,5 @@
 // `medea verify`: re-runs the scenario a log's header describes and compares the re-run with
-// the log, event by event and digest by digest (SPEC 9).
+// the log, event by event and digest by digest (docs/replay.md).
 //
 // The log is streamed: events are read frame by frame as the re-run produces them, so memory
 // stays bounded by a frame and the context window (replay/divergence.h), whatever the run's

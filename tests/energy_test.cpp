@@ -1,5 +1,5 @@
-// Food, energy, deaths and revivals (SPEC 10 items 2 and 3): accounting, regrowth, the death
-// rules, the harvest formulas, and the behaviour of the two energy scenarios.
+// Food, energy, deaths and revivals (docs/model.md, "Food and energy"): accounting, regrowth, the
+// death rules, the harvest formulas, and the behaviour of the two energy scenarios.
 #include <catch2/catch.hpp>
 
 #include <map>
@@ -168,7 +168,7 @@ TEST_CASE("a dead robot neither moves, nor broadcasts, nor records genomes while
   CHECK(deaf_steps > 1000);
 }
 
-TEST_CASE("harvest formulas follow SPEC 10", "[energy]") {
+TEST_CASE("harvest formulas follow docs/model.md", "[energy]") {
   ScenarioSpec spec;
   spec.energy_enabled = true;
   spec.energy_max = 800;

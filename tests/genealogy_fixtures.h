@@ -1,5 +1,5 @@
-// Hand-drawn genealogies for the genealogy tests (STYLE practice 12: fixtures as small text
-// trees). One genome per line, indented two spaces per generation below its parent:
+// Hand-drawn genealogies for the genealogy tests, as small text trees, which read more easily
+// than tables of ids. One genome per line, indented two spaces per generation below its parent:
 //
 //   0 r0 0..1        genome 0 in robot 0, born at generation boundary 0, ended at boundary 1
 //     2 r0 1..*      its child 2, born at boundary 1, alive at the end ("*")

@@ -1,4 +1,4 @@
-// A damaged or cut log is reported, never misread (STYLE practices 9, 10): truncation at every
+// A damaged or cut log is reported, never misread (truncated is not corrupt): truncation at every
 // offset, a flipped byte at every offset, crafted frames that lie about their lengths, and
 // version edits with the checksum fixed.
 #include <catch2/catch.hpp>

@@ -372,10 +372,11 @@ TEST_CASE("special values follow the C library conventions", "[det_math]") {
   }
 }
 
-// These bit patterns are part of the determinism contract (SPEC 7): every log, digest and golden
-// file depends on them. If one changes, the algorithm or a constant changed, and that is an
-// engine-version change, not a test to re-bless casually. Computed once from this
-// implementation and checked to be identical with gcc -O0/-O2 and clang -O3 -march=native.
+// These bit patterns are part of the determinism contract (README.md, "Determinism contract"):
+// every log, digest and golden file depends on them. If one changes, the algorithm or a constant
+// changed, and that is an engine-version change, not a test to re-bless casually. Computed once
+// from this implementation and checked to be identical with gcc -O0/-O2 and clang -O3
+// -march=native.
 TEST_CASE("pinned output bits of the deterministic math functions", "[det_math][pinned]") {
   struct Pin {
     const char* what;

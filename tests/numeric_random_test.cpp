@@ -37,9 +37,10 @@ TEST_CASE("RandomBits lays out counter and key as documented", "[random]") {
         ((static_cast<std::uint64_t>(out[3]) << 32) | out[2]));
 }
 
-// Part of the determinism contract (SPEC 7): streams must never change for a given
-// (seed, purpose, entity). Computed once from this implementation; do not re-bless casually.
-// Re-blessed once, on purpose, when streams started using both halves of each Philox block.
+// Part of the determinism contract (README.md, "Determinism contract"): streams must never change
+// for a given (seed, purpose, entity). Computed once from this implementation; do not re-bless
+// casually. Re-blessed once, on purpose, when streams started using both halves of each Philox
+// block.
 TEST_CASE("pinned stream outputs", "[random][pinned]") {
   CHECK(RandomBits(42, RandomPurpose::kPlacement, 7, 0) == 0xdeb274148821a2a1ULL);
   CHECK(RandomBits(0x0123456789abcdefULL, RandomPurpose::kMutation, 3, 1000) ==

@@ -178,14 +178,15 @@ std::uint32_t InputCount(const ScenarioSpec& spec) {
   return count;
 }
 
-// SPEC 4: (n_in + 1) x hidden + (hidden + 1) x n_out, or (n_in + 1) x n_out without hidden layer.
+// docs/model.md, "Weight counts": (n_in + 1) x hidden + (hidden + 1) x n_out, or (n_in + 1) x n_out
+// without hidden layer.
 std::uint32_t WeightCount(const ScenarioSpec& spec, std::uint32_t outputs) {
   const std::uint32_t inputs = InputCount(spec);
   if (spec.hidden == 0) return (inputs + 1) * outputs;
   return (inputs + 1) * spec.hidden + (spec.hidden + 1) * outputs;
 }
 
-// What SPEC 10 gives every scenario of the study.
+// What every scenario of the study shares (docs/model.md, "Scenarios").
 void CheckStudyDefaults(const ScenarioSpec& s) {
   CHECK(s.width == 1024.0);
   CHECK(s.height == 530.0);
@@ -217,7 +218,7 @@ TEST_CASE("every shipped scenario file parses and round-trips through its canoni
   }
 }
 
-TEST_CASE("shipped free_run_then_energy.toml has SPEC 10 item 2's values") {
+TEST_CASE("shipped free_run_then_energy.toml has the study's values") {
   const ScenarioSpec s = Shipped("scenarios/free_run_then_energy.toml");
   CheckStudyDefaults(s);
   CHECK(s.name == "free_run_then_energy");
@@ -252,7 +253,7 @@ TEST_CASE("shipped free_run_then_energy.toml has SPEC 10 item 2's values") {
   CHECK_FALSE(s.stop_at_extinction);
 }
 
-TEST_CASE("shipped commons.toml has SPEC 10 item 3's values") {
+TEST_CASE("shipped commons.toml has the study's values") {
   const ScenarioSpec s = Shipped("scenarios/commons.toml");
   CheckStudyDefaults(s);
   CHECK(s.name == "commons");
@@ -286,7 +287,7 @@ TEST_CASE("shipped commons.toml has SPEC 10 item 3's values") {
   CHECK_FALSE(s.stop_at_extinction);
 }
 
-TEST_CASE("shipped commons variants differ from commons.toml only where SPEC 10 says") {
+TEST_CASE("shipped commons variants differ from commons.toml only in their variant's keys") {
   ScenarioSpec expected = Shipped("scenarios/commons.toml");
   SECTION("fixed cost") {
     expected.name = "commons_fixed_cost";

@@ -11,7 +11,7 @@
 
 namespace medea::testing {
 
-// two_suns as in SPEC 10 item 1, small enough for fast tests.
+// two_suns as in scenarios/two_suns.toml, small enough for fast tests.
 inline ScenarioSpec SmallTwoSuns(std::uint32_t robots = 20, std::uint32_t generations = 4) {
   ScenarioSpec spec;
   spec.name = "test_two_suns";
@@ -23,7 +23,7 @@ inline ScenarioSpec SmallTwoSuns(std::uint32_t robots = 20, std::uint32_t genera
   return spec;
 }
 
-// The obstacles map of SPEC 3, inline.
+// The obstacles map (scenarios/maps/obstacles.toml), inline.
 inline std::vector<ObstacleSegment> ObstacleMap() {
   const double c[14][4] = {{54, 48, 84, 93},     {19, 326, 84, 298},   {101, 122, 132, 169},
                            {189, 251, 221, 239}, {258, 36, 271, 54},   {294, 86, 349, 162},

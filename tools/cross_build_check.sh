@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Determinism across builds (SPEC 7): builds `medea` with gcc at -O0 and with clang at -O3
-# -march=native (both with -ffp-contract=off, from the top CMakeLists), runs the golden scenarios
-# with each, and compares the logs byte for byte with each other and with golden/. The gcc
-# build is limited to the 4-lane sensing kernel and the clang build picks the widest default the
-# CPU has (AVX-512 on 256-bit registers, else AVX2), so the two kernels are compared end to end.
+# Determinism across builds (README.md, "Determinism contract"): builds `medea` with gcc at -O0 and
+# with clang at -O3 -march=native (both with -ffp-contract=off, from the top CMakeLists), runs the
+# golden scenarios with each, and compares the logs byte for byte with each other and with golden/.
+# The gcc build is limited to the 4-lane sensing kernel and the clang build picks the widest default
+# the CPU has (AVX-512 on 256-bit registers, else AVX2), so the two kernels are compared end to end.
 #   tools/cross_build_check.sh [BUILD_ROOT]     (default: build-cross; called by tools/test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,5 @@
-// Result<T>: a value or a message for the user (STYLE practice 8: bad input comes back as a
-// clear error naming the file, the key or line, and what was expected; our own bugs assert).
+// Result<T>: a value or a message for the user. Two error channels: bad input comes back as a
+// clear error naming the file, the key or line, and what was expected; our own bugs assert.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,5 @@
-// The robot controller: a multilayer perceptron with bias units and tanh activations (SPEC 4).
+// The robot controller: a multilayer perceptron with bias units and tanh activations
+// (docs/model.md, "The controller").
 //
 // Weight layout (the genome, before sigma), fixed because logs store weights in this order:
 //   with hidden units:  for each hidden unit h: inputs[0..n_in) then bias   -> (n_in+1) * H

@@ -1,5 +1,5 @@
 // CoverageMap: which 4 x 4 px cells each robot's centre visited during its current lifetime
-// (SPEC 10: area covered per robot per generation = visited cells / all cells).
+// (the indicator "area covered" per robot per generation = visited cells / all cells).
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// The scheduler: one queue of timestamped events in a single total order (SPEC 5).
+// The scheduler: one queue of timestamped events in a single total order (docs/model.md,
+// "Time and events").
 //
 // Why the order is deterministic. Events are ordered by the key
 //     (time, kind rank, entity id, per-entity sequence number)

@@ -1,5 +1,5 @@
 // FoodField: the food items ("energy points") of a run: fixed positions, each available or away
-// until its regrowth event (SPEC 3, 10).
+// until its regrowth event (docs/model.md, "Food").
 //
 // Positions never change, so they are indexed once in a cell-sorted array. The nearest-item
 // query searches rings of cells outwards and stops once no farther ring can hold a closer item;

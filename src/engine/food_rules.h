@@ -1,5 +1,5 @@
-// The harvesting and regrowth rules of SPEC 10, as pure functions of the scenario and the
-// robot's state, so that tests can check each formula on its own.
+// The harvesting and regrowth rules (docs/model.md, "Food and energy"), as pure functions of the
+// scenario and the robot's state, so that tests can check each formula on its own.
 #pragma once
 
 #include "engine/time.h"

@@ -1,4 +1,5 @@
-// GenomeList: the genomes a robot received during its current generation (SPEC 2).
+// GenomeList: the genomes a robot received during its current generation (docs/model.md,
+// "Genome list").
 //
 // Keyed by genome id: the first reception of an id is kept, later ones change nothing. With a
 // cap, a full list refuses new ids (first-met-first-served). Entries keep their arrival order,

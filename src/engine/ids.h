@@ -1,5 +1,5 @@
 // Stable identities that appear in logs. Slots in tables are addressed by these small integers,
-// never by pointers (STYLE practice 1).
+// never by pointers.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,7 @@ namespace medea {
 using RobotId = std::uint32_t;
 using FoodId = std::uint32_t;
 
-// Unique, never reused, assigned in event order (SPEC 6).
+// Unique, never reused, assigned in event order (docs/model.md, "Identity and genealogy").
 using GenomeId = std::uint64_t;
 inline constexpr GenomeId kNoGenome = ~GenomeId{0};
 

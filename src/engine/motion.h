@@ -1,6 +1,6 @@
-// Motion of one robot for one step (SPEC 3): rotate first, then translate along the new heading;
-// on collision retry with the speed reduced by 1 px at a time towards 0; if nothing is free the
-// robot stays where it is (the rotation stands).
+// Motion of one robot for one step (docs/model.md, "Motion"): rotate first, then translate along
+// the new heading; on collision retry with the speed reduced by 1 px at a time towards 0; if
+// nothing is free the robot stays where it is (the rotation stands).
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
-// RobotTable: the mutable state of every robot, as struct-of-arrays columns indexed by RobotId
-// (STYLE: "the mutable State is a few struct-of-arrays tables").
+// RobotTable: the mutable state of every robot, as struct-of-arrays columns indexed by RobotId,
+// so that a pass over one field of every robot reads one contiguous array.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +43,7 @@ struct RobotTable {
   std::vector<std::uint32_t> inactive_generations;  // consecutive generations spent inactive
   std::vector<GenomeList> lists;
 
-  // Energy (SPEC 3, 10).
+  // Energy (docs/model.md, "Food and energy").
   std::vector<double> energy;
   std::vector<std::uint8_t> deaf;           // dead and not yet listening (DeathRule::kDeafThenListen)
   std::vector<std::uint8_t> needs_revival;  // lost its genome to exhaustion; refilled on revival

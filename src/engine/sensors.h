@@ -1,4 +1,5 @@
-// Sensing: the eight proximity rays and the landmark inputs (SPEC 3, 4).
+// Sensing: the eight proximity rays and the landmark inputs (docs/model.md, "Proximity
+// sensors" and "Inputs").
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Simulation: one run of mEDEA from a compiled World and a seed (SPEC 2 to 7).
+// Simulation: one run of mEDEA from a compiled World and a seed (docs/model.md).
 //
 // Why a run is deterministic:
 //  - every decision is driven by the event queue's total order (engine/event_queue.h);
@@ -32,7 +32,7 @@ namespace medea {
 
 inline constexpr const char* kEngineVersion = MEDEA_ENGINE_VERSION;
 
-// A genome placed into a robot from outside the run (the battle experiment, SPEC 10 item 4).
+// A genome placed into a robot from outside the run (the battle experiment: replay/battle.h).
 struct InjectedGenome {
   GenomeId source = kNoGenome;  // the genome it copies (recorded as the birth's parent)
   std::uint32_t depth = 0;      // depth given to the copy (usually the source's depth + 1)
@@ -76,7 +76,7 @@ class Simulation {
   std::uint32_t lag_max() const { return lag_max_; }
   // The time no robot was active and none could become active again; -1 while the swarm lives.
   Time extinction_time() const { return extinction_time_; }
-  // Digest of the full state (SPEC 7), as logged at every checkpoint.
+  // Digest of the full state (engine/state_digest.h), as logged at every checkpoint.
   std::uint64_t StateDigest() const;
 
  private:

@@ -1,5 +1,5 @@
 // Lifetimes: generation ends (select and mutate, or become inactive), restarts, deaths by
-// exhaustion and revivals (SPEC 2, 10).
+// exhaustion and revivals (docs/model.md, "The algorithm: mEDEA" and "Deaths and revivals").
 #include <algorithm>
 #include <cmath>
 

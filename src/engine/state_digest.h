@@ -1,6 +1,6 @@
-// A 64-bit digest built from raw bits (STYLE practice 5): doubles enter as their IEEE bit
-// patterns, never rounded or printed, so two states digest equal only if they are bit-equal
-// (up to hash collisions). The mixing function is fixed: changing it changes every golden run.
+// A 64-bit digest built from raw bits: doubles enter as their IEEE bit patterns, never rounded or
+// printed, so two states digest equal only if they are bit-equal (up to hash collisions). The
+// mixing function is fixed: changing it changes every golden run.
 #pragma once
 
 #include <bit>

@@ -1,4 +1,5 @@
-// Simulation time: an integer count of base units (SPEC 5). No floating-point time anywhere.
+// Simulation time: an integer count of base units (docs/model.md, "Integer time").
+// No floating-point time anywhere.
 #pragma once
 
 #include <cstdint>

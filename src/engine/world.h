@@ -1,4 +1,5 @@
-// World: the immutable, compiled form of a ScenarioSpec (STYLE practice 2).
+// World: the immutable, compiled form of a ScenarioSpec (spec -> world -> running state: see
+// scenario/scenario_spec.h).
 //
 // Compiling checks the invariants the engine relies on (the arena can hold the robots, the sun
 // lies inside the arena, the controller has inputs) and precomputes what the hot path needs:

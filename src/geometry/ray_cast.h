@@ -1,4 +1,5 @@
-// Exact ray and overlap geometry for sensors and collisions (SPEC 3): no pixel rasters.
+// Exact ray and overlap geometry for sensors and collisions (docs/model.md, "Proximity
+// sensors"): no pixel rasters.
 //
 // A ray is origin + t * dir for t in [0, max_t], dir of unit length. Every function returns the
 // smallest hit parameter t in [0, max_t], or a negative value (kNoHit) when there is none.

@@ -1,4 +1,4 @@
-// The project's own transcendental functions (SPEC 7, STYLE practice 4).
+// The project's own transcendental functions (README.md, "Determinism contract").
 //
 // Why: glibc picks FMA or non-FMA code paths at run time, so std::sin and friends give different
 // last bits on different CPUs. These functions are plain double arithmetic in a fixed order

@@ -1,4 +1,5 @@
-// Counter-based random numbers with independent streams (SPEC 7, STYLE practice 4).
+// Counter-based random numbers with independent streams (docs/model.md, "Random streams";
+// README.md, "Determinism contract").
 //
 // Every draw is a pure function of (seed, purpose, entity, counter) through Philox4x32-10
 // (Salmon et al., "Parallel random numbers: as easy as 1, 2, 3", SC 2011). A stream is the

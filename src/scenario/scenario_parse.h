@@ -1,4 +1,4 @@
-// Parses scenario TOML text into a ScenarioSpec (SPEC 10 scenarios, README "Scenario files").
+// Parses scenario TOML text into a ScenarioSpec (docs/scenario_format.md).
 //
 // Errors name the source, the line (when the TOML parser gives one), the dotted key and what was
 // expected, e.g.

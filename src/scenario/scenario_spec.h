@@ -1,8 +1,10 @@
 // ScenarioSpec: the plain, parsed form of a scenario file, with documented defaults
-// (STYLE practice 2: spec -> compiled world -> running state).
+// (the first of three forms: spec -> compiled world (engine/world.h) -> running state
+// (engine/simulation.h)).
 //
 // Nothing here is validated beyond what the parser checks; invariants of the compiled world live
-// in engine/world.h. Defaults are those shared by every scenario of the original study (SPEC 10).
+// in engine/world.h. Defaults are those shared by every scenario of the original study
+// (docs/model.md, "Scenarios").
 // The canonical text of a spec (scenario_text.h) lists every field, so a log header rebuilds the
 // exact run without the original file or its map.
 #pragma once
@@ -35,7 +37,7 @@ enum class InputGroup {
   kEnergy,     // 1 value: energy / maximum (1 during a free run)
 };
 
-// How long a harvested food item stays away (SPEC 10 items 2 and 3).
+// How long a harvested food item stays away (docs/model.md, "Food").
 enum class RegrowRule {
   kFixedDelay,       // food.regrow_delay steps
   kActiveRobots,     // regrow_delay if n < regrow_threshold, else regrow_slope * n + regrow_offset

@@ -6,10 +6,11 @@
 # run locally. Every daemon it started is stopped on exit (trap). Needs root (the daemons run as
 # root) and the packages from tools/install_deps.sh.
 #   tests/slurm/run_slurm_test.sh PATH/TO/medea
-# Facts this relies on (SPEC 11): no systemd or cgroups with proctrack/linuxproc and task/none;
-# munged's socket dir 755 and its key/log/seed dirs 700; AuthInfo=socket=PATH for a custom
-# socket; slurmd -N localhost as the node name is not the host name; no sacct without slurmdbd
-# (squeue and a jobcomp/filetxt log instead); batch_sched_delay=0,sched_min_interval=0.
+# Facts this relies on (measured with Debian 12's slurm-wlm 22.05 and munge): no systemd or cgroups
+# with proctrack/linuxproc and task/none; munged's socket dir 755 and its key/log/seed dirs 700;
+# AuthInfo=socket=PATH for a custom socket; slurmd -N localhost as the node name is not the host
+# name; no sacct without slurmdbd (squeue and a jobcomp/filetxt log instead);
+# batch_sched_delay=0,sched_min_interval=0.
 set -euo pipefail
 medea=$(realpath "$1")
 cd "$(dirname "$0")/../.."
