@@ -9,16 +9,17 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Release (-O3) by default: about 14% faster than -O2 on the benchmarks, and results do not depend
-# on the optimisation level (README.md, "Determinism contract"). Our invariant checks (MEDEA_CHECK)
-# stay on anyway.
+# Release (-O3) by default: faster than -O2 on the benchmarks (docs/performance.md, "Build
+# options"), and results do not depend on the optimisation level (README.md, "Determinism
+# contract"). Our invariant checks (MEDEA_CHECK) stay on anyway.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 # Link-time optimisation in optimised builds: inlining across files (the controller into the
-# math functions, motion into the world) is worth about 4% on bench_two_suns. It changes no
-# result: the contract rests on IEEE operations in a fixed order, which inlining keeps.
+# math functions, motion into the world) pays on bench_two_suns (docs/performance.md, "Build
+# options"). It changes no result: the contract rests on IEEE operations in a fixed order, which
+# inlining keeps.
 include(CheckIPOSupported)
 check_ipo_supported(RESULT MEDEA_IPO_SUPPORTED OUTPUT MEDEA_IPO_OUTPUT LANGUAGES CXX)
 

@@ -5,10 +5,11 @@
 //                              [--seeds N]
 //
 // The figure is the best of --repeat runs of seed --seed. How fast a run goes depends on its
-// trajectory: a packed swarm costs more per sensor reading than a spread one, and seeds of the
-// same scenario differ by tens of percent. --seeds N also runs the next N - 1 seeds (best of
-// --repeat each) and prints their pooled rate (all robot-steps over all seconds), a figure that
-// does not hinge on one trajectory; a change of engine bits moves it far less than the seed's.
+// trajectory: a packed swarm costs more per sensor reading than a spread one, and seeds of the same
+// scenario differ widely (docs/performance.md, "Benchmarks and seeds"). --seeds N also runs the
+// next N - 1 seeds (best of --repeat each) and prints their pooled rate (all robot-steps over all
+// seconds), a figure that does not hinge on one trajectory; a change of engine bits moves it far
+// less than the seed's.
 //
 // The scenario is the shipped scenarios/two_suns.toml, so the benchmark measures what users run.
 #include <cstdio>

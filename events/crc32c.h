@@ -1,6 +1,6 @@
 // CRC32C (Castagnoli, polynomial 0x82F63B78 reflected), the checksum of the log format.
-// Software slicing-by-8: the same bits on every machine, ~2 GB/s, far faster than the zstd
-// and Cap'n Proto work it guards.
+// Software slicing-by-8: the same bits on every machine, and far faster than the zstd and
+// Cap'n Proto work it guards (docs/performance.md, "Event log").
 #pragma once
 
 #include <cstddef>

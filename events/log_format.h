@@ -77,8 +77,9 @@ inline constexpr std::size_t kTargetFrameBytes = 1u << 20;
 inline constexpr std::size_t kMaxWeightsPerBirth = 1u << 20;
 
 // zstd level 1: the log is written on the simulator's hot path, and on a run-like stream
-// (bench_log) level 3 takes 1.8x the write time for files under 1% smaller, because mutated
-// weights are near-incompressible doubles (docs/log_format.md). Any level reads the same.
+// (bench_log) higher levels cost much more write time for files barely smaller, because mutated
+// weights are near-incompressible doubles (docs/log_format.md; figures in docs/performance.md,
+// "Event log"). Any level reads the same.
 inline constexpr int kDefaultZstdLevel = 1;
 
 // What a log header says about the run. Plain value; header-only so that consumers of the

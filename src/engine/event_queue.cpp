@@ -32,7 +32,7 @@ void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
   // While bucket t is current, the handlers fill bucket t + 1 (every robot's next step); bucket
   // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this swap a step wrote
   // its events into storage last used kBucketCount steps earlier, long evicted from the cache
-  // (stores that miss: about 3% of bench_two_suns' CPU time). The swap changes no bucket's
+  // (stores that miss: docs/performance.md, "Event queue"). The swap changes no bucket's
   // contents: both are empty.
   std::vector<ScheduledEvent>& next =
       buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];

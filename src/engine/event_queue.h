@@ -124,8 +124,8 @@ class EventQueue {
   }
   // Stores the event field by field from registers. The callers build events from scalars; a
   // reference parameter kept the event on the stack, and the block copy of push_back then loaded
-  // 8 or 16 bytes written by narrower stores, which cannot be store-forwarded: a stall that perf
-  // showed as 10% of the step handler's samples.
+  // 8 or 16 bytes written by narrower stores, which cannot be store-forwarded: a stall that
+  // showed in profiles of the step handler (docs/performance.md, "Event queue").
   static void Append(std::vector<ScheduledEvent>* slot, ScheduledEvent event) {
     ScheduledEvent& copy = slot->emplace_back();
     copy.time = event.time;

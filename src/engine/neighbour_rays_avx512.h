@@ -13,18 +13,18 @@
 // readings and receivers are bit for bit those of the 4- and 8-lane kernels
 // (tests/sensors_test.cpp checks every kernel against a brute-force cast).
 //
-// Why intrinsics: instantiating the generic template with 16 lanes was no faster than 8 lanes;
+// Why intrinsics: instantiating the generic template with 16 lanes gained nothing over 8 lanes;
 // its comparisons produce vectors of lanes and its left-packing runs four lanes at a time
 // through a lookup table. Here a comparison is one mask, and the left-packing of a register is
 // one compress (register form: vpcompressd to memory is slow on Intel) and a popcount.
 //
-// Why 256-bit registers: on this project's development machine (a Xeon with AVX-512, in a VM),
-// 512-bit instructions lower the core's clock for the whole program (a loop of scalar work with
-// a few 512-bit multiplies every 2.5 us ran 8-10% slower; 256-bit ones, 2%), so a 16-lane
-// version of this kernel on 512-bit registers, though faster on its own (bench_sensing), made
-// bench_two_suns, where sensing is about a third of the time, 4-10% slower in every paired run.
-// Taking 16 lanes a step on two 256-bit registers was slower too: it wastes more lanes at the
-// end of the short runs.
+// Why 256-bit registers: on some CPUs with AVX-512 (the Xeon this kernel was tuned on among
+// them), 512-bit instructions lower the core's clock for the whole program, not only for the
+// code that uses them. Sensing is only part of a step, so a 16-lane version of this kernel on
+// 512-bit registers, though faster on its own (bench_sensing), made the whole run
+// (bench_two_suns) slower. Taking 16 lanes a step on two 256-bit registers was slower too: it
+// wastes more lanes at the end of the short runs. Measurements: docs/performance.md, "Sensing
+// kernels".
 #pragma once
 
 #include <immintrin.h>

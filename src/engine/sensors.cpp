@@ -130,7 +130,7 @@ const char* SensingKernelName(SensingKernel kernel) {
 
 std::vector<SensingKernel> SensingKernels() {
   std::vector<SensingKernel> kernels;
-  // The AVX-512 kernel first: on bench_two_suns it beat the AVX2 one in every paired run.
+  // The AVX-512 kernel first: the fastest where measured (docs/performance.md, "Sensing kernels").
   if (CanRunAvx512Kernel()) kernels.push_back(SensingKernel::k8LanesAvx512);
   if (CanRunAvx2Kernel()) kernels.push_back(SensingKernel::k8LanesAvx2);
   kernels.push_back(SensingKernel::k4Lanes);

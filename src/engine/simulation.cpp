@@ -179,8 +179,8 @@ Result<Ok> Simulation::Initialise() {
   grid_.Reset(spec.width, spec.height, std::max(4 * r, min_cell), n);
   // Snapshot cells of one sensor reach: a sensing query (the square of half-side reach) covers
   // 2 or 3 rows of 2 or 3 cells. Each row costs a few operations and the vector filter is cheap
-  // per candidate, so on bench_two_suns cells from 1 to 2 reaches are equally fast, about 10%
-  // faster than half a reach.
+  // per candidate, so larger cells cost little and smaller ones add rows to every query
+  // (docs/performance.md, "Snapshot cell size").
   const double reach = spec.sensor_range + 2 * r;
   snapshot_.Configure(spec.width, spec.height, std::max({reach, 2 * r, min_cell}), n);
   coverage_.Configure(spec.width, spec.height, n);

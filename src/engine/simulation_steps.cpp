@@ -28,7 +28,7 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
         if (proximity_version_[r] == snapshot_version_) {
           // Sensed during this robot's last broadcast, from this same snapshot. memcpy, not
           // std::copy_n: a fixed-size non-overlapping copy is inlined (copy_n became a call to
-          // memmove, about 2.5% of bench_two_suns).
+          // memmove, which showed in profiles: docs/performance.md, "Small copies").
           std::memcpy(in, proximity_cache_.data() + std::size_t{r} * kProximityRays,
                       kProximityRays * sizeof(double));
         } else {
