@@ -218,7 +218,7 @@ TEST_CASE("every shipped scenario file parses and round-trips through its canoni
   }
 }
 
-TEST_CASE("shipped free_run_then_energy.toml has the study's values") {
+TEST_CASE("shipped free_run_then_energy.toml has the values docs/model.md gives") {
   const ScenarioSpec s = Shipped("scenarios/free_run_then_energy.toml");
   CheckStudyDefaults(s);
   CHECK(s.name == "free_run_then_energy");
@@ -253,7 +253,7 @@ TEST_CASE("shipped free_run_then_energy.toml has the study's values") {
   CHECK_FALSE(s.stop_at_extinction);
 }
 
-TEST_CASE("shipped commons.toml has the study's values") {
+TEST_CASE("shipped commons.toml has the values docs/model.md gives") {
   const ScenarioSpec s = Shipped("scenarios/commons.toml");
   CheckStudyDefaults(s);
   CHECK(s.name == "commons");
