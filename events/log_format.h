@@ -1,6 +1,6 @@
-// The medea event log format: every constant and the byte grammar, in one place (STYLE
-// practice 6). The prose spec with the reasons is docs/log_format.md; the messages inside the
-// frames are events/medea_log.capnp.
+// The medea event log format: every constant and the byte grammar, in one place. The prose spec
+// with the reasons is docs/log_format.md; the messages inside the frames are
+// events/medea_log.capnp.
 //
 // All integers are little-endian. CRC32C is the Castagnoli CRC (events/crc32c.h), unmasked.
 //
@@ -77,8 +77,9 @@ inline constexpr std::size_t kTargetFrameBytes = 1u << 20;
 inline constexpr std::size_t kMaxWeightsPerBirth = 1u << 20;
 
 // zstd level 1: the log is written on the simulator's hot path, and on a run-like stream
-// (bench_log) level 3 takes 1.8x the write time for files under 1% smaller, because mutated
-// weights are near-incompressible doubles (docs/log_format.md). Any level reads the same.
+// (bench_log) higher levels cost much more write time for files barely smaller, because mutated
+// weights are near-incompressible doubles (docs/log_format.md; figures in docs/performance.md,
+// "Event log"). Any level reads the same.
 inline constexpr int kDefaultZstdLevel = 1;
 
 // What a log header says about the run. Plain value; header-only so that consumers of the
