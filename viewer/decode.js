@@ -94,9 +94,10 @@ export async function decodeBlob(meta, name, base64Text) {
   if (!spec) throw new Error(`blob ${name} is not described in meta.blobs`);
   const Type = BLOB_TYPES[spec.type];
   if (!Type) throw new Error(`${name}: unknown element type ${JSON.stringify(spec.type)}`);
+  const expectedBytes = spec.length * Type.BYTES_PER_ELEMENT;
   let bytes;
   try {
-    bytes = await gunzip(base64ToBytes(base64Text), spec.length * Type.BYTES_PER_ELEMENT);
+    bytes = await gunzip(base64ToBytes(base64Text), expectedBytes);
   } catch (error) {
     throw new Error(`${name}: ${error.message}`);
   }
@@ -147,24 +148,31 @@ function checkMeta(meta) {
 const BIRTH_BLOBS = ["birth_id", "birth_parent", "birth_time", "birth_robot", "birth_depth",
                      "birth_sigma", "birth_cause", "birth_branch", "weights"];
 
-// The whole run: `blobText(name)` returns the base64 text of blob `name` (or null if absent).
-export async function decodeRun(meta, blobText) {
-  checkMeta(meta);
-  const robots = meta.robots.count, frames = meta.frames.count;
-  const names = ["x", "y", "heading", "state", "genome", ...BIRTH_BLOBS];
-  if (meta.energy) names.push("energy");
-  if (meta.food) names.push("food_item", "food_from", "food_to");
+async function decodeBlobs(meta, names, blobText) {
   const raw = {};
   await Promise.all(names.map(async (name) => {
     const text = blobText(name);
     if (text == null) throw new Error(`the page has no blob ${name}`);
     raw[name] = await decodeBlob(meta, name, text);
   }));
+  const perRobot = meta.robots.count * meta.frames.count;
   for (const name of ["x", "y", "heading", "state", "genome", "energy"]) {
-    if (raw[name] && raw[name].length !== robots * frames) {
-      throw new Error(`blob ${name}: ${raw[name].length} elements, expected ${robots} x ${frames}`);
+    if (raw[name] && raw[name].length !== perRobot) {
+      throw new Error(`blob ${name}: ${raw[name].length} elements, expected ` +
+                      `${meta.robots.count} x ${meta.frames.count}`);
     }
   }
+  return raw;
+}
+
+// What the first frame needs: poses, states, food. `genome`, `energy`, `births` stay null
+// until attachGenealogy fills them in.
+export async function decodePoses(meta, blobText) {
+  checkMeta(meta);
+  const robots = meta.robots.count, frames = meta.frames.count;
+  const names = ["x", "y", "heading", "state"];
+  if (meta.food) names.push("food_item", "food_from", "food_to");
+  const raw = await decodeBlobs(meta, names, blobText);
   const scale = meta.quant.pos_scale;
   return {
     meta, robots, frames,
@@ -173,16 +181,36 @@ export async function decodeRun(meta, blobText) {
     y: undeltaUint16(raw.y, robots, frames, scale),
     heading: undeltaHeading(raw.heading, robots, frames),
     state: raw.state,
-    genome: undeltaInt32(raw.genome, robots, frames),
-    energy: raw.energy || null,
-    births: {
-      count: raw.birth_id.length,
-      id: raw.birth_id, parent: raw.birth_parent, time: raw.birth_time, robot: raw.birth_robot,
-      depth: raw.birth_depth, sigma: raw.birth_sigma, cause: raw.birth_cause,
-      branch: raw.birth_branch, weights: raw.weights,
-    },
+    genome: null, energy: null, births: null,
     food: meta.food ? { item: raw.food_item, from: raw.food_from, to: raw.food_to } : null,
   };
+}
+
+// The rest: the genome each robot carries, energies, and the births table. Decoding can start
+// after the first frame is drawn (decodeGenealogyBlobs), and joins the run (attachGenealogy).
+export function decodeGenealogyBlobs(meta, blobText) {
+  const names = ["genome", ...BIRTH_BLOBS];
+  if (meta.energy) names.push("energy");
+  return decodeBlobs(meta, names, blobText);
+}
+
+export function attachGenealogy(run, raw) {
+  const { robots, frames } = run;
+  run.genome = undeltaInt32(raw.genome, robots, frames);
+  run.energy = raw.energy || null;
+  run.births = {
+    count: raw.birth_id.length,
+    id: raw.birth_id, parent: raw.birth_parent, time: raw.birth_time, robot: raw.birth_robot,
+    depth: raw.birth_depth, sigma: raw.birth_sigma, cause: raw.birth_cause,
+    branch: raw.birth_branch, weights: raw.weights,
+  };
+  return run;
+}
+
+// The whole run: `blobText(name)` returns the base64 text of blob `name` (or null if absent).
+export async function decodeRun(meta, blobText) {
+  const poses = await decodePoses(meta, blobText);
+  return attachGenealogy(poses, await decodeGenealogyBlobs(meta, blobText));
 }
 
 // The weights of birth row `row`, scaled back to floats.
@@ -194,13 +222,15 @@ export function weightsOfBirth(run, row) {
   return out;
 }
 
-// Reads the data scripts of a page document (ids medea-meta and medea-blob-NAME) and decodes.
-export function decodeDocument(doc) {
+// The data scripts of a page document (ids medea-meta and medea-blob-NAME): the meta and a
+// blobText(name) reader for the decoders above.
+export function pageData(doc) {
   const metaNode = doc.getElementById("medea-meta");
   if (!metaNode) throw new Error("this page has no run data (no medea-meta script)");
   const meta = JSON.parse(metaNode.textContent);
-  return decodeRun(meta, (name) => {
+  const blobText = (name) => {
     const node = doc.getElementById(`medea-blob-${name}`);
     return node ? node.textContent : null;
-  });
+  };
+  return { meta, blobText };
 }

@@ -2,15 +2,18 @@
 // the keys together. Everything that is drawn follows one time cursor (the playback clock's
 // frame); render(frame) is the only place that draws it.
 //
-// For automated browser tests the page sets document.body.dataset.ready = "1" once the first
-// frame is drawn and exposes window.medeaView (see hooks()). Query parameters: ?scale=N draws
+// The page loads in two stages: poses and states first (the first frame), then genomes, energy
+// and the births table (colour by lineage, sigma or energy, the selected robot's lineage, the
+// tree). For automated browser tests it sets document.body.dataset.ready = "1" once the first
+// frame is on the screen, and dataset.loaded = "1" once everything is decoded; it exposes
+// window.medeaView (see hooks()). Query parameters: ?scale=N draws
 // the arena at N canvas pixels per arena pixel (default: fit the window); ?colour=MODE picks
 // the colouring; ?frame=I starts at frame I.
 
 import { ArenaView } from "./arena.js";
 import { DensityChart, makeIndicatorCharts } from "./charts.js";
 import { COLOUR_MODES, legendOf, makeColouring } from "./colours.js";
-import { decodeDocument } from "./decode.js";
+import { attachGenealogy, decodeGenealogyBlobs, decodePoses, pageData } from "./decode.js";
 import { distanceDensity, timeBinOfFrame } from "./density.js";
 import { FoodTimeline } from "./food.js";
 import { LinkFinder } from "./links.js";
@@ -42,7 +45,19 @@ class Viewer {
     this.frameListeners = [];
     this.animationPending = false;
     this.shownClock = "";
-    this.setColouring(COLOUR_MODES.includes(options.colour) ? options.colour : "state");
+    this.wantedColour = COLOUR_MODES.includes(options.colour) ? options.colour : "state";
+    this.setColouring("state");
+  }
+
+  get loaded() { return this.run.genome !== null; }
+
+  // The second stage of loading is in: genomes, energy, births.
+  onGenealogy() {
+    this.setColouring(this.wantedColour);
+    byId("colour-mode").value = this.colouring.mode;
+    this.panel.refresh();
+    this.tree = new TreeView(byId("tree"), this.run, SIDE_PANEL_WIDTH, 220);
+    this.render(this.playback.frame);
   }
 
   // --- drawing ---------------------------------------------------------------------------
@@ -119,7 +134,7 @@ class Viewer {
   // --- state changes ---------------------------------------------------------------------
 
   setColouring(mode) {
-    this.colouring = makeColouring(mode, this.run);
+    this.colouring = makeColouring(this.loaded ? mode : "state", this.run);
     this.renderLegend(mode);
   }
 
@@ -171,7 +186,6 @@ class Viewer {
 
   buildPanels() {
     const { run, meta } = this;
-    this.tree = new TreeView(byId("tree"), run, SIDE_PANEL_WIDTH, 220);
     this.charts = makeIndicatorCharts(byId("charts"), meta, SIDE_PANEL_WIDTH);
     const sunless = Number.isNaN(this.sun.x[0]) && this.sun.x.every(Number.isNaN);
     if (sunless) {
@@ -192,6 +206,7 @@ class Viewer {
       frameIndex: () => this.playback.frame,
       selectRobot: (robot) => { this.select(robot); return this.panel.lineageIds(); },
       selectedLineage: () => this.panel.lineageIds(),
+      isLoaded: () => this.loaded,
       arenaToClient: (x, y) => this.arena.arenaToClient(x, y),
       // Not in the test contract: where robot r is at the cursor, in arena coordinates.
       robotPosition: (r) => ({ x: this.run.x[r * this.run.frames + this.playback.frame],
@@ -200,7 +215,8 @@ class Viewer {
     };
   }
 
-  // Plays for `ms` milliseconds and resolves to {fps, frames} from requestAnimationFrame stamps.
+  // Plays for `ms` milliseconds and resolves to {fps, frames, worstMs} from the
+  // requestAnimationFrame stamps (worstMs: the longest interval between two of them).
   measureFps(ms) {
     return new Promise((resolve) => {
       const stamps = [];
@@ -212,7 +228,9 @@ class Viewer {
         this.playback.pause();
         this.updatePlayButton();
         const frames = stamps.length - 1;
-        resolve({ fps: frames > 0 ? (frames * 1000) / (now - stamps[0]) : 0, frames });
+        let worstMs = 0;
+        for (let k = 1; k < stamps.length; k++) worstMs = Math.max(worstMs, stamps[k] - stamps[k - 1]);
+        resolve({ fps: frames > 0 ? (frames * 1000) / (now - stamps[0]) : 0, frames, worstMs });
       };
       this.frameListeners.push(listener);
       this.requestDraw();
@@ -279,8 +297,12 @@ function wireArena(viewer) {
   });
   const mode = byId("colour-mode");
   mode.value = viewer.colouring.mode;
-  if (!viewer.run.energy) mode.querySelector('option[value="energy"]').disabled = true;
-  mode.addEventListener("change", () => { viewer.setColouring(mode.value); viewer.render(viewer.playback.frame); });
+  mode.addEventListener("change", () => {
+    viewer.wantedColour = mode.value;
+    viewer.setColouring(mode.value);
+    mode.value = viewer.colouring.mode;
+    viewer.render(viewer.playback.frame);
+  });
   const links = byId("links");
   links.addEventListener("change", () => { viewer.showLinks = links.checked; viewer.render(viewer.playback.frame); });
   byId("save-image").addEventListener("click", () => saveImage(viewer));
@@ -346,23 +368,28 @@ function readOptions() {
 async function start() {
   const timings = { scriptStart: performance.now() };
   const options = readOptions();
-  const run = await decodeDocument(document);
-  timings.decoded = performance.now();
+  const { meta, blobText } = pageData(document);
+  // (Decoding in Web Workers was tried: on this 2-core machine it was no faster than here.)
+  const run = await decodePoses(meta, blobText);
+  timings.posesDecoded = performance.now();
   showHeader(run.meta);
   const viewer = new Viewer(run, options);
   wireLayout(viewer, options.scale);
   wireTimeline(viewer);
   wireKeys(viewer);
   wireArena(viewer);
-  viewer.buildPanels();
-  timings.panels = performance.now();
   viewer.seek(options.frame);
   timings.drawn = performance.now();
-  requestAnimationFrame(() => {
-    timings.firstFrame = performance.now();
-    window.medeaView = { ...viewer.hooks(), firstFrameMs: timings.firstFrame, timings };
-    document.body.dataset.ready = "1";
-  });
+  await new Promise((resolve) => requestAnimationFrame(resolve));
+  timings.firstFrame = performance.now();
+  window.medeaView = { ...viewer.hooks(), firstFrameMs: timings.firstFrame, timings };
+  document.body.dataset.ready = "1";
+
+  viewer.buildPanels();
+  attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
+  viewer.onGenealogy();
+  timings.loaded = performance.now();
+  document.body.dataset.loaded = "1";
 }
 
 start().catch((error) => {

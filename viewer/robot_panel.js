@@ -26,6 +26,9 @@ export class RobotPanel {
   // The lineage shown, as genome ids: the robot's genome first, its root last.
   lineageIds() { return this.ids.slice(); }
 
+  // Shows the lineage again (the genealogy has just been decoded).
+  refresh() { this.row = -2; this.robot = -1; }
+
   show(robot, frame) {
     const { run } = this;
     if (robot < 0) {
@@ -33,7 +36,7 @@ export class RobotPanel {
       return;
     }
     const k = robot * run.frames + frame;
-    const row = run.genome[k];
+    const row = run.genome ? run.genome[k] : -3;
     const palette = run.meta.palette;
     let info = `robot ${robot} · ${palette.state_names[run.state[k]]}`;
     if (run.energy) info += ` · energy ${Math.round((run.energy[k] / 255) * run.meta.energy.max)}`;
@@ -42,6 +45,11 @@ export class RobotPanel {
     if (robot === this.robot && row === this.row) return;
     this.robot = robot;
     this.row = row;
+    if (row === -3) {
+      this.ids = [];
+      this.nodes.lineage.replaceChildren(element("li", "lineage-none", "decoding the genealogy…"));
+      return;
+    }
     this.showLineage(row);
     this.showWeights(row);
   }
