@@ -121,10 +121,16 @@ export function legendOf(mode, run) {
     return palette.state.map((colour, k) => ({ label: palette.state_names[k], colour }));
   }
   if (mode === "lineage") {
-    const branches = meta.genealogy.branches.map((row, b) => ({
-      label: `branch ${b} (genome ${run.births.id[row]})`, colour: branchColour(palette, b),
-    }));
-    return [...branches, { label: "no branch / no genome", colour: palette.no_branch }];
+    // Colours repeat every palette.branches.length branches: one swatch per colour in use,
+    // naming its branches (and the top genome when there is only one).
+    const tops = meta.genealogy.branches, n = palette.branches.length;
+    const entries = palette.branches.slice(0, Math.min(n, tops.length)).map((colour, k) => {
+      const same = tops.map((_, b) => b).filter((b) => b % n === k);
+      const label = same.length === 1 ? `branch ${k} (genome ${run.births.id[tops[k]]})`
+                                      : `branches ${same.slice(0, 4).join(", ")}${same.length > 4 ? ", …" : ""}`;
+      return { label, colour };
+    });
+    return [...entries, { label: "no branch / no genome", colour: palette.no_branch }];
   }
   const ramp = mode === "sigma"
     ? { ramp: palette.ramp, low: `σ ${meta.sigma.min}`, high: `σ ${meta.sigma.max}`, log: true }

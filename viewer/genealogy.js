@@ -72,17 +72,22 @@ export function parseNewick(text) {
   return roots;
 }
 
-// A rectangular layout: x is the distance from the tree's root along branch lengths (a missing
-// length counts 1 below a root), y the leaf order, an inner node halfway between its first and
-// last child. Trees of a forest sit one below the other. Returns flat arrays over nodes in
-// depth-first order: label, x, y, parent (-1 for a root), and the extents.
-export function layoutTree(roots) {
+// A rectangular layout: x is depthOf(label) when it knows the node (the births table's
+// generation depth, which lines the trees of a forest up by generation), else the distance from
+// the tree's root along branch lengths (a missing length counts 1 below a root); y is the leaf
+// order, an inner node halfway between its first and last child. Trees of a forest sit one
+// below the other. Returns flat arrays over nodes in depth-first order: label, x, y, parent (-1
+// for a root), and the extents.
+export function layoutTree(roots, depthOf = () => undefined) {
   const label = [], x = [], y = [], parent = [];
-  let leaves = 0, maxX = 0;
-  const place = (node, up, atX) => {
+  let leaves = 0, maxX = 0, minX = Infinity;
+  const place = (node, up, lengthX) => {
+    const known = depthOf(node.label);
+    const atX = known === undefined ? lengthX : known;
     const id = label.length;
     label.push(node.label); x.push(atX); y.push(0); parent.push(up);
     maxX = Math.max(maxX, atX);
+    minX = Math.min(minX, atX);
     if (!node.children.length) {
       y[id] = leaves++;
     } else {
@@ -94,7 +99,7 @@ export function layoutTree(roots) {
   // Iterative depth would be safer for very deep trees, but elided unary ancestors keep the
   // tree's depth at most the number of branchings, well within the call stack.
   for (const root of roots) place(root, -1, 0);
-  return { label, x, y, parent, leaves, maxX, count: label.length };
+  return { label, x, y, parent, leaves, minX: label.length ? minX : 0, maxX, count: label.length };
 }
 
 // The node to highlight for a lineage (genome ids, the genome first): the first id of the

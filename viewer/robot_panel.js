@@ -79,9 +79,9 @@ export class RobotPanel {
       const item = element("li", "lineage-row");
       item.append(element("span", "lineage-id", String(births.id[r])));
       const step = births.time[r] / unitsPerStep;
-      const details = `gen ${births.depth[r]} · step ${step} · σ ${births.sigma[r].toPrecision(3)}` +
-                      ` · robot ${births.robot[r]} · ${BIRTH_CAUSES[births.cause[r]] ?? "?"}`;
-      item.append(element("span", "lineage-details", details));
+      item.append(element("span", "lineage-details",
+                          `gen ${births.depth[r]} · step ${step} · σ ${births.sigma[r].toPrecision(3)}`));
+      item.title = `born on robot ${births.robot[r]} by ${BIRTH_CAUSES[births.cause[r]] ?? "?"}`;
       list.append(item);
     }
     const root = rows[rows.length - 1];

@@ -10,9 +10,13 @@ export class TreeView {
     this.canvas = canvas;
     this.run = run;
     const text = run.meta.genealogy ? run.meta.genealogy.newick : "";
-    this.layout = layoutTree(parseNewick(text || ""));
     const rowOfId = new Map();
     for (let row = 0; row < run.births.count; row++) rowOfId.set(String(run.births.id[row]), row);
+    const depthOf = (label) => {
+      const row = rowOfId.get(label);
+      return row === undefined ? undefined : run.births.depth[row];
+    };
+    this.layout = layoutTree(parseNewick(text || ""), depthOf);
     // Each node's colour: the branch of its genome.
     this.colour = this.layout.label.map((label) => {
       const row = rowOfId.get(label);
@@ -41,7 +45,7 @@ export class TreeView {
 
   draw(node) {
     const ctx = this.canvas.getContext("2d");
-    const { label, x, y, parent, leaves, maxX, count } = this.layout;
+    const { label, x, y, parent, leaves, minX, maxX, count } = this.layout;
     ctx.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
     ctx.fillStyle = "#fff";
     ctx.fillRect(0, 0, this.w, this.h);
@@ -51,10 +55,15 @@ export class TreeView {
       ctx.fillText("Nobody is alive at the end: no tree.", 8, 20);
       return;
     }
-    const pad = 10;
-    const sx = (this.w - 2 * pad) / Math.max(maxX, 1);
-    const sy = (this.h - 2 * pad) / Math.max(leaves - 1, 1);
-    const X = (k) => pad + x[k] * sx, Y = (k) => pad + y[k] * sy;
+    const pad = 10, bottom = 16;
+    const sx = (this.w - 2 * pad) / Math.max(maxX - minX, 1);
+    const sy = (this.h - pad - bottom) / Math.max(leaves - 1, 1);
+    const X = (k) => pad + (x[k] - minX) * sx, Y = (k) => pad + y[k] * sy;
+    ctx.fillStyle = "#666";
+    ctx.textAlign = "left";
+    ctx.fillText(`generation depth ${minX}`, pad, this.h - 4);
+    ctx.textAlign = "right";
+    ctx.fillText(`${maxX}`, this.w - pad, this.h - 4);
     const marks = branchMarks(this.layout, node);
     const selected = node >= 0;
     // Edges: a vertical drop at the parent's depth, then across to the child.

@@ -73,4 +73,10 @@ test("legends name the states and the branches with their top genomes", () => {
   assert.deepEqual(legendOf("lineage", run).map((e) => [e.label, e.colour]),
                    [["branch 0 (genome 10)", "#1f77b4"], ["branch 1 (genome 11)", "#ff7f0e"],
                     ["no branch / no genome", "#b9bec7"]]);
+  // 23 branches over 10 colours: a swatch per colour, naming the branches that share it.
+  const many = { ...run, meta: { ...run.meta, genealogy: { branches: Array.from({ length: 23 }, (_, b) => b % 9) } } };
+  const labels = legendOf("lineage", many).map((e) => e.label);
+  assert.equal(labels.length, 11);
+  assert.equal(labels[0], "branches 0, 10, 20");
+  assert.equal(labels[3], "branches 3, 13");
 });

@@ -50,6 +50,15 @@ test("the tree layout puts leaves in order and depths by branch length", () => {
   assert.equal(layout.parent[layout.label.indexOf("22")], layout.label.indexOf("11"));
 });
 
+test("the layout lines nodes up by generation depth when it knows them", () => {
+  // Genome 11 elided nothing, but say the tree starts at depth 5 (its root's ancestors elided).
+  const depth = new Map([["0", 5], ["11", 6], ["21", 7], ["22", 7], ["20", 7]]);
+  const layout = layoutTree(parseNewick(meta.genealogy.newick), (label) => depth.get(label));
+  assert.deepEqual(layout.x, [5, 6, 7, 7, 7]);
+  assert.equal(layout.minX, 5);
+  assert.equal(layout.maxX, 7);
+});
+
 test("a lineage highlights its branch: the path to the root and the subtree below", () => {
   const layout = layoutTree(parseNewick(meta.genealogy.newick));
   const marked = (ids) => {
