@@ -4,7 +4,8 @@
 // Robots are drawn in one batch per frame, never a DOM node or a path per robot: the
 // background (walls, obstacles, food, the sun) is drawn with the canvas API only when it
 // changes and kept as pixels; each frame copies it, writes every robot's sprite into the copy
-// (robot_sprites.js) and puts it on the canvas; links, rays and the selection go on top.
+// (robot_sprites.js) and puts it on the canvas (radio links, when shown, under the robots);
+// rays and the selection go on top.
 
 import { FOOD_AWAY, FOOD_PRESENT } from "./food.js";
 import { SpriteAtlas } from "./robot_sprites.js";
@@ -127,11 +128,18 @@ export class ArenaView {
   draw(scene) {
     const ctx = this.ctx;
     this.updateBackground(scene.sun, scene.food);
-    this.frameImage.data.set(this.background.data);
+    if (scene.links) {
+      // Links go under the robots: drawn over the background, then read back as the frame.
+      ctx.putImageData(this.background, 0, 0);
+      this.setArenaTransform();
+      this.drawLinks(scene.links);
+      this.frameImage = ctx.getImageData(0, 0, this.canvas.width, this.canvas.height);
+    } else {
+      this.frameImage.data.set(this.background.data);
+    }
     this.drawRobots(scene.frame, scene.colouring, scene.buckets);
     ctx.putImageData(this.frameImage, 0, 0);
     this.setArenaTransform();
-    if (scene.links) this.drawLinks(scene.links);
     if (scene.selected >= 0) this.drawSelection(scene.frame, scene.selected, scene.rays);
   }
 
@@ -189,7 +197,7 @@ export class ArenaView {
       ctx.moveTo(px[a], py[a]);
       ctx.lineTo(px[b], py[b]);
     }
-    ctx.globalAlpha = 0.55;
+    ctx.globalAlpha = 0.6;
     ctx.strokeStyle = this.meta.palette.radio;
     ctx.lineWidth = 1 / this.scale;
     ctx.stroke();
