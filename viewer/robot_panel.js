@@ -26,6 +26,9 @@ export class RobotPanel {
   // The lineage shown, as genome ids: the robot's genome first, its root last.
   lineageIds() { return this.ids.slice(); }
 
+  // Shows the lineage again (the genealogy has just been decoded).
+  refresh() { this.row = -2; this.robot = -1; }
+
   show(robot, frame) {
     const { run } = this;
     if (robot < 0) {
@@ -33,7 +36,7 @@ export class RobotPanel {
       return;
     }
     const k = robot * run.frames + frame;
-    const row = run.genome[k];
+    const row = run.genome ? run.genome[k] : -3;
     const palette = run.meta.palette;
     let info = `robot ${robot} · ${palette.state_names[run.state[k]]}`;
     if (run.energy) info += ` · energy ${Math.round((run.energy[k] / 255) * run.meta.energy.max)}`;
@@ -42,6 +45,11 @@ export class RobotPanel {
     if (robot === this.robot && row === this.row) return;
     this.robot = robot;
     this.row = row;
+    if (row === -3) {
+      this.ids = [];
+      this.nodes.lineage.replaceChildren(element("li", "lineage-none", "decoding the genealogy…"));
+      return;
+    }
     this.showLineage(row);
     this.showWeights(row);
   }
@@ -71,9 +79,9 @@ export class RobotPanel {
       const item = element("li", "lineage-row");
       item.append(element("span", "lineage-id", String(births.id[r])));
       const step = births.time[r] / unitsPerStep;
-      const details = `gen ${births.depth[r]} · step ${step} · σ ${births.sigma[r].toPrecision(3)}` +
-                      ` · robot ${births.robot[r]} · ${BIRTH_CAUSES[births.cause[r]] ?? "?"}`;
-      item.append(element("span", "lineage-details", details));
+      item.append(element("span", "lineage-details",
+                          `gen ${births.depth[r]} · step ${step} · σ ${births.sigma[r].toPrecision(3)}`));
+      item.title = `born on robot ${births.robot[r]} by ${BIRTH_CAUSES[births.cause[r]] ?? "?"}`;
       list.append(item);
     }
     const root = rows[rows.length - 1];
