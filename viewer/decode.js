@@ -104,24 +104,25 @@ export async function decodeBlob(meta, name, base64Text) {
   return typedView(bytes, spec.type, spec.length, name);
 }
 
-// Positions: running sum modulo 2^16 along each robot's frames, then divided by `scale`.
-export function undeltaUint16(deltas, robots, frames, scale) {
+// Positions: per robot, the running sum of its differences from its start code, modulo
+// `modulus` (2^16 for positions), divided by `scale`. Differences come as int8 or int16.
+export function undeltaUint16(deltas, starts, robots, frames, scale, modulus = 65536) {
   const out = new Float32Array(robots * frames);
-  const inv = 1 / scale;
+  const inv = 1 / scale, mask = modulus - 1;
   for (let r = 0; r < robots; r++) {
     const base = r * frames;
-    let q = 0;
+    let q = starts[r];
     for (let i = 0; i < frames; i++) {
-      q = (q + deltas[base + i]) & 0xffff;
+      q = (q + deltas[base + i]) & mask;
       out[base + i] = q * inv;
     }
   }
   return out;
 }
 
-// Headings in radians, [0, 2 pi): the same running sum, with 65536 steps to a turn.
-export function undeltaHeading(deltas, robots, frames) {
-  return undeltaUint16(deltas, robots, frames, 65536 / (2 * Math.PI));
+// Headings in radians, [0, 2 pi): the same running sum, with `steps` codes to a turn.
+export function undeltaHeading(deltas, starts, robots, frames, steps) {
+  return undeltaUint16(deltas, starts, robots, frames, steps / (2 * Math.PI), steps);
 }
 
 // Genome rows: ordinary int32 running sums per robot.
@@ -170,16 +171,17 @@ async function decodeBlobs(meta, names, blobText) {
 export async function decodePoses(meta, blobText) {
   checkMeta(meta);
   const robots = meta.robots.count, frames = meta.frames.count;
-  const names = ["x", "y", "heading", "state"];
+  const names = ["x", "y", "heading", "x_start", "y_start", "heading_start", "state"];
   if (meta.food) names.push("food_item", "food_from", "food_to");
   const raw = await decodeBlobs(meta, names, blobText);
   const scale = meta.quant.pos_scale;
   return {
     meta, robots, frames,
     times: Float64Array.from(meta.frames.times),
-    x: undeltaUint16(raw.x, robots, frames, scale),
-    y: undeltaUint16(raw.y, robots, frames, scale),
-    heading: undeltaHeading(raw.heading, robots, frames),
+    x: undeltaUint16(raw.x, raw.x_start, robots, frames, scale),
+    y: undeltaUint16(raw.y, raw.y_start, robots, frames, scale),
+    heading: undeltaHeading(raw.heading, raw.heading_start, robots, frames,
+                            meta.quant.heading_steps),
     state: raw.state,
     genome: null, energy: null, births: null,
     food: meta.food ? { item: raw.food_item, from: raw.food_from, to: raw.food_to } : null,

@@ -43,17 +43,23 @@ test("a blob decodes to its typed array", async () => {
   await assert.rejects(decodeBlob(meta, "weights", blob(values)), /not described/);
 });
 
-test("positions: running sum modulo 2^16, robot-major, divided by pos_scale", () => {
+test("positions: running sum from the start code modulo 2^16, robot-major, / pos_scale", () => {
   // Robot 0: codes 0, 96, 65535, 32 (wraps past 65535); robot 1: 640, 640, 0, 1.
-  const deltas = Int16Array.from([0, 96, -97, 33, 640, 0, -640, 1]);
-  const x = undeltaUint16(deltas, 2, 4, 64);
+  const deltas = Int16Array.from([0, 96, -97, 33, 0, 0, -640, 1]);
+  const x = undeltaUint16(deltas, Uint16Array.from([0, 640]), 2, 4, 64);
   assert.deepEqual(Array.from(x), [0, 1.5, 65535 / 64, 0.5, 10, 10, 0, 1 / 64]);
+  // int8 differences decode the same way.
+  const narrow = undeltaUint16(Int8Array.from([0, 5, -6, 1]), Uint16Array.from([65534]), 1, 4, 1);
+  assert.deepEqual(Array.from(narrow), [65534, 3, 65533, 65534]);
 });
 
-test("headings: 65536 steps to a turn, in [0, 2 pi)", () => {
-  const h = undeltaHeading(Int16Array.from([16384, -32768, -32768, -16384]), 1, 4);
-  const expected = [Math.PI / 2, 3 * Math.PI / 2, Math.PI / 2, 0];
+test("headings: heading_steps codes to a turn, in [0, 2 pi)", () => {
+  const h = undeltaHeading(Int8Array.from([0, 127, -1, 2]), Uint16Array.from([256]), 1, 4, 1024);
+  const expected = [Math.PI / 2, (383 / 1024) * 2 * Math.PI, (382 / 1024) * 2 * Math.PI,
+                    (384 / 1024) * 2 * Math.PI];
   expected.forEach((v, i) => assert.ok(Math.abs(h[i] - v) < 1e-6, `frame ${i}: ${h[i]}`));
+  const wrapped = undeltaHeading(Int8Array.from([0, 3]), Uint16Array.from([1022]), 1, 2, 1024);
+  assert.ok(Math.abs(wrapped[1] - (1 / 1024) * 2 * Math.PI) < 1e-6);  // 1022 + 3 wraps to 1
 });
 
 test("genomes: ordinary int32 running sums per robot", () => {
@@ -72,7 +78,9 @@ test("a whole run decodes back to what was encoded", async () => {
     assert.ok(Math.abs(decoded.x[k] - run.x[k]) <= step / 2 + 1e-9, `x[${k}]`);
     assert.ok(Math.abs(decoded.y[k] - run.y[k]) <= step / 2 + 1e-9, `y[${k}]`);
     const dh = Math.abs(decoded.heading[k] - run.heading[k]);
-    assert.ok(Math.min(dh, 2 * Math.PI - dh) < 1e-4, `heading[${k}]`);
+    // Within half a heading step of the encoded value.
+    assert.ok(Math.min(dh, 2 * Math.PI - dh) <= Math.PI / run.meta.quant.heading_steps + 1e-6,
+              `heading[${k}]`);
   }
   assert.deepEqual(Array.from(decoded.genome), Array.from(run.genome));
   assert.deepEqual(Array.from(decoded.state), Array.from(run.state));
@@ -90,8 +98,9 @@ test("decodeRun refuses another format or a missing or short blob", async () => 
   await assert.rejects(decodeRun({ ...page.meta, format: 2 }, text), /format 2 is not 1/);
   await assert.rejects(decodeRun(page.meta, (n) => (n === "state" ? null : text(n))),
                        /no blob state/);
-  const short = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int16", length: 14 } } };
-  await assert.rejects(decodeRun(short, text), /x: more than the 28 bytes expected/);
-  const long = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int16", length: 16 } } };
-  await assert.rejects(decodeRun(long, text), /x: 30 bytes inflated, expected 16 x int16/);
+  assert.equal(page.meta.blobs.x.type, "int8");  // small steps: one byte per difference
+  const short = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int8", length: 14 } } };
+  await assert.rejects(decodeRun(short, text), /x: more than the 14 bytes expected/);
+  const long = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int8", length: 16 } } };
+  await assert.rejects(decodeRun(long, text), /x: 15 bytes inflated, expected 16 x int8/);
 });

@@ -49,7 +49,7 @@ export function smallRun() {
       energy: { max: 100 },
       sigma: { min: 0.01, max: 0.5 },
       frames: { count: frames, every: 1, first: 0, times: [0, 1000, 2000, 3000, 4000] },
-      quant: { pos_scale: 64 },
+      quant: { pos_scale: 64, heading_steps: 1024 },
       weights: { count: 2, scale: 0.001, names: ["proximity_0->translation", "bias->rotation"] },
       genealogy: { extant: [6, 7, 8], branches: [3, 4], newick: "((21:1,22:1)11:1,20:2)0;\n" },
       indicators: {

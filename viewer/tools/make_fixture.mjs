@@ -198,7 +198,7 @@ function pageRun(sim, o) {
       energy: { max: 800 },
       sigma: { min: 0.01, max: 0.5 },
       frames: { count: frames, every: o.every, first: 0, times },
-      quant: { pos_scale: Math.floor(65535 / Math.max(o.width, o.height) * 100) / 100 },
+      quant: { pos_scale: Math.min(8, 65535 / Math.max(o.width, o.height)), heading_steps: 1024 },
       weights: { count: WEIGHT_COUNT, scale: WEIGHT_SCALE,
                  names: Array.from({ length: WEIGHT_COUNT }, (_, k) => k < 64 ? `input_${k % 16}->hidden_${k >> 4}` : `bias->out_${k - 64}`) },
       genealogy: { extant, branches: tops, newick: extantNewick(sim.births.parent, sim.births.id, sim.births.depth, extant) },

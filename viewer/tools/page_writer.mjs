@@ -14,18 +14,23 @@ export function blobText(array) {
   return gzipSync(bytes, { level: 6 }).toString("base64").replace(/.{76}/g, "$&\n");
 }
 
-// Robot-major absolute 16-bit codes -> per-robot differences modulo 2^16, as int16.
-export function deltaUint16(codes, robots, frames) {
-  const out = new Int16Array(robots * frames);
+// Robot-major absolute codes -> { deltas, starts }: per robot, the start code and the
+// differences from one frame to the next modulo `modulus` (element 0 is 0), as int8 when every
+// difference fits, else int16 (as `medea view` writes them).
+export function deltaCodes(codes, robots, frames, modulus = 65536) {
+  const wide = new Int16Array(robots * frames);
+  const starts = new Uint16Array(robots);
+  let fitsInt8 = true;
   for (let r = 0; r < robots; r++) {
-    let prev = 0;
-    for (let i = 0; i < frames; i++) {
-      const q = codes[r * frames + i] & 0xffff;
-      out[r * frames + i] = ((q - prev) << 16) >> 16;
-      prev = q;
+    starts[r] = codes[r * frames] & (modulus - 1);
+    for (let i = 1; i < frames; i++) {
+      let d = (codes[r * frames + i] - codes[r * frames + i - 1]) & (modulus - 1);
+      if (d >= modulus / 2) d -= modulus;
+      wide[r * frames + i] = d;
+      if (d < -128 || d > 127) fitsInt8 = false;
     }
   }
-  return out;
+  return { deltas: fitsInt8 ? Int8Array.from(wide) : wide, starts };
 }
 
 export function deltaInt32(values, robots, frames) {
@@ -44,8 +49,8 @@ export function quantisePositions(values, scale) {
   return Uint16Array.from(values, (v) => Math.round(v * scale) & 0xffff);
 }
 
-export function quantiseHeadings(values) {
-  return Uint16Array.from(values, (h) => Math.round((h / (2 * Math.PI)) * 65536) & 0xffff);
+export function quantiseHeadings(values, steps) {
+  return Uint16Array.from(values, (h) => Math.round((h / (2 * Math.PI)) * steps) & (steps - 1));
 }
 
 // run: { meta (without blobs), x, y, heading (Float64Array robot-major), state (Uint8Array),
@@ -53,11 +58,13 @@ export function quantiseHeadings(values) {
 // Returns { meta, blobs: {name: base64 text} }.
 export function encodeRun(run) {
   const robots = run.meta.robots.count, frames = run.meta.frames.count;
-  const scale = run.meta.quant.pos_scale;
+  const { pos_scale: scale, heading_steps: steps } = run.meta.quant;
+  const x = deltaCodes(quantisePositions(run.x, scale), robots, frames);
+  const y = deltaCodes(quantisePositions(run.y, scale), robots, frames);
+  const heading = deltaCodes(quantiseHeadings(run.heading, steps), robots, frames, steps);
   const arrays = {
-    x: deltaUint16(quantisePositions(run.x, scale), robots, frames),
-    y: deltaUint16(quantisePositions(run.y, scale), robots, frames),
-    heading: deltaUint16(quantiseHeadings(run.heading), robots, frames),
+    x: x.deltas, x_start: x.starts, y: y.deltas, y_start: y.starts,
+    heading: heading.deltas, heading_start: heading.starts,
     state: run.state,
     genome: deltaInt32(run.genome, robots, frames),
     birth_id: Float64Array.from(run.births.id),
