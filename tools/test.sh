@@ -5,6 +5,8 @@
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
 #     genealogy and battle) and the
 #     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
+#     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
+#     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
 #  4. sweeps end to end (tests/sweep: kill and resume, a failing point, plots) on both builds,
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
 #  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
@@ -24,6 +26,10 @@ tests/cli/run_cli_tests.sh build/cli/medea
 tests/cli/genealogy_cli_tests.sh build/cli/medea
 echo "== golden files"
 tests/golden/run_golden.sh build/cli/medea
+echo "== the replay page: medea view and frame, the page's unit tests, the page in Chromium"
+tests/cli/view_cli_tests.sh build/cli/medea
+(cd viewer && node --test tests/)
+node tests/viewer/browser_test.mjs build/cli/medea
 echo "== sweeps"
 tests/sweep/run_sweep_tests.sh build/cli/medea
 echo "== sweep through SLURM (single node on localhost)"
@@ -36,6 +42,7 @@ ctest --test-dir build-asan --output-on-failure -j "$jobs"
 tests/cli/run_cli_tests.sh build-asan/cli/medea
 tests/cli/genealogy_cli_tests.sh build-asan/cli/medea
 tests/golden/run_golden.sh build-asan/cli/medea
+tests/cli/view_cli_tests.sh build-asan/cli/medea
 tests/sweep/run_sweep_tests.sh build-asan/cli/medea
 
 echo "== determinism across builds (gcc -O0, clang -O3 -march=native)"
