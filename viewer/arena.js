@@ -13,6 +13,18 @@ import { SpriteAtlas } from "./robot_sprites.js";
 // Canvas pixels around the arena, where the border walls are drawn.
 const ARENA_MARGIN = 6;
 
+// The robot nearest (px, py) at `frame` among those within `reach` of it (arena units), or -1.
+export function nearestRobot(run, frame, px, py, reach) {
+  const { x, y, robots, frames } = run;
+  let best = -1, bestD2 = reach * reach;
+  for (let r = 0; r < robots; r++) {
+    const dx = x[r * frames + frame] - px, dy = y[r * frames + frame] - py;
+    const d2 = dx * dx + dy * dy;
+    if (d2 <= bestD2) { best = r; bestD2 = d2; }
+  }
+  return best;
+}
+
 export class ArenaView {
   // fixedScale: canvas pixels per arena pixel, or null to fit the canvas's box.
   constructor(canvas, run, fixedScale) {
@@ -80,15 +92,8 @@ export class ArenaView {
   // The nearest robot to a client point within its radius plus 3 CSS pixels, or -1.
   robotAt(clientX, clientY, frame) {
     const p = this.clientToArena(clientX, clientY);
-    const { x, y, robots, frames } = this.run;
     const reach = this.meta.robots.radius + (3 * this.pixelRatio) / this.scale;
-    let best = -1, bestD2 = reach * reach;
-    for (let r = 0; r < robots; r++) {
-      const dx = x[r * frames + frame] - p.x, dy = y[r * frames + frame] - p.y;
-      const d2 = dx * dx + dy * dy;
-      if (d2 <= bestD2) { best = r; bestD2 = d2; }
-    }
-    return best;
+    return nearestRobot(this.run, frame, p.x, p.y, reach);
   }
 
   drawStatic(w, h) {

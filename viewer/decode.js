@@ -124,9 +124,9 @@ export function undeltaHeading(deltas, robots, frames) {
   return undeltaUint16(deltas, robots, frames, 65536 / (2 * Math.PI));
 }
 
-// Genome rows: ordinary int32 running sums per robot.
+// Genome rows: ordinary int32 running sums per robot, in place (the deltas are not kept).
 export function undeltaInt32(deltas, robots, frames) {
-  const out = new Int32Array(robots * frames);
+  const out = deltas;
   for (let r = 0; r < robots; r++) {
     const base = r * frames;
     let g = 0;

@@ -25,6 +25,7 @@ import { TreeView } from "./tree_view.js";
 
 const byId = (id) => document.getElementById(id);
 const SIDE_PANEL_WIDTH = 360;
+const DOM_INTERVAL_MS = 100;
 
 class Viewer {
   constructor(run, options) {
@@ -45,6 +46,7 @@ class Viewer {
     this.frameListeners = [];
     this.animationPending = false;
     this.shownClock = "";
+    this.domUpdatedAt = -Infinity;
     this.wantedColour = COLOUR_MODES.includes(options.colour) ? options.colour : "state";
     this.setColouring("state");
   }
@@ -94,15 +96,20 @@ class Viewer {
     return castRays(world, robots, robot, run.heading[robot * run.frames + frame]);
   }
 
-  // The time line, the panels' cursors and the selected robot's panel.
+  // The time line, the panels' cursors and the selected robot's panel. While playing, the
+  // page's text and controls follow at most every DOM_INTERVAL_MS (text changing at 60 Hz is
+  // unreadable, and each change lays out and repaints the page); paused, at once.
   followCursor(frame) {
+    const now = performance.now();
+    if (this.playback.playing && now - this.domUpdatedAt < DOM_INTERVAL_MS) return;
+    this.domUpdatedAt = now;
     const { meta, run } = this;
     const t = run.times[frame];
     byId("scrub").value = String(frame);
-    const generation = generationOfTime(meta, t);
-    const clock = `step ${stepOfFrame(meta, run.times, frame)} of ${meta.time.end_time / meta.time.units_per_step}` +
-                  ` · generation ${generation} of ${meta.time.generations}` +
-                  (meta.time.seconds_per_step ? ` · ${(stepOfFrame(meta, run.times, frame) * meta.time.seconds_per_step).toFixed(1)} s` : "") +
+    const step = stepOfFrame(meta, run.times, frame);
+    const clock = `step ${step} of ${meta.time.end_time / meta.time.units_per_step}` +
+                  ` · generation ${generationOfTime(meta, t)} of ${meta.time.generations}` +
+                  (meta.time.seconds_per_step ? ` · ${(step * meta.time.seconds_per_step).toFixed(1)} s` : "") +
                   ` · frame ${frame}`;
     if (clock !== this.shownClock) {
       byId("clock").textContent = clock;
@@ -140,11 +147,13 @@ class Viewer {
 
   select(robot) {
     this.selected = robot >= 0 && robot < this.run.robots ? robot : -1;
+    this.domUpdatedAt = -Infinity;
     this.render(this.playback.frame);
   }
 
   seek(frame) {
     this.playback.seek(frame);
+    this.domUpdatedAt = -Infinity;
     this.render(this.playback.frame);
     this.updatePlayButton();
   }
@@ -152,7 +161,7 @@ class Viewer {
   togglePlay() {
     this.playback.toggle(performance.now());
     this.updatePlayButton();
-    if (this.playback.playing) this.requestDraw();
+    if (this.playback.playing) this.requestDraw(); else this.followCursor(this.playback.frame);
   }
 
   updatePlayButton() {
@@ -227,6 +236,7 @@ class Viewer {
         this.frameListeners.splice(this.frameListeners.indexOf(listener), 1);
         this.playback.pause();
         this.updatePlayButton();
+        this.followCursor(this.playback.frame);
         const frames = stamps.length - 1;
         let worstMs = 0;
         for (let k = 1; k < stamps.length; k++) worstMs = Math.max(worstMs, stamps[k] - stamps[k - 1]);

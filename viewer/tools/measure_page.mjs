@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // Opens a replay page in headless Chromium and reports what the issue's targets ask: the time
-// to the first frame, frames per second while playing (from requestAnimationFrame stamps), and
-// console errors; it also clicks a robot and prints the lineage the page shows.
+// to the first frame (and to everything decoded), frames per second while playing with robot 0
+// selected (from requestAnimationFrame stamps), and console errors; it clicks robot 0 as a
+// person would and counts the lineage entries the page shows.
 //
 //   node viewer/tools/measure_page.mjs PAGE.html --playwright DIR [--ms 3000] [--scale N]
 //        [--screenshot FILE.png] [--chromium /usr/bin/chromium]
@@ -40,8 +41,10 @@ async function main() {
   page.on("pageerror", (e) => errors.push(String(e)));
   const url = pathToFileURL(resolve(o.page)).href + (o.scale ? `?scale=${o.scale}` : "");
   await page.goto(url);
-  await page.waitForSelector("body[data-ready='1']", { timeout: 60000 });
+  await page.waitForSelector("body[data-ready='1']", { timeout: 120000 });
   const firstFrameMs = await page.evaluate(() => window.medeaView.firstFrameMs);
+  await page.waitForSelector("body[data-loaded='1']", { timeout: 120000 });
+  const loadedMs = await page.evaluate(() => window.medeaView.timings.loaded);
   const frameCount = await page.evaluate(() => window.medeaView.frameCount);
 
   // Click robot 0 at frame 0 the way a person would: at its disc's centre on the screen.
@@ -58,7 +61,9 @@ async function main() {
   if (o.screenshot) await page.screenshot({ path: o.screenshot });
   await browser.close();
   console.log(JSON.stringify({ page: o.page, frameCount, firstFrameMs: Math.round(firstFrameMs),
+                               loadedMs: Math.round(loadedMs),
                                fps: Number(fps.fps.toFixed(1)), frames: fps.frames,
+                               worstFrameMs: Math.round(fps.worstMs),
                                lineageLength: lineage.length, lineageShown: shown.length,
                                consoleErrors: errors }));
   if (errors.length) process.exitCode = 1;
