@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstring>
+
 namespace medea {
 namespace {
 
@@ -16,49 +19,79 @@ std::int32_t WrappedDifference(std::uint32_t a, std::uint32_t b, std::uint32_t m
 
 }  // namespace
 
+namespace {
+
+// Frames per block when turning frame-major columns robot-major: a block's rows stay in cache
+// while every robot's run of it is written.
+constexpr std::size_t kFramesPerBlock = 256;
+
+// Calls visit(r, i, d) for every robot r and frame i >= 1 with d = the wrapped difference from
+// frame i - 1, frame blocks outermost.
+template <typename Visit>
+void ForEachDifference(const std::vector<std::uint16_t>& quantised, std::size_t robots,
+                       std::size_t frames, std::uint32_t modulus, Visit visit) {
+  for (std::size_t first = 1; first < frames; first += kFramesPerBlock) {
+    const std::size_t last = std::min(frames, first + kFramesPerBlock);
+    for (std::size_t r = 0; r < robots; ++r) {
+      for (std::size_t i = first; i < last; ++i) {
+        visit(r, i, WrappedDifference(quantised[(i - 1) * robots + r], quantised[i * robots + r],
+                                      modulus));
+      }
+    }
+  }
+}
+
+template <typename T>
+void Put(std::vector<std::uint8_t>& bytes, std::size_t index, T value) {
+  std::memcpy(bytes.data() + index * sizeof(T), &value, sizeof(T));
+}
+
+}  // namespace
+
 DeltaColumn DeltaCode(std::string name, const std::vector<std::uint16_t>& quantised,
                       std::size_t robots, std::uint32_t modulus) {
   const std::size_t frames = robots == 0 ? 0 : quantised.size() / robots;
-  std::vector<std::int16_t> deltas(quantised.size());
-  std::vector<std::uint16_t> starts(robots, 0);
+  // First pass: the narrowest type every difference fits (any difference fits int16, since the
+  // modulus is at most 2^16). Second pass: the differences, straight into the blob.
   bool fits_int8 = true;
-  for (std::size_t r = 0; r < robots; ++r) {
-    std::int16_t* out = deltas.data() + r * frames;
-    if (frames > 0) {
-      starts[r] = quantised[r];
-      out[0] = 0;
-    }
-    for (std::size_t i = 1; i < frames; ++i) {
-      const std::int32_t d =
-          WrappedDifference(quantised[(i - 1) * robots + r], quantised[i * robots + r], modulus);
-      out[i] = static_cast<std::int16_t>(d);  // in [-2^15, 2^15) for any modulus up to 2^16
-      fits_int8 = fits_int8 && d >= -128 && d <= 127;
-    }
-  }
+  ForEachDifference(quantised, robots, frames, modulus, [&](std::size_t, std::size_t, std::int32_t d) {
+    fits_int8 = fits_int8 && d >= -128 && d <= 127;
+  });
   DeltaColumn column;
-  column.starts = MakeBlob<std::uint16_t>(name + "_start", "uint16", starts);
-  if (fits_int8) {
-    std::vector<std::int8_t> narrow(deltas.begin(), deltas.end());
-    column.deltas = MakeBlob<std::int8_t>(std::move(name), "int8", narrow);
-  } else {
-    column.deltas = MakeBlob<std::int16_t>(std::move(name), "int16", deltas);
-  }
+  const std::size_t width = fits_int8 ? 1 : 2;
+  column.deltas = PageBlob{std::move(name), fits_int8 ? "int8" : "int16", quantised.size(),
+                           std::vector<std::uint8_t>(quantised.size() * width, 0)};
+  std::vector<std::uint8_t>& bytes = column.deltas.bytes;
+  ForEachDifference(quantised, robots, frames, modulus, [&](std::size_t r, std::size_t i, std::int32_t d) {
+    if (fits_int8) {
+      Put(bytes, r * frames + i, static_cast<std::int8_t>(d));
+    } else {
+      Put(bytes, r * frames + i, static_cast<std::int16_t>(d));
+    }
+  });
+  std::vector<std::uint16_t> starts(robots, 0);
+  for (std::size_t r = 0; r < robots && frames > 0; ++r) starts[r] = quantised[r];
+  column.starts = MakeBlob<std::uint16_t>(column.deltas.name + "_start", "uint16", starts);
   return column;
 }
 
 PageBlob DeltaCodeInt32(std::string name, const std::vector<std::int32_t>& values,
                         std::size_t robots) {
   const std::size_t frames = robots == 0 ? 0 : values.size() / robots;
-  std::vector<std::int32_t> deltas(values.size(), 0);
-  for (std::size_t r = 0; r < robots; ++r) {
-    std::int32_t previous = 0;
-    for (std::size_t i = 0; i < frames; ++i) {
-      const std::int32_t v = values[i * robots + r];
-      deltas[r * frames + i] = v - previous;
-      previous = v;
+  PageBlob blob{std::move(name), "int32", values.size(),
+                std::vector<std::uint8_t>(values.size() * sizeof(std::int32_t))};
+  for (std::size_t first = 0; first < frames; first += kFramesPerBlock) {
+    const std::size_t last = std::min(frames, first + kFramesPerBlock);
+    for (std::size_t r = 0; r < robots; ++r) {
+      std::int32_t previous = first == 0 ? 0 : values[(first - 1) * robots + r];
+      for (std::size_t i = first; i < last; ++i) {
+        const std::int32_t v = values[i * robots + r];
+        Put(blob.bytes, r * frames + i, v - previous);
+        previous = v;
+      }
     }
   }
-  return MakeBlob<std::int32_t>(std::move(name), "int32", deltas);
+  return blob;
 }
 
 Result<std::vector<std::uint8_t>> Gzip(std::span<const std::uint8_t> data, int level) {

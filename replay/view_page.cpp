@@ -58,21 +58,20 @@ std::vector<PageBlob> FrameBlobs(const PageData& data, double pos_scale, double 
   blobs.push_back(std::move(heading.deltas));
   blobs.push_back(std::move(heading.starts));
 
-  std::vector<std::uint8_t> state(f.state.size());
-  std::vector<std::uint8_t> energy(f.energy.size());
   const std::size_t frames = f.count();
+  PageBlob state{"state", "uint8", f.state.size(), std::vector<std::uint8_t>(f.state.size())};
+  PageBlob energy{"energy", "uint8", f.energy.size(), std::vector<std::uint8_t>(f.energy.size())};
   for (std::size_t i = 0; i < frames; ++i) {
     for (std::size_t r = 0; r < f.robots; ++r) {
-      state[r * frames + i] = f.state[i * f.robots + r];
+      state.bytes[r * frames + i] = f.state[i * f.robots + r];
       if (!f.energy.empty()) {
-        const double level = f.energy[i * f.robots + r] / energy_max;
-        energy[r * frames + i] =
-            static_cast<std::uint8_t>(std::lround(std::clamp(level, 0.0, 1.0) * 255.0));
+        const double level = std::clamp(f.energy[i * f.robots + r] / energy_max, 0.0, 1.0);
+        energy.bytes[r * frames + i] = static_cast<std::uint8_t>(level * 255.0 + 0.5);
       }
     }
   }
-  blobs.push_back(MakeBlob<std::uint8_t>("state", "uint8", state));
-  if (!f.energy.empty()) blobs.push_back(MakeBlob<std::uint8_t>("energy", "uint8", energy));
+  blobs.push_back(std::move(state));
+  if (!f.energy.empty()) blobs.push_back(std::move(energy));
   blobs.push_back(DeltaCodeInt32("genome", f.genome, f.robots));
   return blobs;
 }
