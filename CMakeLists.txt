@@ -1,6 +1,7 @@
 # medea: deterministic discrete-event simulator of mEDEA swarms.
 # Data flow, one folder each: scenarios/ -> src/ (engine) -> events/ (log) -> replay/ (consumers),
-# with cli/ holding the thin `medea` program that wires them.
+# then runs/ (a scenario run into a directory) and sweep/ (many runs), with cli/ holding the thin
+# `medea` program that wires them.
 cmake_minimum_required(VERSION 3.20)
 # C is declared too: Debian's CapnProto config looks for libatomic through the C compiler.
 project(medea VERSION 0.1.0 LANGUAGES C CXX)
@@ -73,6 +74,8 @@ set(MEDEA_ENGINE_VERSION "${PROJECT_VERSION}")
 add_subdirectory(src)
 add_subdirectory(events)
 add_subdirectory(replay)
+add_subdirectory(runs)
+add_subdirectory(sweep)
 add_subdirectory(cli)
 
 if(MEDEA_BUILD_BENCH)

@@ -10,11 +10,11 @@
 #include "cli/genealogy_command.h"
 #include "cli/replay_commands.h"
 #include "cli/run_command.h"
-#include "cli/sweep_collect.h"
 #include "cli/sweep_command.h"
-#include "cli/sweep_plot.h"
 #include "engine/simulation.h"
 #include "events/event.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_plot.h"
 
 namespace {
 

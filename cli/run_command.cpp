@@ -8,12 +8,12 @@
 #include <fstream>
 #include <ostream>
 
-#include "cli/scenario_files.h"
 #include "engine/simulation.h"
 #include "engine/world.h"
 #include "events/event_sink.h"
 #include "events/log_writer.h"
 #include "replay/indicators.h"
+#include "runs/scenario_files.h"
 #include "scenario/scenario_text.h"
 
 namespace medea {

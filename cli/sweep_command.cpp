@@ -6,11 +6,11 @@
 #include <ostream>
 #include <thread>
 
-#include "cli/scenario_files.h"
-#include "cli/sweep_file.h"
-#include "cli/sweep_layout.h"
-#include "cli/sweep_runner.h"
-#include "cli/sweep_status.h"
+#include "runs/scenario_files.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_layout.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/sweep_status.h"
 
 namespace medea {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep_slurm.h"
+#include "sweep/sweep_slurm.h"
 
 namespace medea {
 

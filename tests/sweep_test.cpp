@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "cli/run_command.h"
-#include "cli/sweep_collect.h"
-#include "cli/sweep_file.h"
-#include "cli/sweep_layout.h"
-#include "cli/sweep_slurm.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_layout.h"
+#include "sweep/sweep_slurm.h"
 
 namespace medea {
 namespace {

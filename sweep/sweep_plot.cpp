@@ -1,4 +1,4 @@
-#include "cli/sweep_plot.h"
+#include "sweep/sweep_plot.h"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -11,9 +11,9 @@
 #include <map>
 #include <ostream>
 
-#include "cli/child_process.h"
-#include "cli/sweep_file.h"
 #include "replay/indicators.h"
+#include "sweep/child_process.h"
+#include "sweep/sweep_file.h"
 
 namespace medea {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/sweep_status.h"
+#include "sweep/sweep_status.h"
 
 #include <signal.h>
 
@@ -10,10 +10,10 @@
 #include <ostream>
 #include <sstream>
 
-#include "cli/child_process.h"
-#include "cli/scenario_files.h"
-#include "cli/sweep_file.h"
-#include "cli/sweep_layout.h"
+#include "runs/scenario_files.h"
+#include "sweep/child_process.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_layout.h"
 
 namespace medea {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/sweep_file.h"
+#include "sweep/sweep_file.h"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -9,7 +9,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "cli/scenario_files.h"
+#include "runs/scenario_files.h"
 #include "scenario/scenario_text.h"
 #include "scenario/toml_describe.h"
 

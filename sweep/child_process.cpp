@@ -1,4 +1,4 @@
-#include "cli/child_process.h"
+#include "sweep/child_process.h"
 
 #include <sys/wait.h>
 #include <unistd.h>

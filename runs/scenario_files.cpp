@@ -1,4 +1,4 @@
-#include "cli/scenario_files.h"
+#include "runs/scenario_files.h"
 
 #include <cerrno>
 #include <cstring>

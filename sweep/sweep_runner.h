@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep_file.h"
+#include "sweep/sweep_file.h"
 
 namespace medea {
 

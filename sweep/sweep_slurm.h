@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep_file.h"
 #include "common/result.h"
+#include "sweep/sweep_file.h"
 
 namespace medea {
 

@@ -1,5 +1,5 @@
 // `medea sweep status DIR`: what a sweep's output directory holds, from its points.csv and the
-// markers each run directory gets (cli/sweep_layout.h), plus the queue if the sweep was
+// markers each run directory gets (sweep/sweep_layout.h), plus the queue if the sweep was
 // submitted to SLURM and squeue is there.
 #pragma once
 

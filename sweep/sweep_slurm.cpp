@@ -1,4 +1,4 @@
-#include "cli/sweep_slurm.h"
+#include "sweep/sweep_slurm.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/child_process.h"
+#include "sweep/child_process.h"
 
 namespace medea {
 

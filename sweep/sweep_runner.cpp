@@ -1,4 +1,4 @@
-#include "cli/sweep_runner.h"
+#include "sweep/sweep_runner.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -19,7 +19,7 @@
 #include <ostream>
 #include <thread>
 
-#include "cli/sweep_layout.h"
+#include "sweep/sweep_layout.h"
 
 namespace medea {
 namespace {

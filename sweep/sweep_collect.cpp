@@ -1,4 +1,4 @@
-#include "cli/sweep_collect.h"
+#include "sweep/sweep_collect.h"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -8,13 +8,13 @@
 #include <fstream>
 #include <ostream>
 
-#include "cli/sweep_file.h"
-#include "cli/sweep_layout.h"
-#include "cli/sweep_status.h"
 #include "replay/genealogy_summary.h"
 #include "replay/genealogy_table.h"
 #include "replay/indicators.h"
 #include "replay/mrca.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_layout.h"
+#include "sweep/sweep_status.h"
 
 namespace medea {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/sweep_layout.h"
+#include "sweep/sweep_layout.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,11 +10,11 @@
 
 #include <fmt/format.h>
 
-#include "cli/scenario_files.h"
-#include "cli/sweep_file.h"
 #include "engine/simulation.h"
 #include "events/log_reader.h"
+#include "runs/scenario_files.h"
 #include "scenario/scenario_text.h"
+#include "sweep/sweep_file.h"
 
 namespace medea {
 

@@ -1,0 +1,15 @@
+# Sweeps (docs/sweeps.md): sweep files, the run layout of a sweep's directory, the local and
+# SLURM runners (each run a `medea run` process), status, collect and plot.
+add_library(medea_sweep STATIC
+  child_process.cpp
+  sweep_collect.cpp
+  sweep_file.cpp
+  sweep_layout.cpp
+  sweep_plot.cpp
+  sweep_runner.cpp
+  sweep_slurm.cpp
+  sweep_status.cpp
+)
+medea_target_defaults(medea_sweep)
+target_link_libraries(medea_sweep
+  PUBLIC medea_runs medea_genealogy medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)
