@@ -1,6 +1,6 @@
-// `medea run`: runs one scenario with one seed, prints a line per generation and writes the
-// outputs into a directory: indicators.csv, scenario.toml and the event log run.mlog
-// (docs/log_format.md), whose header holds everything `medea verify` needs to re-run it.
+// `medea run`: loads a scenario file with its overrides, runs it into a directory
+// (runs/run_to_directory.h: indicators.csv, outcome.csv, scenario.toml and the event log
+// run.mlog), and prints a line per generation, a progress line and a summary.
 #pragma once
 
 #include <cstdint>

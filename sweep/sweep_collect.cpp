@@ -12,6 +12,7 @@
 #include "replay/genealogy_table.h"
 #include "replay/indicators.h"
 #include "replay/mrca.h"
+#include "runs/run_directory.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
 #include "sweep/sweep_status.h"
@@ -29,7 +30,7 @@ struct RunTables {
 
 Result<RunTables> ReadRun(const std::filesystem::path& dir) {
   RunTables run;
-  const std::string csv = (dir / "indicators.csv").string();
+  const std::string csv = (dir / kRunIndicatorsName).string();
   std::ifstream in(csv, std::ios::binary);
   if (!in) return Error{"cannot read " + csv};
   std::getline(in, run.header);
@@ -37,15 +38,14 @@ Result<RunTables> ReadRun(const std::filesystem::path& dir) {
   while (std::getline(in, line)) {
     if (!line.empty()) run.lines.push_back(line);
   }
-  const std::string outcome = (dir / "outcome.csv").string();
+  const std::string outcome = (dir / kRunOutcomeName).string();
   std::ifstream oin(outcome, std::ios::binary);
   std::string oheader;
   std::string orow;
   if (!std::getline(oin, oheader) || !std::getline(oin, orow)) return Error{"cannot read " + outcome};
   run.outcome = SplitCsvLine(orow);
-  if (oheader != "outcome,extinction_time,extinction_generation,final_active_robots,end_time" ||
-      run.outcome.size() != 5) {
-    return Error{outcome + ": expected outcome,extinction_time,extinction_generation,final_active_robots,end_time"};
+  if (oheader != kOutcomeCsvHeader || run.outcome.size() != 5) {
+    return Error{outcome + ": expected " + kOutcomeCsvHeader};
   }
   return run;
 }
@@ -103,7 +103,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
       if (options.mrca) summary << ",mrca_generations,mrca_theoretical_generations";
       summary << "\n";
     } else if (run->header != indicator_header) {
-      err << "medea collect: " << (dir / "indicators.csv").string()
+      err << "medea collect: " << (dir / kRunIndicatorsName).string()
           << ": its header differs from the other runs' (runs of different medea versions?)\n";
       return 1;
     }
@@ -127,7 +127,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
       summary << "," << (last[c].empty() ? std::string() : Number(Quantile(last[c], 0.5)));
     }
     if (options.mrca) {
-      Result<GenealogyLoad> load = LoadGenealogy((dir / "run.mlog").string());
+      Result<GenealogyLoad> load = LoadGenealogy((dir / kRunLogName).string());
       if (!load) {
         err << "medea collect: " << load.error() << "\n";
         return 1;

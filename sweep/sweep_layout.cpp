@@ -12,29 +12,18 @@
 
 #include "engine/simulation.h"
 #include "events/log_reader.h"
+#include "runs/run_directory.h"
 #include "runs/scenario_files.h"
 #include "scenario/scenario_text.h"
 #include "sweep/sweep_file.h"
 
 namespace medea {
 
-bool RunIsComplete(const std::string& run_dir) {
-  const std::filesystem::path dir(run_dir);
-  std::error_code ec;
-  if (!std::filesystem::exists(dir / "outcome.csv", ec)) return false;
-  Result<std::unique_ptr<LogReader>> reader = LogReader::Open((dir / "run.mlog").string());
-  if (!reader) return false;
-  FrameInfo info;
-  while ((*reader)->SkipFrame(&info)) {
-  }
-  return (*reader)->status().end == LogEnd::kComplete;
-}
-
 bool RunMatches(const SweepSpec& spec, const SweepRun& run, const std::string& run_dir) {
   Result<ScenarioSpec> scenario = LoadScenarioFile(spec.scenario_path, RunOverrides(spec, run));
   if (!scenario) return false;
   Result<std::unique_ptr<LogReader>> reader =
-      LogReader::Open((std::filesystem::path(run_dir) / "run.mlog").string());
+      LogReader::Open((std::filesystem::path(run_dir) / kRunLogName).string());
   if (!reader) return false;
   const LogHeader& header = (*reader)->header();
   return header.seed == run.seed && header.engine_version == kEngineVersion &&

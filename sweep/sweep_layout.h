@@ -4,14 +4,14 @@
 //   OUT/points.csv            run,point,<axis keys...>,seed,dir: every run, in index order
 //   OUT/runs/<point>-<k=v,...>/seed-<n>/
 //        run.mlog, indicators.csv, outcome.csv, scenario.toml   what `medea run` writes
+//                                  (runs/run_directory.h)
 //        stdout.log, stderr.log    the run's output
 //        started                   "HOST PID" of the run's process, written when it starts
 //        exit                      "exit N" or "signal N", written when it ends
 //   OUT/slurm/                     the batch script, the job id and the tasks' output
 //
-// A run is complete when its run.mlog ends with its trailer and outcome.csv is there (the run
-// writes outcome.csv after closing the log); anything else in its directory is re-run from
-// scratch.
+// A run is complete as runs/run_directory.h says (RunIsComplete: its run.mlog ends with its
+// trailer and outcome.csv is there); anything else in its directory is re-run from scratch.
 #pragma once
 
 #include <memory>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "runs/run_directory.h"
 #include "sweep/sweep_file.h"
 
 namespace medea {
@@ -29,9 +30,6 @@ inline constexpr const char* kRunStdoutName = "stdout.log";
 inline constexpr const char* kRunStderrName = "stderr.log";
 inline constexpr const char* kRunStartedName = "started";
 inline constexpr const char* kRunExitName = "exit";
-
-// True if the run in `run_dir` is complete (see above).
-bool RunIsComplete(const std::string& run_dir);
 
 // True if the run's log was written by this engine version for this run's scenario (the base
 // scenario with the point's overrides, canonical text hash) and seed. A complete run that does

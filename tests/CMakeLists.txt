@@ -46,10 +46,10 @@ medea_test(log_tests
   SOURCES log_roundtrip_test.cpp log_damage_test.cpp event_text_test.cpp
   LIBS medea_log medea_replay zstd::libzstd_shared)
 
-# The replayer: dump, verify, diff (and a `medea run` killed mid-way), in-process.
+# The replayer: dump, verify, diff (and a run killed mid-way), in-process.
 medea_test(replay_tests
   SOURCES replay_verify_test.cpp replay_diff_test.cpp replay_dump_test.cpp replay_kill_test.cpp
-  LIBS medea_replayer medea_commands)
+  LIBS medea_replayer medea_runs)
 
 # The frozen log of each released format version keeps loading.
 medea_test(log_frozen_tests
@@ -65,4 +65,9 @@ medea_test(genealogy_tests
 # tests/slurm/ hold the end-to-end checks).
 medea_test(sweep_tests
   SOURCES sweep_test.cpp
-  LIBS medea_sweep medea_commands)
+  LIBS medea_sweep)
+
+# A scenario run into a directory (runs/), without a process.
+medea_test(runs_tests
+  SOURCES runs_test.cpp
+  LIBS medea_runs)

@@ -1,17 +1,18 @@
-// `medea run` killed with SIGKILL mid-way leaves a log that reads as a prefix ending at a
-// checkpoint, and that prefix verifies against a re-run.
+// A run into a directory (RunToDirectory, what `medea run` does) killed with SIGKILL mid-way
+// leaves a log that reads as a prefix ending at a checkpoint, and that prefix verifies against a
+// re-run.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
-#include <sstream>
 #include <thread>
 
-#include "cli/run_command.h"
 #include "events/log_reader.h"
 #include "replay/verify.h"
+#include "runs/run_to_directory.h"
+#include "runs/scenario_files.h"
 #include "replay_test_util.h"
 
 namespace medea {
@@ -25,14 +26,12 @@ TEST_CASE("a run killed with SIGKILL leaves a log that is a prefix ending at a c
   REQUIRE(child >= 0);
   if (child == 0) {
     // Far longer than the test waits: the kill always lands mid-way.
-    RunCommandOptions options;
-    options.scenario_path = std::string(MEDEA_SOURCE_DIR) + "/scenarios/golden/two_suns_20x10.toml";
-    options.generations = 100000;
+    Result<ScenarioSpec> spec = LoadScenarioFile(
+        std::string(MEDEA_SOURCE_DIR) + "/scenarios/golden/two_suns_20x10.toml", {"run.generations=100000"});
+    if (!spec) ::_exit(2);
+    RunDirectoryOptions options;
     options.out_dir = dir;
-    options.quiet = true;
-    std::ostringstream out;
-    std::ostringstream err;
-    RunCommand(options, out, err);
+    (void)RunToDirectory(*spec, 1, options);
     ::_exit(3);
   }
   // Wait for a few closed frames (one per generation here), then kill.

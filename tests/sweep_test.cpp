@@ -1,5 +1,5 @@
 // Sweep files, point expansion, run directory layout, the SLURM script, and collect's tables on
-// a small fixture (runs made in-process with RunCommand).
+// a small fixture (runs made in-process with RunToDirectory).
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -7,7 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/run_command.h"
+#include "runs/run_to_directory.h"
+#include "runs/scenario_files.h"
 #include "sweep/sweep_collect.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
@@ -201,16 +202,11 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
   const std::vector<SweepRun> runs = ExpandRuns(*spec);
   REQUIRE(PrepareSweepDir(*spec, runs).ok());
   for (const SweepRun& run : runs) {
-    RunCommandOptions options;
-    options.scenario_path = spec->scenario_path;
-    options.seed = run.seed;
+    Result<ScenarioSpec> scenario = LoadScenarioFile(spec->scenario_path, RunOverrides(*spec, run));
+    REQUIRE(scenario.ok());
+    RunDirectoryOptions options;
     options.out_dir = spec->out_dir + "/" + run.dir;
-    options.overrides = {"robots.count=" + spec->axes[0].values[run.value_index[0]].toml};
-    options.generations = 3;
-    options.quiet = true;
-    std::ostringstream out;
-    std::ostringstream err;
-    REQUIRE(RunCommand(options, out, err) == 0);
+    REQUIRE(RunToDirectory(*scenario, run.seed, options).ok());
   }
   for (const SweepRun& run : runs) CHECK(RunIsComplete(spec->out_dir + "/" + run.dir));
   // The last run loses its log's tail: incomplete.
