@@ -13,7 +13,8 @@ target_link_libraries(medea_commands
   PUBLIC medea_runs medea_sweep medea_engine medea_scenario medea_replay medea_replayer medea_genealogy
          medea_log fmt::fmt)
 
-# CLI11 is slow to compile: it is included by main.cpp only.
-add_executable(medea main.cpp)
+# The flags: one registration function per subcommand (cli/commands.h, main.cpp tells how to
+# add one). CLI11 is slow to compile: only these three files include it.
+add_executable(medea main.cpp commands_log.cpp commands_sweep.cpp)
 medea_target_defaults(medea)
 target_link_libraries(medea PRIVATE medea_commands CLI11::CLI11)

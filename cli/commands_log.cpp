@@ -1,0 +1,158 @@
+// The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli/battle_command.h"
+#include "cli/commands.h"
+#include "cli/flag_checks.h"
+#include "cli/genealogy_command.h"
+#include "cli/replay_commands.h"
+#include "cli/run_command.h"
+#include "events/event.h"
+
+namespace medea {
+
+void AddRunCommand(CLI::App& app, CommandAction& chosen) {
+  auto run = std::make_shared<RunCommandOptions>();
+  auto no_log = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run one scenario with one seed; print a line per generation and write\n"
+             "indicators.csv, outcome.csv (survived or extinct), scenario.toml (the canonical\n"
+             "scenario) and the event log run.mlog into --out. Exit 0; 1 if a file cannot be\n"
+             "written; 2 on bad input.");
+  cmd->add_option("scenario", run->scenario_path, "Scenario file (TOML), e.g. scenarios/two_suns.toml")
+      ->required();
+  cmd->add_option("--seed", run->seed, "Random seed (an integer from 0 to 2^64 - 1)")
+      ->check(UnsignedInteger())
+      ->capture_default_str();
+  cmd->add_option("--out", run->out_dir, "Output directory (created if needed)")->capture_default_str();
+  cmd->add_option("--set", run->overrides,
+                  "Override a scenario key, e.g. --set robots.count=80 --set medea.radio_radius=64;\n"
+                  "repeatable; values use TOML syntax, bare words are strings");
+  cmd->add_option("--generations", run->generations, "Number of generations (overrides run.generations)");
+  cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet,-q", run->quiet, "Do not print a line per generation");
+  cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
+  cmd->callback([run, no_log, &chosen] {
+    chosen = [run, no_log] {
+      run->progress = isatty(STDERR_FILENO) != 0 && !run->quiet;
+      run->write_log = !*no_log;
+      return RunCommand(*run, std::cout, std::cerr);
+    };
+  });
+}
+
+void AddDumpCommand(CLI::App& app, CommandAction& chosen) {
+  auto dump = std::make_shared<DumpCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "dump", "Print a log's events as stable text, one per line (what golden files hold).\n"
+              "Exit 0; 2 if the log cannot be read or is corrupt (a truncated log is noted on\n"
+              "stderr and exits 0).");
+  cmd->add_option("log", dump->log_path, "Log file, e.g. out/run.mlog")->required();
+  std::string kind_names;
+  for (int k = 0; k < kEventKindCount; ++k) {
+    kind_names += std::string(k == 0 ? "" : ", ") + std::string(EventKindName(k));
+  }
+  cmd->add_option("--kinds", dump->kinds, "Only these kinds, comma-separated: " + kind_names);
+  cmd->add_option("--from", dump->from, "Only events at time >= T (time units; a step is 1000)");
+  cmd->add_option("--to", dump->to, "Only events at time <= T");
+  cmd->add_flag("--header", dump->header, "Print the header first, as '#' lines");
+  cmd->callback([dump, &chosen] {
+    chosen = [dump] { return DumpCommand(*dump, std::cout, std::cerr); };
+  });
+}
+
+void AddVerifyCommand(CLI::App& app, CommandAction& chosen) {
+  auto verify = std::make_shared<VerifyCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Re-run the scenario and seed in a log's header and compare every event and\n"
+                "checkpoint digest. Exit 0 identical, 1 divergent (the first divergent event\n"
+                "is printed), 2 on errors or a corrupt log.");
+  cmd->add_option("log", verify->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--set", verify->overrides,
+                  "Perturb the re-run: override a key of the logged scenario (what-if)");
+  cmd->callback([verify, &chosen] {
+    chosen = [verify] { return VerifyCommand(*verify, std::cout, std::cerr); };
+  });
+}
+
+void AddDiffCommand(CLI::App& app, CommandAction& chosen) {
+  auto diff = std::make_shared<DiffCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "diff", "Compare two logs without re-running: header differences, the first divergent\n"
+              "event, and the drift afterwards. Exit 0 identical, 1 different, 2 on errors.");
+  cmd->add_option("a", diff->path_a, "First log")->required();
+  cmd->add_option("b", diff->path_b, "Second log")->required();
+  cmd->add_option("--checkpoints", diff->drift_checkpoints,
+                  "Checkpoints shown side by side after the divergence")
+      ->capture_default_str();
+  cmd->callback([diff, &chosen] {
+    chosen = [diff] { return DiffCommand(*diff, std::cout, std::cerr); };
+  });
+}
+
+void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
+  auto genealogy = std::make_shared<GenealogyCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "genealogy", "From a log alone: a summary of the genealogy (genomes, roots, lineages alive\n"
+                   "at the end, the MRCA of the final population), the MRCA over time, lineages,\n"
+                   "ALife standard and Newick exports, relatedness (docs/genealogy.md).\n"
+                   "Exit 0; 1 if a file cannot be written; 2 on bad input.");
+  cmd->add_option("log", genealogy->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_flag("--mrca", genealogy->mrca,
+                "MRCA of the living genomes at every generation boundary, as CSV, and\n"
+                "the median generations back over the last 10 generations");
+  cmd->add_option("--out", genealogy->mrca_out, "File for the --mrca CSV (default: stdout)");
+  cmd->add_option("--at", genealogy->at, "MRCA of the genomes living at time T (a step is 1000)");
+  cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root");
+  cmd->add_option("--alife", genealogy->alife_out, "Write the ALife data standard phylogeny CSV");
+  cmd->add_flag("--extant", genealogy->extant,
+                "With --alife: only genomes alive at the end and their ancestors");
+  cmd->add_option("--newick", genealogy->newick_out, "Write the extant tree as Newick");
+  cmd->add_option("--relatedness", genealogy->relatedness_out,
+                  "Write genotypic distances per generation (in range, random pairs) as CSV");
+  cmd->add_option("--pairs", genealogy->pairs, "Random pairs per generation for --relatedness")
+      ->capture_default_str();
+  cmd->add_option("--seed", genealogy->seed, "Seed of the random pairs (default: the log's seed)");
+  cmd->add_flag("--timing", genealogy->timing, "Print how long each phase took on stderr");
+  cmd->callback([genealogy, &chosen] {
+    chosen = [genealogy] { return GenealogyCommand(*genealogy, std::cout, std::cerr); };
+  });
+}
+
+void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
+  auto battle = std::make_shared<BattleCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "battle", "The post-mortem battle experiment: one random genome from each source\n"
+                "generation of a log, copies into every robot, mutation off, a run of the log's\n"
+                "scenario; survival score = robots carrying a descendant of each at the end.\n"
+                "Prints a CSV of scores per source generation. Exit 0; 2 on bad input.");
+  cmd->add_option("log", battle->log_path, "Log file of a finished run")->required();
+  cmd->add_option("--generations", battle->battle.generations,
+                  "Source generations, comma-separated (default: 10 evenly spaced)")
+      ->delimiter(',');
+  cmd->add_option("--battles", battle->battle.battles, "Number of battles")->capture_default_str();
+  cmd->add_option("--length", battle->battle.length, "Generations each battle runs")
+      ->capture_default_str();
+  cmd->add_option("--seed", battle->battle.seed, "Seed of the battles")
+      ->check(UnsignedInteger())
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", battle->battle.jobs, "Threads (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--out", battle->out, "File for the summary CSV (default: stdout)");
+  cmd->add_option("--detail", battle->detail,
+                  "File for one row per battle and source (seed, genome, score)");
+  cmd->callback([battle, &chosen] {
+    chosen = [battle] {
+      battle->progress = isatty(STDERR_FILENO) != 0;
+      return BattleCommand(*battle, std::cout, std::cerr);
+    };
+  });
+}
+
+}  // namespace medea

@@ -1,0 +1,86 @@
+// The flags of the commands on many runs (docs/sweeps.md): sweep, collect, plot.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/sweep_command.h"
+#include "sweep/sweep_collect.h"
+#include "sweep/sweep_plot.h"
+
+namespace medea {
+
+void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
+  auto sweep = std::make_shared<SweepCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run every point x seed of a sweep file (docs/sweeps.md) as `medea run` processes on\n"
+               "all cores, skipping complete runs (so it resumes); or submit them as a SLURM job\n"
+               "array (--slurm); or `medea sweep status DIR`: done, running, failed, missing.\n"
+               "Exit 0 all complete, 1 if a run failed or it was interrupted, 2 on bad input.");
+  cmd->add_option("sweep", sweep->args, "SWEEP (a sweep file), or: status DIR")->required()->expected(1, 2);
+  cmd->add_option("--jobs,-j", sweep->jobs, "Runs at a time (default: every core)");
+  cmd->add_option("--out", sweep->out_dir, "Output directory (default: the sweep file's out)");
+  cmd->add_option("--task", sweep->task, "Run only the runs with index % --tasks == TASK (what a SLURM array task runs)");
+  cmd->add_option("--tasks", sweep->tasks, "Number of slices (with --task), or of SLURM array tasks (default: runs, at most 1000)");
+  cmd->add_flag("--slurm", sweep->slurm, "Write OUT/slurm/sweep.sbatch, a SLURM job array, and submit it with sbatch");
+  SlurmOptions& slurm = sweep->slurm_options;
+  cmd->add_option("--partition", slurm.partition, "SLURM partition (--slurm)");
+  cmd->add_option("--time", slurm.time, "SLURM time limit per array task, e.g. 02:00:00 (--slurm)");
+  cmd->add_option("--cpus", slurm.cpus, "CPUs per array task; each runs that many runs at a time (--slurm)")
+      ->capture_default_str()->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--max-running", slurm.max_running, "At most this many array tasks at once (--slurm)");
+  cmd->add_option("--setup", slurm.setup,
+                  "A shell line the batch script runs first, e.g. --setup 'module load gcc/12' (repeatable)");
+  cmd->add_flag("--dry-run", sweep->dry_run, "With --slurm: write the batch script but do not submit it");
+  cmd->callback([sweep, &chosen] {
+    chosen = [sweep] {
+      sweep->terminal = isatty(STDERR_FILENO) != 0;
+      return SweepCommand(*sweep, std::cout, std::cerr);
+    };
+  });
+}
+
+void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
+  auto collect = std::make_shared<CollectOptions>();
+  auto no_mrca = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "collect", "Merge a sweep's complete runs into DIR/table.csv (one row per run and generation)\n"
+                 "and DIR/summary.csv (one row per run: outcome, medians of the last 10\n"
+                 "generations, generations to the MRCA); rows in (point, seed) order.");
+  cmd->add_option("dir", collect->dir, "The sweep's output directory")->required();
+  cmd->add_option("--out", collect->table_path, "The per-generation table (default DIR/table.csv)");
+  cmd->add_option("--summary", collect->summary_path, "The per-run summary (default DIR/summary.csv)");
+  cmd->add_flag("--no-mrca", *no_mrca, "Leave out the MRCA columns (they read every run.mlog)");
+  cmd->callback([collect, no_mrca, &chosen] {
+    chosen = [collect, no_mrca] {
+      collect->mrca = !*no_mrca;
+      return CollectCommand(*collect, std::cout, std::cerr);
+    };
+  });
+}
+
+void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
+  auto plot = std::make_shared<PlotOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png and BASE.svg,\n"
+              "with the data (BASE.dat) and the script (BASE.gp) beside them.");
+  cmd->add_option("table", plot->table_path, "table.csv or summary.csv from medea collect")->required();
+  cmd->add_option("--kind", plot->kind, "over-generations, success-vs-population or box")
+      ->required()->check(CLI::IsMember({"over-generations", "success-vs-population", "box"}));
+  cmd->add_option("--y", plot->y, "The indicator (a column of the table)");
+  cmd->add_option("--x", plot->x, "The x column (default: generation; robots.count for success-vs-population)");
+  cmd->add_option("--group", plot->group, "One line per value of this column (success-vs-population: default medea.radio_radius)");
+  cmd->add_option("--out", plot->out_base, "Base name of the figures: BASE.png, BASE.svg")->required();
+  cmd->add_option("--width", plot->width, "Width in pixels")->capture_default_str();
+  cmd->add_option("--height", plot->height, "Height in pixels")->capture_default_str();
+  cmd->callback([plot, &chosen] {
+    chosen = [plot] {
+      if (plot->kind == "success-vs-population" && plot->y.empty()) plot->y = "outcome";
+      return PlotCommand(*plot, std::cout, std::cerr);
+    };
+  });
+}
+
+}  // namespace medea
