@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
+#include <memory>
 #include <ostream>
 #include <thread>
+#include <vector>
 
 #include "runs/scenario_files.h"
 #include "sweep/sweep_file.h"
@@ -13,6 +16,70 @@
 #include "sweep/sweep_status.h"
 
 namespace medea {
+namespace {
+
+// --slurm: writes the batch script and submits it (or, with --dry-run, says how to).
+int SubmitSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
+                const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
+  SlurmOptions slurm = options.slurm_options;
+  slurm.program = SelfExecutable();
+  slurm.tasks = options.tasks;
+  Result<std::string> script = WriteSlurmScript(spec, slurm, runs.size());
+  if (!script) {
+    err << "medea sweep: " << script.error() << "\n";
+    return 1;
+  }
+  const std::uint64_t tasks = SlurmTaskCount(slurm, runs.size());
+  if (options.dry_run) {
+    fmt::print(out, "wrote {} ({} runs in {} array tasks); submit it with: sbatch {}\n", *script,
+               runs.size(), tasks, *script);
+    return 0;
+  }
+  Result<std::string> job = SubmitSlurmScript(*script, spec.out_dir);
+  if (!job) {
+    err << "medea sweep: " << job.error() << "\n";
+    return 1;
+  }
+  fmt::print(out, "submitted job {}: {} runs in {} array tasks ({})\n", *job, runs.size(), tasks, *script);
+  fmt::print(out, "progress: medea sweep status {}; when done: medea collect {}\n", spec.out_dir,
+             spec.out_dir);
+  return 0;
+}
+
+// Runs the sweep's runs (or --task's slice) on this machine, holding the directory's lock unless
+// it is a slice (SLURM tasks share the directory).
+int RunSweepHere(const SweepSpec& spec, const std::vector<SweepRun>& runs,
+                 const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
+  std::unique_ptr<SweepDirLock> lock;
+  if (!options.task) {
+    Result<std::unique_ptr<SweepDirLock>> locked = SweepDirLock::Acquire(spec.out_dir);
+    if (!locked) {
+      err << "medea sweep: " << locked.error() << "\n";
+      return 2;
+    }
+    lock = std::move(locked.value());
+  }
+  SweepRunnerOptions runner;
+  runner.program = SelfExecutable();
+  runner.jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (options.task) {
+    runner.task = *options.task;
+    runner.tasks = options.tasks;
+  }
+  runner.terminal = options.terminal;
+  const SweepRunnerResult result = RunSweepLocally(spec, runs, runner, out, err);
+  if (result.failed > 0) {
+    fmt::print(err, "medea sweep: {} run{} failed; fix the cause and run the same command again to "
+                    "run what is missing (medea sweep status {})\n",
+               result.failed, result.failed == 1 ? "" : "s", spec.out_dir);
+  }
+  if (result.interrupted) {
+    fmt::print(err, "medea sweep: interrupted; run the same command again to resume\n");
+  }
+  return result.failed > 0 || result.interrupted ? 1 : 0;
+}
+
+}  // namespace
 
 int SweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
   if (options.args.size() == 2 && options.args[0] == "status") {
@@ -44,59 +111,8 @@ int SweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ost
     return 2;
   }
 
-  if (options.slurm) {
-    SlurmOptions slurm = options.slurm_options;
-    slurm.program = SelfExecutable();
-    slurm.tasks = options.tasks;
-    Result<std::string> script = WriteSlurmScript(*spec, slurm, runs.size());
-    if (!script) {
-      err << "medea sweep: " << script.error() << "\n";
-      return 1;
-    }
-    const std::uint64_t tasks = SlurmTaskCount(slurm, runs.size());
-    if (options.dry_run) {
-      fmt::print(out, "wrote {} ({} runs in {} array tasks); submit it with: sbatch {}\n", *script,
-                 runs.size(), tasks, *script);
-      return 0;
-    }
-    Result<std::string> job = SubmitSlurmScript(*script, spec->out_dir);
-    if (!job) {
-      err << "medea sweep: " << job.error() << "\n";
-      return 1;
-    }
-    fmt::print(out, "submitted job {}: {} runs in {} array tasks ({})\n", *job, runs.size(), tasks, *script);
-    fmt::print(out, "progress: medea sweep status {}; when done: medea collect {}\n", spec->out_dir,
-               spec->out_dir);
-    return 0;
-  }
-
-  std::unique_ptr<SweepDirLock> lock;
-  if (!options.task) {
-    Result<std::unique_ptr<SweepDirLock>> locked = SweepDirLock::Acquire(spec->out_dir);
-    if (!locked) {
-      err << "medea sweep: " << locked.error() << "\n";
-      return 2;
-    }
-    lock = std::move(locked.value());
-  }
-  SweepRunnerOptions runner;
-  runner.program = SelfExecutable();
-  runner.jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (options.task) {
-    runner.task = *options.task;
-    runner.tasks = options.tasks;
-  }
-  runner.terminal = options.terminal;
-  const SweepRunnerResult result = RunSweepLocally(*spec, runs, runner, out, err);
-  if (result.failed > 0) {
-    fmt::print(err, "medea sweep: {} run{} failed; fix the cause and run the same command again to "
-                    "run what is missing (medea sweep status {})\n",
-               result.failed, result.failed == 1 ? "" : "s", spec->out_dir);
-  }
-  if (result.interrupted) {
-    fmt::print(err, "medea sweep: interrupted; run the same command again to resume\n");
-  }
-  return result.failed > 0 || result.interrupted ? 1 : 0;
+  if (options.slurm) return SubmitSweep(*spec, runs, options, out, err);
+  return RunSweepHere(*spec, runs, options, out, err);
 }
 
 }  // namespace medea

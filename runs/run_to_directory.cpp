@@ -113,6 +113,45 @@ void SummariseEnd(const Simulation& sim, RunSummary* summary) {
   }
 }
 
+// The summary's paths of the files in options.out_dir.
+RunSummary SummaryWithPaths(const RunDirectoryOptions& options) {
+  const std::filesystem::path dir(options.out_dir);
+  RunSummary summary;
+  summary.indicators_path = (dir / kRunIndicatorsName).string();
+  summary.scenario_path = (dir / kRunScenarioName).string();
+  summary.outcome_path = (dir / kRunOutcomeName).string();
+  if (options.write_log) summary.log_path = (dir / kRunLogName).string();
+  return summary;
+}
+
+// Runs the simulation to its end into the open files: the held events first, then each
+// indicators row as its generation completes.
+void Simulate(Simulation& sim, HeldSink& held, OpenOutputs& outputs,
+              const RunDirectoryOptions& options, RunSummary* summary) {
+  const Clock::time_point start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const std::uint32_t generations = sim.world().spec().generations;
+  // Rows are flushed as they complete, so a run that is stopped leaves every finished generation.
+  IndicatorTracker tracker(sim.world().lifetime_time(),
+                           CoverageCellCount(sim.world().width(), sim.world().height()),
+                           [&](const GenerationRow& row) {
+                             outputs.indicators << IndicatorCsvRow(row) << "\n";
+                             outputs.indicators.flush();
+                             ++summary->generations;
+                             if (options.on_generation) {
+                               options.on_generation(RunProgress{row, generations, elapsed()});
+                             }
+                           });
+  FanOutSink sinks;
+  sinks.Add(&tracker);
+  if (outputs.log) sinks.Add(outputs.log.get());
+  held.Release(&sinks);
+  sim.Run();
+  tracker.Finish();
+  summary->seconds = elapsed();
+  SummariseEnd(sim, summary);
+}
+
 }  // namespace
 
 RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
@@ -133,47 +172,19 @@ RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
   if (ec) {
     return BadInput("cannot create output directory " + options.out_dir + ": " + ec.message());
   }
-  const std::filesystem::path dir(options.out_dir);
-  RunSummary summary;
+  RunSummary summary = SummaryWithPaths(options);
   summary.robot_count = sim.world().spec().robot_count;
-  summary.indicators_path = (dir / kRunIndicatorsName).string();
-  summary.scenario_path = (dir / kRunScenarioName).string();
-  summary.outcome_path = (dir / kRunOutcomeName).string();
-  if (options.write_log) summary.log_path = (dir / kRunLogName).string();
   Result<OpenOutputs> outputs = OpenRunFiles(sim, seed, options, summary);
   if (!outputs) return WriteFailed(outputs.error());
-  std::ofstream& csv = outputs->indicators;
-
-  const Clock::time_point start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const std::uint32_t generations = sim.world().spec().generations;
-  // Rows are flushed as they complete, so a run that is stopped leaves every finished generation.
-  IndicatorTracker tracker(sim.world().lifetime_time(),
-                           CoverageCellCount(sim.world().width(), sim.world().height()),
-                           [&](const GenerationRow& row) {
-                             csv << IndicatorCsvRow(row) << "\n";
-                             csv.flush();
-                             ++summary.generations;
-                             if (options.on_generation) {
-                               options.on_generation(RunProgress{row, generations, elapsed()});
-                             }
-                           });
-  FanOutSink sinks;
-  sinks.Add(&tracker);
-  if (outputs->log) sinks.Add(outputs->log.get());
-  held.Release(&sinks);
-  sim.Run();
-  tracker.Finish();
-  summary.seconds = elapsed();
-  SummariseEnd(sim, &summary);
+  Simulate(sim, held, *outputs, options, &summary);
 
   if (outputs->log) {
     if (Result<Ok> finished = outputs->log->Finish(); !finished) return WriteFailed(finished.error());
     summary.log_events = outputs->log->events_recorded();
     summary.log_bytes = outputs->log->bytes_written();
   }
-  csv.close();
-  if (!csv) return WriteFailed("error writing " + summary.indicators_path);
+  outputs->indicators.close();
+  if (!outputs->indicators) return WriteFailed("error writing " + summary.indicators_path);
   if (Result<Ok> written = WriteOutcome(summary); !written) return WriteFailed(written.error());
   return summary;
 }
