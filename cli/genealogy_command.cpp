@@ -106,10 +106,76 @@ bool WriteFile(const std::string& path, const std::string& text, std::ostream& e
   return true;
 }
 
+// Checks --lineage and --at against the table, before anything is written. Returns false, having
+// said why, if one is bad; *lineage_row is the row of --lineage's genome, or -1 without it.
+bool CheckQueries(const GenealogyCommandOptions& options, const GenealogyTable& table,
+                  Time lifetime, GenomeRow* lineage_row, std::ostream& err) {
+  *lineage_row = -1;
+  if (options.lineage) {
+    *lineage_row = table.RowOf(*options.lineage);
+    if (*lineage_row < 0) {
+      err << "medea genealogy: " << options.log_path << ": no genome with id " << *options.lineage;
+      if (table.size() > 0) err << " (ids run from " << table.id.front() << " to " << table.id.back() << ")";
+      err << "\n";
+      return false;
+    }
+  }
+  if (options.at && (*options.at < 0 || *options.at > table.last_time)) {
+    err << "medea genealogy: --at " << *options.at << " is out of range: the log runs from time 0 to "
+        << table.last_time << " (time units; a step is 1000, a generation " << lifetime << ")\n";
+    return false;
+  }
+  return true;
+}
+
+// --mrca: the series as CSV, on stdout or into --out, and the median line. Returns false if the
+// file cannot be written.
+bool ReportMrca(const GenealogyCommandOptions& options, const GenealogyTable& table,
+                Time lifetime, std::ostream& out, std::ostream& err) {
+  const Clock::time_point start = Clock::now();
+  const std::vector<MrcaPoint> series = MrcaSeries(table, lifetime);
+  if (options.timing) {
+    fmt::print(err, "mrca series: {} boundaries over {} genomes in {:.3f} s\n", series.size(),
+               table.size(), SecondsSince(start));
+  }
+  const std::string csv = MrcaCsv(table, series);
+  if (options.mrca_out.empty()) {
+    out << csv;
+    err << MedianLine(series);
+    return true;
+  }
+  if (!WriteFile(options.mrca_out, csv, err)) return false;
+  out << MedianLine(series);
+  out << "wrote " << options.mrca_out << "\n";
+  return true;
+}
+
+// --alife, --newick and --relatedness. Returns false if a file cannot be written.
+bool WriteExports(const GenealogyCommandOptions& options, const GenealogyTable& table,
+                  RelatednessTracker* relatedness, std::ostream& out, std::ostream& err) {
+  if (!options.alife_out.empty()) {
+    std::ostringstream csv;
+    WriteAlifeCsv(table, options.extant, csv);
+    if (!WriteFile(options.alife_out, csv.str(), err)) return false;
+    out << "wrote " << options.alife_out << "\n";
+  }
+  if (!options.newick_out.empty()) {
+    if (!WriteFile(options.newick_out, ExtantNewick(table), err)) return false;
+    out << "wrote " << options.newick_out << "\n";
+  }
+  if (relatedness != nullptr) {
+    std::string csv = RelatednessTracker::CsvHeader() + "\n";
+    for (const RelatednessRow& row : relatedness->Finish()) csv += RelatednessTracker::CsvRow(row) + "\n";
+    if (!WriteFile(options.relatedness_out, csv, err)) return false;
+    out << "wrote " << options.relatedness_out << "\n";
+  }
+  return true;
+}
+
 }  // namespace
 
 int GenealogyCommand(const GenealogyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  Clock::time_point start = Clock::now();
+  const Clock::time_point start = Clock::now();
   Result<GenealogyLog> log = OpenGenealogyLog(options.log_path);
   if (!log) {
     err << "medea genealogy: " << log.error() << "\n";
@@ -139,66 +205,19 @@ int GenealogyCommand(const GenealogyCommandOptions& options, std::ostream& out, 
   if (options.timing) {
     fmt::print(err, "read {} genomes in {:.3f} s\n", table.size(), SecondsSince(start));
   }
-
-  // Check every input before writing anything.
   GenomeRow lineage_row = -1;
-  if (options.lineage) {
-    lineage_row = table.RowOf(*options.lineage);
-    if (lineage_row < 0) {
-      err << "medea genealogy: " << options.log_path << ": no genome with id " << *options.lineage;
-      if (table.size() > 0) err << " (ids run from " << table.id.front() << " to " << table.id.back() << ")";
-      err << "\n";
-      return 2;
-    }
-  }
-  if (options.at && (*options.at < 0 || *options.at > table.last_time)) {
-    err << "medea genealogy: --at " << *options.at << " is out of range: the log runs from time 0 to "
-        << table.last_time << " (time units; a step is 1000, a generation " << lifetime << ")\n";
-    return 2;
-  }
+  if (!CheckQueries(options, table, lifetime, &lineage_row, err)) return 2;
 
   const bool csv_to_stdout = options.mrca && options.mrca_out.empty();
   if (!csv_to_stdout) out << SummaryText(table, Summarise(table, lifetime));
-  if (options.mrca) {
-    start = Clock::now();
-    const std::vector<MrcaPoint> series = MrcaSeries(table, lifetime);
-    if (options.timing) {
-      fmt::print(err, "mrca series: {} boundaries over {} genomes in {:.3f} s\n", series.size(),
-                 table.size(), SecondsSince(start));
-    }
-    const std::string csv = MrcaCsv(table, series);
-    if (csv_to_stdout) {
-      out << csv;
-      err << MedianLine(series);
-    } else {
-      if (!WriteFile(options.mrca_out, csv, err)) return 1;
-      out << MedianLine(series);
-      out << "wrote " << options.mrca_out << "\n";
-    }
-  }
+  if (options.mrca && !ReportMrca(options, table, lifetime, out, err)) return 1;
   if (options.at) {
     MrcaFinder finder;
     const std::vector<GenomeRow> living = LivingAt(table, *options.at);
     out << MrcaText(table, MrcaOf(table, living, *options.at, lifetime, &finder), lifetime);
   }
   if (lineage_row >= 0) out << LineageText(table, lineage_row, lifetime);
-  if (!options.alife_out.empty()) {
-    std::ostringstream csv;
-    WriteAlifeCsv(table, options.extant, csv);
-    if (!WriteFile(options.alife_out, csv.str(), err)) return 1;
-    out << "wrote " << options.alife_out << "\n";
-  }
-  if (!options.newick_out.empty()) {
-    if (!WriteFile(options.newick_out, ExtantNewick(table), err)) return 1;
-    out << "wrote " << options.newick_out << "\n";
-  }
-  if (relatedness) {
-    std::string csv = RelatednessTracker::CsvHeader() + "\n";
-    for (const RelatednessRow& row : relatedness->Finish()) csv += RelatednessTracker::CsvRow(row) + "\n";
-    if (!WriteFile(options.relatedness_out, csv, err)) return 1;
-    out << "wrote " << options.relatedness_out << "\n";
-  }
-  return 0;
+  return WriteExports(options, table, relatedness.get(), out, err) ? 0 : 1;
 }
 
 }  // namespace medea
