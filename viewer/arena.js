@@ -1,11 +1,11 @@
 // The arena on a canvas: walls, obstacles, food, the sun of the moment, radio links, robots as
 // oriented discs, and the selected robot's rays.
 //
-// Robots are drawn in one batch per frame, never a DOM node or a path per robot: the
-// background (walls, obstacles, food, the sun) is drawn with the canvas API only when it
-// changes and kept as pixels; each frame copies it, writes every robot's sprite into the copy
-// (robot_sprites.js) and puts it on the canvas (radio links, when shown, under the robots);
-// rays and the selection go on top.
+// Robots are drawn in one batch per frame, never a DOM node or a path per robot: walls and
+// obstacles are drawn with the canvas API once per size and kept as pixels; each frame copies
+// them, writes the food, the sun and every robot into the copy as sprites (robot_sprites.js)
+// and puts it on the canvas (radio links, when shown, under the robots); rays and the
+// selection go on top.
 
 import { FOOD_AWAY, FOOD_PRESENT } from "./food.js";
 import { SpriteAtlas } from "./robot_sprites.js";
@@ -29,21 +29,21 @@ export class ArenaView {
   // fixedScale: canvas pixels per arena pixel, or null to fit the canvas's box.
   constructor(canvas, run, fixedScale) {
     this.canvas = canvas;
-    // Read back (the background) and written as pixels every frame: a CPU canvas suits that.
+    // Written as pixels every frame (and read back under radio links): a CPU canvas suits that.
     this.ctx = canvas.getContext("2d", { alpha: false, willReadFrequently: true });
     this.run = run;
     this.meta = run.meta;
     this.fixedScale = fixedScale;
     this.scale = 1;          // canvas pixels per arena pixel
     this.pixelRatio = 1;     // canvas pixels per CSS pixel
-    this.staticLayer = null;
     const n = run.robots;
     this.px = new Float32Array(n);
     this.py = new Float32Array(n);
-    this.background = null;     // ImageData of the background, and what it shows
-    this.backgroundKey = "";
+    this.staticImage = null;    // walls and obstacles, as pixels
     this.frameImage = null;
-    this.atlas = null;
+    this.atlas = null;          // robot sprites of the colouring in use
+    this.foodAtlas = null;
+    this.sunAtlas = null;
   }
 
   // Sizes the canvas to fit a box of cssWidth x cssHeight (or to the fixed scale).
@@ -64,10 +64,13 @@ export class ArenaView {
     this.canvas.height = h;
     this.canvas.style.width = `${w / this.pixelRatio}px`;
     this.canvas.style.height = `${h / this.pixelRatio}px`;
-    this.staticLayer = this.drawStatic(w, h);
-    this.backgroundKey = "";
+    this.staticImage = this.drawStatic(w, h);
     this.frameImage = new ImageData(w, h);
     this.atlas = null;
+    const { palette, food, arena } = this.meta;
+    if (food) this.foodAtlas = SpriteAtlas.discs([palette.food, palette.food_away], food.radius * this.scale);
+    const sunRadius = Math.max(6, 0.012 * Math.hypot(arena.width, arena.height));
+    this.sunAtlas = SpriteAtlas.sun(palette.sun, sunRadius * this.scale);
   }
 
   // Arena coordinates -> canvas pixels (the drawing transform).
@@ -100,7 +103,7 @@ export class ArenaView {
     const layer = document.createElement("canvas");
     layer.width = w;
     layer.height = h;
-    const ctx = layer.getContext("2d", { alpha: false });
+    const ctx = layer.getContext("2d", { alpha: false, willReadFrequently: true });
     const { palette, arena } = this.meta;
     ctx.fillStyle = palette.wall;
     ctx.fillRect(0, 0, w, h);
@@ -116,7 +119,7 @@ export class ArenaView {
       ctx.lineTo(o.bx, o.by);
       ctx.stroke();
     }
-    return layer;
+    return ctx.getImageData(0, 0, w, h);
   }
 
   // Positions of every robot at `frame` into this.px / this.py (robot-major source).
@@ -132,15 +135,14 @@ export class ArenaView {
   // food: status per item or null, links: {pairs, count} or null, rays, selected}.
   draw(scene) {
     const ctx = this.ctx;
-    this.updateBackground(scene.sun, scene.food);
+    this.drawBackground(scene.sun, scene.food);
     if (scene.links) {
       // Links go under the robots: drawn over the background, then read back as the frame.
-      ctx.putImageData(this.background, 0, 0);
+      ctx.putImageData(this.frameImage, 0, 0);
       this.setArenaTransform();
       this.drawLinks(scene.links);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
       this.frameImage = ctx.getImageData(0, 0, this.canvas.width, this.canvas.height);
-    } else {
-      this.frameImage.data.set(this.background.data);
     }
     this.drawRobots(scene.frame, scene.colouring, scene.buckets);
     ctx.putImageData(this.frameImage, 0, 0);
@@ -148,50 +150,20 @@ export class ArenaView {
     if (scene.selected >= 0) this.drawSelection(scene.frame, scene.selected, scene.rays);
   }
 
-  // Redraws the background's pixels when the sun or the food changed since the last frame.
-  updateBackground(sun, food) {
-    const key = `${sun ? sun.join(",") : "-"}|${food ? food.join("") : ""}`;
-    if (key === this.backgroundKey) return;
-    const ctx = this.ctx;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.staticLayer, 0, 0);
-    this.setArenaTransform();
-    if (food) this.drawFood(food);
-    if (sun) this.drawSun(sun);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this.background = ctx.getImageData(0, 0, this.canvas.width, this.canvas.height);
-    this.backgroundKey = key;
-  }
-
-  drawFood(status) {
-    const ctx = this.ctx, { food, palette } = this.meta;
-    for (const [kind, colour] of [[FOOD_PRESENT, palette.food], [FOOD_AWAY, palette.food_away]]) {
-      ctx.beginPath();
-      for (let k = 0; k < status.length; k++) {
-        if (status[k] !== kind) continue;
-        const [fx, fy] = food.items[k];
-        ctx.moveTo(fx + food.radius, fy);
-        ctx.arc(fx, fy, food.radius, 0, 2 * Math.PI);
+  // The frame's pixels before the robots: walls and obstacles, food, the sun.
+  drawBackground(sun, food) {
+    const image = this.frameImage, data = image.data;
+    data.set(this.staticImage.data);
+    const toX = (x) => ARENA_MARGIN + x * this.scale, toY = (y) => ARENA_MARGIN + y * this.scale;
+    if (food) {
+      const items = this.meta.food.items;
+      for (let k = 0; k < food.length; k++) {
+        if (food[k] !== FOOD_PRESENT && food[k] !== FOOD_AWAY) continue;
+        const sprite = food[k] === FOOD_PRESENT ? 0 : 1;
+        this.foodAtlas.blit(data, image.width, image.height, sprite, toX(items[k][0]), toY(items[k][1]));
       }
-      ctx.fillStyle = colour;
-      ctx.fill();
     }
-  }
-
-  // The sun: a solid disc of the palette's sun colour (what a screenshot test looks for) in a
-  // faint halo.
-  drawSun([sx, sy]) {
-    const ctx = this.ctx, { arena, palette } = this.meta;
-    const radius = Math.max(6, 0.012 * Math.hypot(arena.width, arena.height));
-    ctx.globalAlpha = 0.18;
-    ctx.fillStyle = palette.sun;
-    ctx.beginPath();
-    ctx.arc(sx, sy, radius * 2.2, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.globalAlpha = 1;
-    ctx.beginPath();
-    ctx.arc(sx, sy, radius, 0, 2 * Math.PI);
-    ctx.fill();
+    if (sun) this.sunAtlas.blit(data, image.width, image.height, 0, toX(sun[0]), toY(sun[1]));
   }
 
   drawLinks({ pairs, count }) {
@@ -214,13 +186,14 @@ export class ArenaView {
     const { heading, robots, frames } = this.run;
     const radiusPx = this.meta.robots.radius * this.scale;
     if (!this.atlas || this.atlas.colours !== colouring.colours || this.atlas.radiusPx !== radiusPx) {
-      this.atlas = new SpriteAtlas(colouring.colours, radiusPx);
+      this.atlas = SpriteAtlas.robots(colouring.colours, radiusPx);
       this.atlas.colours = colouring.colours;
+      this.atlas.radiusPx = radiusPx;
     }
     const atlas = this.atlas, image = this.frameImage, data = image.data;
     const px = this.px, py = this.py, scale = this.scale;
     for (let r = 0; r < robots; r++) {
-      const sprite = SpriteAtlas.spriteOf(buckets[r], heading[r * frames + frame]);
+      const sprite = atlas.spriteOf(buckets[r], heading[r * frames + frame]);
       atlas.blit(data, image.width, image.height, sprite,
                  ARENA_MARGIN + px[r] * scale, ARENA_MARGIN + py[r] * scale);
     }

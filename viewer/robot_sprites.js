@@ -1,43 +1,76 @@
-// Robots as pixels: each (colour, heading) pair is a small pre-drawn sprite (an antialiased disc
-// of the colour, a 1 canvas-pixel darker outline and a heading tick, drawn once by the canvas
-// API), and a frame's robots are copied into one ImageData by a tight loop, then put on the
-// canvas at once. With a CPU canvas (headless Chromium without a GPU) thousands of path arcs
-// and strokes cost far more than copying their pixels.
+// Things drawn every frame as pixels: each robot (colour, heading) pair, food item state and the
+// sun is a small sprite drawn once by the canvas API (antialiased), and a frame copies them into
+// one ImageData with a tight loop, then puts it on the canvas at once. With a CPU canvas
+// (headless Chromium without a GPU) thousands of path arcs and strokes, or reading the canvas
+// back, cost far more than copying their pixels.
 
 import { darker } from "./colours.js";
 
 export const HEADING_SPRITES = 32;
 
 export class SpriteAtlas {
-  // colours: one per bucket; radiusPx: the disc's radius in canvas pixels.
-  constructor(colours, radiusPx) {
-    this.radiusPx = radiusPx;
-    this.size = Math.ceil(2 * radiusPx + 3);
-    this.count = colours.length * HEADING_SPRITES;
+  // kinds x directions sprites, each a square of side ceil(2 * reachPx + 3) canvas pixels,
+  // painted by paint(ctx, cx, cy, kind, angle) around its centre.
+  constructor(kinds, directions, reachPx, paint) {
+    this.directions = directions;
+    this.size = Math.ceil(2 * reachPx + 3);
+    this.count = kinds * directions;
     const size = this.size;
     const canvas = document.createElement("canvas");
-    canvas.width = size * HEADING_SPRITES;
-    canvas.height = size * colours.length;
-    const ctx = canvas.getContext("2d");
-    ctx.lineWidth = 1;
-    colours.forEach((colour, b) => {
-      const outline = darker(colour);
-      for (let d = 0; d < HEADING_SPRITES; d++) {
-        const cx = d * size + size / 2, cy = b * size + size / 2;
-        const h = (d / HEADING_SPRITES) * 2 * Math.PI;
-        ctx.beginPath();
-        ctx.arc(cx, cy, radiusPx, 0, 2 * Math.PI);
-        ctx.fillStyle = colour;
-        ctx.fill();
-        ctx.moveTo(cx, cy);
-        ctx.lineTo(cx + radiusPx * Math.cos(h), cy + radiusPx * Math.sin(h));
-        ctx.strokeStyle = outline;
-        ctx.stroke();
+    canvas.width = size * directions;
+    canvas.height = size * kinds;
+    const ctx = canvas.getContext("2d", { willReadFrequently: true });
+    for (let kind = 0; kind < kinds; kind++) {
+      for (let d = 0; d < directions; d++) {
+        paint(ctx, d * size + size / 2, kind * size + size / 2, kind, (d / directions) * 2 * Math.PI);
       }
-    });
+    }
     this.pixels = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
     this.stride = canvas.width;
     this.compile();
+  }
+
+  // Robots: a disc of each colour, its outline 1 canvas pixel wide in a darker shade, and a
+  // heading tick, for HEADING_SPRITES headings.
+  static robots(colours, radiusPx) {
+    const outlines = colours.map((c) => darker(c));
+    return new SpriteAtlas(colours.length, HEADING_SPRITES, radiusPx, (ctx, cx, cy, kind, h) => {
+      ctx.beginPath();
+      ctx.arc(cx, cy, radiusPx, 0, 2 * Math.PI);
+      ctx.fillStyle = colours[kind];
+      ctx.fill();
+      ctx.moveTo(cx, cy);
+      ctx.lineTo(cx + radiusPx * Math.cos(h), cy + radiusPx * Math.sin(h));
+      ctx.lineWidth = 1;
+      ctx.strokeStyle = outlines[kind];
+      ctx.stroke();
+    });
+  }
+
+  // Plain discs, one per colour (food present or regrowing).
+  static discs(colours, radiusPx) {
+    return new SpriteAtlas(colours.length, 1, radiusPx, (ctx, cx, cy, kind) => {
+      ctx.beginPath();
+      ctx.arc(cx, cy, radiusPx, 0, 2 * Math.PI);
+      ctx.fillStyle = colours[kind];
+      ctx.fill();
+    });
+  }
+
+  // The sun: a solid disc of its colour (what a screenshot test looks for) in a faint halo.
+  static sun(colour, radiusPx) {
+    const halo = 2.2 * radiusPx;
+    return new SpriteAtlas(1, 1, halo, (ctx, cx, cy) => {
+      ctx.fillStyle = colour;
+      ctx.globalAlpha = 0.18;
+      ctx.beginPath();
+      ctx.arc(cx, cy, halo, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.globalAlpha = 1;
+      ctx.beginPath();
+      ctx.arc(cx, cy, radiusPx, 0, 2 * Math.PI);
+      ctx.fill();
+    });
   }
 
   // Per sprite, its covered pixels as (offset in sprite, r, g, b, alpha) runs, so blitting
@@ -47,7 +80,7 @@ export class SpriteAtlas {
     const starts = new Int32Array(this.count + 1);
     const cells = [];
     for (let s = 0; s < this.count; s++) {
-      const ox = (s % HEADING_SPRITES) * size, oy = Math.floor(s / HEADING_SPRITES) * size;
+      const ox = (s % this.directions) * size, oy = Math.floor(s / this.directions) * size;
       starts[s] = cells.length / 5;
       for (let y = 0; y < size; y++) {
         for (let x = 0; x < size; x++) {
@@ -62,10 +95,12 @@ export class SpriteAtlas {
     this.cells = Int32Array.from(cells);
   }
 
-  static spriteOf(bucket, heading) {
-    let d = Math.round((heading / (2 * Math.PI)) * HEADING_SPRITES) % HEADING_SPRITES;
-    if (d < 0) d += HEADING_SPRITES;
-    return bucket * HEADING_SPRITES + d;
+  // The sprite of a kind at a heading (the nearest of the atlas's directions).
+  spriteOf(kind, heading) {
+    const n = this.directions;
+    let d = Math.round((heading / (2 * Math.PI)) * n) % n;
+    if (d < 0) d += n;
+    return kind * n + d;
   }
 
   // Copies sprite s centred at canvas pixel (cx, cy) into image (RGBA bytes, width x height),

@@ -16,9 +16,12 @@ test("a click picks the nearest robot within its reach, at the frame shown", () 
 
 test("headings pick the sprite of the nearest of 32 directions", () => {
   const step = (2 * Math.PI) / HEADING_SPRITES;
-  assert.equal(SpriteAtlas.spriteOf(0, 0), 0);
-  assert.equal(SpriteAtlas.spriteOf(0, 0.4 * step), 0);
-  assert.equal(SpriteAtlas.spriteOf(0, 0.6 * step), 1);
-  assert.equal(SpriteAtlas.spriteOf(2, 2 * Math.PI - 0.1 * step), 2 * HEADING_SPRITES);  // wraps to 0
-  assert.equal(SpriteAtlas.spriteOf(1, Math.PI), HEADING_SPRITES + HEADING_SPRITES / 2);
+  const atlas = { directions: HEADING_SPRITES };  // spriteOf needs only the atlas's directions
+  const spriteOf = (kind, heading) => SpriteAtlas.prototype.spriteOf.call(atlas, kind, heading);
+  assert.equal(spriteOf(0, 0), 0);
+  assert.equal(spriteOf(0, 0.4 * step), 0);
+  assert.equal(spriteOf(0, 0.6 * step), 1);
+  assert.equal(spriteOf(2, 2 * Math.PI - 0.1 * step), 2 * HEADING_SPRITES);  // wraps to 0
+  assert.equal(spriteOf(1, Math.PI), HEADING_SPRITES + HEADING_SPRITES / 2);
+  assert.equal(spriteOf(1, -step), HEADING_SPRITES + HEADING_SPRITES - 1);
 });
