@@ -10,14 +10,23 @@ export function sunIndexAt(changes, t) {
   return found < 0 ? -1 : changes[found][1];
 }
 
-// The sun's position at every frame: {x, y} Float64Arrays, NaN where there is no sun.
+// The sun's position at every frame: {x, y} Float64Arrays, NaN where there is no sun. Frames
+// and changes are both in time order, so one walk along both does it.
 export function sunTrack(meta, times) {
   const x = new Float64Array(times.length).fill(NaN), y = new Float64Array(times.length).fill(NaN);
   const sun = meta.sun;
   if (!sun || !sun.positions.length) return { x, y };
+  const changes = sun.changes;
+  let next = 0, sx = NaN, sy = NaN;
   for (let i = 0; i < times.length; i++) {
-    const k = sunIndexAt(sun.changes, times[i]);
-    if (k >= 0) [x[i], y[i]] = sun.positions[k];
+    while (next < changes.length && changes[next][0] <= times[i]) {
+      const position = sun.positions[changes[next][1]];
+      sx = position[0];
+      sy = position[1];
+      next++;
+    }
+    x[i] = sx;
+    y[i] = sy;
   }
   return { x, y };
 }
