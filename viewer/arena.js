@@ -4,14 +4,20 @@
 // Robots are drawn in one batch per frame, never a DOM node or a path per robot: walls and
 // obstacles are drawn with the canvas API once per size and kept as pixels; each frame copies
 // them, writes the food, the sun and every robot into the copy as sprites (robot_sprites.js)
-// and puts it on the canvas (radio links, when shown, under the robots); rays and the
-// selection go on top.
+// and puts it on the canvas; radio links, rays and the selection go on top, by the canvas API.
 
 import { FOOD_AWAY, FOOD_PRESENT } from "./food.js";
 import { SpriteAtlas } from "./robot_sprites.js";
 
 // Canvas pixels around the arena, where the border walls are drawn.
 const ARENA_MARGIN = 6;
+
+export const MAX_LINKS_DRAWN = 20000;
+
+// Of `count` links, every linkStride(count)-th is drawn.
+export function linkStride(count) {
+  return Math.max(1, Math.ceil(count / MAX_LINKS_DRAWN));
+}
 
 // The robot nearest (px, py) at `frame` among those within `reach` of it (arena units), or -1.
 export function nearestRobot(run, frame, px, py, reach) {
@@ -29,7 +35,7 @@ export class ArenaView {
   // fixedScale: canvas pixels per arena pixel, or null to fit the canvas's box.
   constructor(canvas, run, fixedScale) {
     this.canvas = canvas;
-    // Written as pixels every frame (and read back under radio links): a CPU canvas suits that.
+    // Written as pixels every frame: a CPU canvas suits that.
     this.ctx = canvas.getContext("2d", { alpha: false, willReadFrequently: true });
     this.run = run;
     this.meta = run.meta;
@@ -136,17 +142,10 @@ export class ArenaView {
   draw(scene) {
     const ctx = this.ctx;
     this.drawBackground(scene.sun, scene.food);
-    if (scene.links) {
-      // Links go under the robots: drawn over the background, then read back as the frame.
-      ctx.putImageData(this.frameImage, 0, 0);
-      this.setArenaTransform();
-      this.drawLinks(scene.links);
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      this.frameImage = ctx.getImageData(0, 0, this.canvas.width, this.canvas.height);
-    }
     this.drawRobots(scene.frame, scene.colouring, scene.buckets);
     ctx.putImageData(this.frameImage, 0, 0);
     this.setArenaTransform();
+    if (scene.links) this.drawLinks(scene.links);
     if (scene.selected >= 0) this.drawSelection(scene.frame, scene.selected, scene.rays);
   }
 
@@ -166,10 +165,13 @@ export class ArenaView {
     if (sun) this.sunAtlas.blit(data, image.width, image.height, 0, toX(sun[0]), toY(sun[1]));
   }
 
+  // At most MAX_LINKS_DRAWN segments: beyond, every stride-th link (a dense swarm of thousands
+  // of robots has millions of links, which no canvas strokes at frame rate and no eye reads).
   drawLinks({ pairs, count }) {
     const ctx = this.ctx, px = this.px, py = this.py;
+    const stride = linkStride(count);
     ctx.beginPath();
-    for (let k = 0; k < count; k++) {
+    for (let k = 0; k < count; k += stride) {
       const a = pairs[2 * k], b = pairs[2 * k + 1];
       ctx.moveTo(px[a], py[a]);
       ctx.lineTo(px[b], py[b]);

@@ -10,7 +10,7 @@
 // the arena at N canvas pixels per arena pixel (default: fit the window); ?colour=MODE picks
 // the colouring; ?frame=I starts at frame I.
 
-import { ArenaView } from "./arena.js";
+import { ArenaView, linkStride } from "./arena.js";
 import { DensityChart, makeIndicatorCharts } from "./charts.js";
 import { COLOUR_MODES, legendOf, makeColouring } from "./colours.js";
 import { attachGenealogy, decodeGenealogyBlobs, decodePoses, pageData } from "./decode.js";
@@ -79,6 +79,7 @@ class Viewer {
       rays: this.selected >= 0 ? this.raysOf(this.selected, frame) : null,
     };
     arena.draw(scene);
+    this.linkCount = scene.links ? scene.links.count : -1;
     this.followCursor(frame);
   }
 
@@ -115,6 +116,9 @@ class Viewer {
       byId("clock").textContent = clock;
       this.shownClock = clock;
     }
+    const stride = linkStride(this.linkCount);
+    byId("links-info").textContent = this.linkCount < 0 ? ""
+      : `${this.linkCount.toLocaleString("en")} links${stride > 1 ? ` (1 in ${stride} drawn)` : ""}`;
     if (this.charts) this.charts.setCursor(Math.min(t / generationTime(meta), meta.time.generations));
     if (this.density) {
       this.density.setCursor(timeBinOfFrame(this.density.density, frame, run.frames) / this.density.density.timeBins);

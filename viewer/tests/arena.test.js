@@ -1,6 +1,6 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { nearestRobot } from "../arena.js";
+import { linkStride, MAX_LINKS_DRAWN, nearestRobot } from "../arena.js";
 import { SpriteAtlas, HEADING_SPRITES } from "../robot_sprites.js";
 
 test("a click picks the nearest robot within its reach, at the frame shown", () => {
@@ -24,4 +24,12 @@ test("headings pick the sprite of the nearest of 32 directions", () => {
   assert.equal(spriteOf(2, 2 * Math.PI - 0.1 * step), 2 * HEADING_SPRITES);  // wraps to 0
   assert.equal(spriteOf(1, Math.PI), HEADING_SPRITES + HEADING_SPRITES / 2);
   assert.equal(spriteOf(1, -step), HEADING_SPRITES + HEADING_SPRITES - 1);
+});
+
+test("beyond MAX_LINKS_DRAWN links, every stride-th is drawn", () => {
+  assert.equal(linkStride(0), 1);
+  assert.equal(linkStride(MAX_LINKS_DRAWN), 1);
+  assert.equal(linkStride(MAX_LINKS_DRAWN + 1), 2);
+  assert.equal(linkStride(10 * MAX_LINKS_DRAWN), 10);
+  assert.ok(Math.ceil(1234567 / linkStride(1234567)) <= MAX_LINKS_DRAWN);
 });

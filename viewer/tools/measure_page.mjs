@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 // Opens a replay page in headless Chromium and reports what the targets ask: the time
 // to the first frame (and to everything decoded), frames per second while playing with robot 0
-// selected (from requestAnimationFrame stamps), and console errors; it clicks robot 0 as a
-// person would and counts the lineage entries the page shows.
+// selected (from requestAnimationFrame stamps; after a first second of playing, reported as
+// warmUpFps), and console errors; it clicks robot 0 as a person would and counts the lineage
+// entries the page shows.
 //
 //   node viewer/tools/measure_page.mjs PAGE.html --playwright DIR [--ms 3000] [--scale N]
 //        [--screenshot FILE.png] [--chromium /usr/bin/chromium]
@@ -57,6 +58,9 @@ async function main() {
   await page.mouse.click(at.x, at.y);
   const lineage = await page.evaluate(() => window.medeaView.selectedLineage());
   const shown = await page.$$eval(".lineage-id", (nodes) => nodes.map((n) => n.textContent));
+  // The first second of playing after load holds a one-off garbage collection of the decoding's
+  // buffers (0.4-0.9 s on a loaded 2-core machine): measured and reported apart.
+  const warmUp = await page.evaluate(() => window.medeaView.measureFps(1000));
   const fps = await page.evaluate((ms) => window.medeaView.measureFps(ms), o.ms);
   if (o.screenshot) await page.screenshot({ path: o.screenshot });
   await browser.close();
@@ -64,6 +68,7 @@ async function main() {
                                loadedMs: Math.round(loadedMs),
                                fps: Number(fps.fps.toFixed(1)), frames: fps.frames,
                                worstFrameMs: Math.round(fps.worstMs),
+                               warmUpFps: Number(warmUp.fps.toFixed(1)), warmUpWorstFrameMs: Math.round(warmUp.worstMs),
                                lineageLength: lineage.length, lineageShown: shown.length,
                                consoleErrors: errors }));
   if (errors.length) process.exitCode = 1;
