@@ -123,7 +123,7 @@ export function legendOf(mode, run) {
   if (mode === "lineage") {
     // Colours repeat every palette.branches.length branches: one swatch per colour in use,
     // naming its branches (and the top genome when there is only one).
-    const tops = meta.genealogy.branches, n = palette.branches.length;
+    const tops = (meta.genealogy && meta.genealogy.branches) || [], n = palette.branches.length;
     const entries = palette.branches.slice(0, Math.min(n, tops.length)).map((colour, k) => {
       const same = tops.map((_, b) => b).filter((b) => b % n === k);
       const label = same.length === 1 ? `branch ${k} (genome ${run.births.id[tops[k]]})`

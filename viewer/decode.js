@@ -217,6 +217,7 @@ export async function decodeRun(meta, blobText) {
 
 // The weights of birth row `row`, scaled back to floats.
 export function weightsOfBirth(run, row) {
+  if (!run.meta.weights) return new Float64Array(0);
   const count = run.meta.weights.count, scale = run.meta.weights.scale;
   const out = new Float64Array(count);
   const q = run.births.weights;

@@ -95,7 +95,7 @@ export class RobotPanel {
     box.replaceChildren();
     if (row < 0) return;
     const weights = weightsOfBirth(this.run, row);
-    const names = this.run.meta.weights.names || [];
+    const names = (this.run.meta.weights && this.run.meta.weights.names) || [];
     let maxAbs = 0;
     for (const w of weights) maxAbs = Math.max(maxAbs, Math.abs(w));
     const table = element("table", "weights-table");
