@@ -194,9 +194,17 @@ export function makeIndicatorCharts(container, meta, cssWidth) {
 }
 
 // The density map: time left to right, distance to the sun bottom (0) to top, counts on the
-// ramp on a log scale over the background.
+// ramp on a log scale over white. Its plot is DENSITY_PLOT CSS pixels: binning the map to that
+// many cells draws one cell per pixel (no resampling stripes).
+const DENSITY_PAD = { left: 52, right: 8, top: 6, bottom: 18 };
+export const DENSITY_PLOT = { width: 300, height: 126 };
+
 export class DensityChart {
-  constructor(canvas, density, meta, cssWidth, cssHeight) {
+  // span: [first, last] step of the frames, for the time axis.
+  constructor(canvas, density, meta, span) {
+    const cssWidth = DENSITY_PLOT.width + DENSITY_PAD.left + DENSITY_PAD.right;
+    const cssHeight = DENSITY_PLOT.height + DENSITY_PAD.top + DENSITY_PAD.bottom;
+    this.span = span;
     this.canvas = canvas;
     this.density = density;
     const ratio = globalThis.devicePixelRatio || 1;
@@ -207,7 +215,7 @@ export class DensityChart {
     this.ratio = ratio;
     this.w = cssWidth;
     this.h = cssHeight;
-    this.pad = { left: 52, right: 8, top: 6, bottom: 18 };
+    this.pad = DENSITY_PAD;
     this.body = this.drawBody(meta);
     this.cursorAt = null;
   }
@@ -258,9 +266,9 @@ export class DensityChart {
     ctx.fillText(`${Math.round(this.density.maxDistance)} px`, left - 4, top + 9);
     ctx.fillText("0", left - 4, this.h - bottom);
     ctx.textAlign = "left";
-    ctx.fillText("start", left, this.h - 4);
+    ctx.fillText(`step ${this.span[0]}`, left, this.h - 4);
     ctx.textAlign = "right";
-    ctx.fillText("end", this.w - right, this.h - 4);
+    ctx.fillText(`step ${this.span[1]}`, this.w - right, this.h - 4);
     return layer;
   }
 

@@ -11,7 +11,7 @@
 // the colouring; ?frame=I starts at frame I.
 
 import { ArenaView, linkStride } from "./arena.js";
-import { DensityChart, makeIndicatorCharts } from "./charts.js";
+import { DENSITY_PLOT, DensityChart, makeIndicatorCharts } from "./charts.js";
 import { COLOUR_MODES, legendOf, makeColouring } from "./colours.js";
 import { attachGenealogy, decodeGenealogyBlobs, decodePoses, pageData } from "./decode.js";
 import { distanceDensity, timeBinOfFrame } from "./density.js";
@@ -206,9 +206,11 @@ class Viewer {
     } else {
       const density = distanceDensity({
         x: run.x, y: run.y, robots: run.robots, frames: run.frames, sunX: this.sun.x, sunY: this.sun.y,
-        timeBins: 600, distanceBins: 120, maxDistance: Math.hypot(meta.arena.width, meta.arena.height),
+        timeBins: DENSITY_PLOT.width, distanceBins: DENSITY_PLOT.height,
+        maxDistance: Math.hypot(meta.arena.width, meta.arena.height),
       });
-      this.density = new DensityChart(byId("density"), density, meta, SIDE_PANEL_WIDTH, 150);
+      const span = [stepOfFrame(meta, run.times, 0), stepOfFrame(meta, run.times, run.frames - 1)];
+      this.density = new DensityChart(byId("density"), density, meta, span);
     }
   }
 

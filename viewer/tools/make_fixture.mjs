@@ -4,6 +4,7 @@
 //
 //   node viewer/tools/make_fixture.mjs --out /tmp/fixture.html [--robots 100] [--frames 2000]
 //        [--every 1] [--lifetime 200] [--food 24] [--obstacles] [--truncated] [--seed 1]
+//        [--width 1024] [--height 530]
 //        [--bundle build/viewer/viewer_bundle.html]
 //
 // Robots random-walk with a pull towards the sun of the moment (two suns that swap), harvest
