@@ -190,10 +190,23 @@ export async function decodePoses(meta, blobText) {
 
 // The rest: the genome each robot carries, energies, and the births table. Decoding can start
 // after the first frame is drawn (decodeGenealogyBlobs), and joins the run (attachGenealogy).
+function genealogyBlobNames(meta) {
+  return meta.energy ? ["genome", ...BIRTH_BLOBS, "energy"] : ["genome", ...BIRTH_BLOBS];
+}
+
 export function decodeGenealogyBlobs(meta, blobText) {
-  const names = ["genome", ...BIRTH_BLOBS];
-  if (meta.energy) names.push("energy");
-  return decodeBlobs(meta, names, blobText);
+  return decodeBlobs(meta, genealogyBlobNames(meta), blobText);
+}
+
+// How many bytes the genealogy's blobs inflate to (what the second stage costs).
+export function genealogyBytes(meta) {
+  let bytes = 0;
+  for (const name of genealogyBlobNames(meta)) {
+    const spec = meta.blobs && meta.blobs[name];
+    const Type = spec && BLOB_TYPES[spec.type];
+    if (Type) bytes += spec.length * Type.BYTES_PER_ELEMENT;
+  }
+  return bytes;
 }
 
 export function attachGenealogy(run, raw) {

@@ -2,18 +2,18 @@
 // the keys together. Everything that is drawn follows one time cursor (the playback clock's
 // frame); render(frame) is the only place that draws it.
 //
-// The page loads in two stages: poses and states first (the first frame), then genomes, energy
-// and the births table (colour by lineage, sigma or energy, the selected robot's lineage, the
-// tree). For automated browser tests it sets document.body.dataset.ready = "1" once the first
-// frame is on the screen, and dataset.loaded = "1" once everything is decoded; it exposes
-// window.medeaView (see hooks()). Query parameters: ?scale=N draws
+// A large page loads in two stages: poses and states first (the first frame), then genomes,
+// energy and the births table (colour by lineage, sigma or energy, the selected robot's
+// lineage, the tree); a small one decodes it all first. For automated browser tests it sets
+// document.body.dataset.ready = "1" once the first frame is on the screen, and
+// dataset.loaded = "1" once everything is decoded; it exposes window.medeaView (see hooks()). Query parameters: ?scale=N draws
 // the arena at N canvas pixels per arena pixel (default: fit the window); ?colour=MODE picks
 // the colouring; ?frame=I starts at frame I.
 
 import { ArenaView, linkStride } from "./arena.js";
 import { DENSITY_PLOT, DensityChart, makeIndicatorCharts } from "./charts.js";
 import { COLOUR_MODES, legendOf, makeColouring } from "./colours.js";
-import { attachGenealogy, decodeGenealogyBlobs, decodePoses, pageData } from "./decode.js";
+import { attachGenealogy, decodeGenealogyBlobs, decodePoses, genealogyBytes, pageData } from "./decode.js";
 import { distanceDensity, timeBinOfFrame } from "./density.js";
 import { FoodTimeline } from "./food.js";
 import { LinkFinder } from "./links.js";
@@ -26,6 +26,9 @@ import { TreeView } from "./tree_view.js";
 const byId = (id) => document.getElementById(id);
 const SIDE_PANEL_WIDTH = 360;
 const DOM_INTERVAL_MS = 100;
+// A genealogy that inflates to at most this is decoded before the first frame (it costs little,
+// and then ready also means loaded); a larger one after it.
+const ONE_STAGE_BYTES = 4 << 20;
 
 class Viewer {
   constructor(run, options) {
@@ -48,7 +51,7 @@ class Viewer {
     this.shownClock = "";
     this.domUpdatedAt = -Infinity;
     this.wantedColour = COLOUR_MODES.includes(options.colour) ? options.colour : "state";
-    this.setColouring("state");
+    this.setColouring(this.wantedColour);  // state until the genealogy is in, if it is not yet
   }
 
   get loaded() { return this.run.genome !== null; }
@@ -388,6 +391,8 @@ async function start() {
   // (Decoding in Web Workers was tried: on this 2-core machine it was no faster than here.)
   const run = await decodePoses(meta, blobText);
   timings.posesDecoded = performance.now();
+  const oneStage = genealogyBytes(meta) <= ONE_STAGE_BYTES;
+  if (oneStage) attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
   showHeader(run.meta);
   const viewer = new Viewer(run, options);
   wireLayout(viewer, options.scale);
@@ -402,7 +407,7 @@ async function start() {
   document.body.dataset.ready = "1";
 
   viewer.buildPanels();
-  attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
+  if (!oneStage) attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
   viewer.onGenealogy();
   timings.loaded = performance.now();
   document.body.dataset.loaded = "1";

@@ -2,7 +2,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { gzipSync } from "node:zlib";
 import { base64ToBytes, base64ToBytesJs, decodeBlob, decodeRun, gunzip, typedView, undeltaHeading, undeltaInt32,
-         undeltaUint16, weightsOfBirth } from "../decode.js";
+         undeltaUint16, weightsOfBirth, genealogyBytes } from "../decode.js";
 import { encodeRun } from "../tools/page_writer.mjs";
 import { smallRun } from "./small_run.js";
 
@@ -103,4 +103,11 @@ test("decodeRun refuses another format or a missing or short blob", async () => 
   await assert.rejects(decodeRun(short, text), /x: more than the 14 bytes expected/);
   const long = { ...page.meta, blobs: { ...page.meta.blobs, x: { type: "int8", length: 16 } } };
   await assert.rejects(decodeRun(long, text), /x: 15 bytes inflated, expected 16 x int8/);
+});
+
+test("genealogyBytes adds up the inflated sizes of the second stage's blobs", () => {
+  const { meta } = encodeRun(smallRun());
+  // genome 15 x int32, 9 births x (8 + 4 + 8 + 4 + 4 + 4 + 1 + 4), weights 18 x int16, energy 15.
+  assert.equal(genealogyBytes(meta), 60 + 9 * 37 + 36 + 15);
+  assert.equal(genealogyBytes({ ...meta, energy: null }), 60 + 9 * 37 + 36);
 });
