@@ -190,10 +190,23 @@ export async function decodePoses(meta, blobText) {
 
 // The rest: the genome each robot carries, energies, and the births table. Decoding can start
 // after the first frame is drawn (decodeGenealogyBlobs), and joins the run (attachGenealogy).
+function genealogyBlobNames(meta) {
+  return meta.energy ? ["genome", ...BIRTH_BLOBS, "energy"] : ["genome", ...BIRTH_BLOBS];
+}
+
 export function decodeGenealogyBlobs(meta, blobText) {
-  const names = ["genome", ...BIRTH_BLOBS];
-  if (meta.energy) names.push("energy");
-  return decodeBlobs(meta, names, blobText);
+  return decodeBlobs(meta, genealogyBlobNames(meta), blobText);
+}
+
+// How many bytes the genealogy's blobs inflate to (what the second stage costs).
+export function genealogyBytes(meta) {
+  let bytes = 0;
+  for (const name of genealogyBlobNames(meta)) {
+    const spec = meta.blobs && meta.blobs[name];
+    const Type = spec && BLOB_TYPES[spec.type];
+    if (Type) bytes += spec.length * Type.BYTES_PER_ELEMENT;
+  }
+  return bytes;
 }
 
 export function attachGenealogy(run, raw) {
@@ -217,6 +230,7 @@ export async function decodeRun(meta, blobText) {
 
 // The weights of birth row `row`, scaled back to floats.
 export function weightsOfBirth(run, row) {
+  if (!run.meta.weights) return new Float64Array(0);
   const count = run.meta.weights.count, scale = run.meta.weights.scale;
   const out = new Float64Array(count);
   const q = run.births.weights;

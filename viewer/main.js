@@ -2,18 +2,18 @@
 // the keys together. Everything that is drawn follows one time cursor (the playback clock's
 // frame); render(frame) is the only place that draws it.
 //
-// The page loads in two stages: poses and states first (the first frame), then genomes, energy
-// and the births table (colour by lineage, sigma or energy, the selected robot's lineage, the
-// tree). For automated browser tests it sets document.body.dataset.ready = "1" once the first
-// frame is on the screen, and dataset.loaded = "1" once everything is decoded; it exposes
-// window.medeaView (see hooks()). Query parameters: ?scale=N draws
+// A large page loads in two stages: poses and states first (the first frame), then genomes,
+// energy and the births table (colour by lineage, sigma or energy, the selected robot's
+// lineage, the tree); a small one decodes it all first. For automated browser tests it sets
+// document.body.dataset.ready = "1" once the first frame is on the screen, and
+// dataset.loaded = "1" once everything is decoded; it exposes window.medeaView (see hooks()). Query parameters: ?scale=N draws
 // the arena at N canvas pixels per arena pixel (default: fit the window); ?colour=MODE picks
 // the colouring; ?frame=I starts at frame I.
 
-import { ArenaView } from "./arena.js";
-import { DensityChart, makeIndicatorCharts } from "./charts.js";
+import { ArenaView, linkStride } from "./arena.js";
+import { DENSITY_PLOT, DensityChart, makeIndicatorCharts } from "./charts.js";
 import { COLOUR_MODES, legendOf, makeColouring } from "./colours.js";
-import { attachGenealogy, decodeGenealogyBlobs, decodePoses, pageData } from "./decode.js";
+import { attachGenealogy, decodeGenealogyBlobs, decodePoses, genealogyBytes, pageData } from "./decode.js";
 import { distanceDensity, timeBinOfFrame } from "./density.js";
 import { FoodTimeline } from "./food.js";
 import { LinkFinder } from "./links.js";
@@ -26,6 +26,9 @@ import { TreeView } from "./tree_view.js";
 const byId = (id) => document.getElementById(id);
 const SIDE_PANEL_WIDTH = 360;
 const DOM_INTERVAL_MS = 100;
+// A genealogy that inflates to at most this is decoded before the first frame (it costs little,
+// and then ready also means loaded); a larger one after it.
+const ONE_STAGE_BYTES = 4 << 20;
 
 class Viewer {
   constructor(run, options) {
@@ -48,7 +51,7 @@ class Viewer {
     this.shownClock = "";
     this.domUpdatedAt = -Infinity;
     this.wantedColour = COLOUR_MODES.includes(options.colour) ? options.colour : "state";
-    this.setColouring("state");
+    this.setColouring(this.wantedColour);  // state until the genealogy is in, if it is not yet
   }
 
   get loaded() { return this.run.genome !== null; }
@@ -79,6 +82,7 @@ class Viewer {
       rays: this.selected >= 0 ? this.raysOf(this.selected, frame) : null,
     };
     arena.draw(scene);
+    this.linkCount = scene.links ? scene.links.count : -1;
     this.followCursor(frame);
   }
 
@@ -115,6 +119,9 @@ class Viewer {
       byId("clock").textContent = clock;
       this.shownClock = clock;
     }
+    const stride = linkStride(this.linkCount);
+    byId("links-info").textContent = this.linkCount < 0 ? ""
+      : `${this.linkCount.toLocaleString("en")} links${stride > 1 ? ` (1 in ${stride} drawn)` : ""}`;
     if (this.charts) this.charts.setCursor(Math.min(t / generationTime(meta), meta.time.generations));
     if (this.density) {
       this.density.setCursor(timeBinOfFrame(this.density.density, frame, run.frames) / this.density.density.timeBins);
@@ -202,9 +209,11 @@ class Viewer {
     } else {
       const density = distanceDensity({
         x: run.x, y: run.y, robots: run.robots, frames: run.frames, sunX: this.sun.x, sunY: this.sun.y,
-        timeBins: 600, distanceBins: 120, maxDistance: Math.hypot(meta.arena.width, meta.arena.height),
+        timeBins: DENSITY_PLOT.width, distanceBins: DENSITY_PLOT.height,
+        maxDistance: Math.hypot(meta.arena.width, meta.arena.height),
       });
-      this.density = new DensityChart(byId("density"), density, meta, SIDE_PANEL_WIDTH, 150);
+      const span = [stepOfFrame(meta, run.times, 0), stepOfFrame(meta, run.times, run.frames - 1)];
+      this.density = new DensityChart(byId("density"), density, meta, span);
     }
   }
 
@@ -382,6 +391,8 @@ async function start() {
   // (Decoding in Web Workers was tried: on this 2-core machine it was no faster than here.)
   const run = await decodePoses(meta, blobText);
   timings.posesDecoded = performance.now();
+  const oneStage = genealogyBytes(meta) <= ONE_STAGE_BYTES;
+  if (oneStage) attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
   showHeader(run.meta);
   const viewer = new Viewer(run, options);
   wireLayout(viewer, options.scale);
@@ -396,7 +407,7 @@ async function start() {
   document.body.dataset.ready = "1";
 
   viewer.buildPanels();
-  attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
+  if (!oneStage) attachGenealogy(run, await decodeGenealogyBlobs(meta, blobText));
   viewer.onGenealogy();
   timings.loaded = performance.now();
   document.body.dataset.loaded = "1";
