@@ -1,10 +1,9 @@
 # The replay page: ES modules, a stylesheet and an HTML template, bundled into one HTML file
-# (bundle.cmake, no node needed) that replay/ compiles into the medea binary.
-set(MEDEA_VIEWER_SOURCES
-  page.html style.css
-  colours.js food.js sun.js timeline.js decode.js density.js genealogy.js links.js rays.js
-  robot_sprites.js arena.js charts.js tree_view.js robot_panel.js main.js)
-list(TRANSFORM MEDEA_VIEWER_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# (bundle.cmake, which lists the modules in dependency order; no node needed) that replay/
+# compiles into the medea binary.
+file(GLOB MEDEA_VIEWER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.js ${CMAKE_CURRENT_SOURCE_DIR}/*.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.html)
 set(MEDEA_VIEWER_BUNDLE ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.html)
 set(MEDEA_VIEWER_BUNDLE ${MEDEA_VIEWER_BUNDLE} PARENT_SCOPE)
 add_custom_command(
