@@ -7,11 +7,12 @@ add_library(medea_commands STATIC
   replay_commands.cpp
   run_command.cpp
   sweep_command.cpp
+  view_command.cpp
 )
 medea_target_defaults(medea_commands)
 target_link_libraries(medea_commands
-  PUBLIC medea_runs medea_sweep medea_engine medea_scenario medea_replay medea_replayer medea_genealogy
-         medea_log fmt::fmt)
+  PUBLIC medea_runs medea_sweep medea_view medea_engine medea_scenario medea_replay medea_replayer
+         medea_genealogy medea_log fmt::fmt)
 
 # The flags: one registration function per subcommand (cli/commands.h, main.cpp tells how to
 # add one). CLI11 is slow to compile: only these three files include it.

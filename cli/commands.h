@@ -22,6 +22,8 @@ void AddVerifyCommand(CLI::App& app, CommandAction& chosen);
 void AddDiffCommand(CLI::App& app, CommandAction& chosen);
 void AddGenealogyCommand(CLI::App& app, CommandAction& chosen);
 void AddBattleCommand(CLI::App& app, CommandAction& chosen);
+void AddViewCommand(CLI::App& app, CommandAction& chosen);
+void AddFrameCommand(CLI::App& app, CommandAction& chosen);
 
 // cli/commands_sweep.cpp: many runs (docs/sweeps.md).
 void AddSweepCommand(CLI::App& app, CommandAction& chosen);

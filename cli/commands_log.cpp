@@ -11,6 +11,7 @@
 #include "cli/genealogy_command.h"
 #include "cli/replay_commands.h"
 #include "cli/run_command.h"
+#include "cli/view_command.h"
 #include "events/event.h"
 
 namespace medea {
@@ -152,6 +153,43 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
       battle->progress = isatty(STDERR_FILENO) != 0;
       return BattleCommand(*battle, std::cout, std::cerr);
     };
+  });
+}
+
+void AddViewCommand(CLI::App& app, CommandAction& chosen) {
+  auto view = std::make_shared<ViewCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "view", "Re-run a log, checking it as it goes, and write its replay page: one HTML file\n"
+              "with everything inside (no network), for Chromium or Firefox (docs/viewer.md).\n"
+              "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+  cmd->add_option("log", view->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--out", view->out, "The page (default: view.html beside the log)");
+  cmd->add_option("--from", view->from_generation, "First generation shown (default 0)");
+  cmd->add_option("--to", view->to_generation,
+                  "Show up to the end of this generation (default: the last)");
+  cmd->add_option("--every", view->every,
+                  "Steps between frames (default: 1 if the page fits 20 MB, else the smallest\n"
+                  "that does)");
+  cmd->callback([view, &chosen] {
+    chosen = [view] {
+      view->progress = isatty(STDERR_FILENO) != 0;
+      return ViewCommand(*view, std::cout, std::cerr);
+    };
+  });
+}
+
+void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
+  auto frame = std::make_shared<FrameCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "frame", "The arena at one step of a logged run, as SVG in the replay page's colours.\n"
+               "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+  cmd->add_option("log", frame->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--at", frame->at_step, "The step shown (0 to the run's last)")->required();
+  cmd->add_option("--out", frame->out, "The SVG file to write")->required();
+  cmd->add_option("--colour", frame->colour, "Robots coloured by state, lineage, sigma or energy")
+      ->capture_default_str();
+  cmd->callback([frame, &chosen] {
+    chosen = [frame] { return FrameCommand(*frame, std::cout, std::cerr); };
   });
 }
 

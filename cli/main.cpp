@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   medea::AddDiffCommand(app, chosen);
   medea::AddGenealogyCommand(app, chosen);
   medea::AddBattleCommand(app, chosen);
+  medea::AddViewCommand(app, chosen);
+  medea::AddFrameCommand(app, chosen);
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);

@@ -71,3 +71,8 @@ medea_test(sweep_tests
 medea_test(runs_tests
   SOURCES runs_test.cpp
   LIBS medea_runs)
+
+# The replay page's data and medea frame's stills (replay/view*.h).
+medea_test(view_tests
+  SOURCES view_test.cpp
+  LIBS medea_view medea_log ZLIB::ZLIB)
