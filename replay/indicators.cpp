@@ -59,6 +59,8 @@ GenerationRow IndicatorTracker::MakeRow(std::int64_t generation, Accumulator& ac
   row.altruism_cost_mean = acc.costs.empty() ? 0.0 : cost_sum / static_cast<double>(acc.costs.size());
   row.altruism_cost_median = Quantile(acc.costs, 0.5);
   row.area_covered = acc.covered_lifetimes == 0 ? 0.0 : acc.covered_sum / acc.covered_lifetimes;
+  row.energy_from_harvests = acc.harvest_gains;
+  row.energy_from_revivals = acc.revival_gains;
   return row;
 }
 
@@ -108,11 +110,15 @@ void IndicatorTracker::Record(const Event& event) {
         } else if constexpr (std::is_same_v<E, ReceptionEvent>) {
           ++At(StartWindow(t)).receptions;
         } else if constexpr (std::is_same_v<E, HarvestEvent>) {
-          At(StartWindow(t)).costs.push_back(e.altruism_cost);
+          Accumulator& acc = At(StartWindow(t));
+          acc.costs.push_back(e.altruism_cost);
+          acc.harvest_gains += e.gained;
         } else if constexpr (std::is_same_v<E, DeathEvent>) {
           ++At(StartWindow(t)).deaths;
         } else if constexpr (std::is_same_v<E, RevivalEvent>) {
-          ++At(StartWindow(t)).revivals;
+          Accumulator& acc = At(StartWindow(t));
+          ++acc.revivals;
+          acc.revival_gains += e.energy;  // a robot that died holds nothing of its own
         } else if constexpr (std::is_same_v<E, CheckpointEvent>) {
           if (t % generation_time_ == 0) FlushThrough(t / generation_time_ - 1);
         }
@@ -134,16 +140,18 @@ void IndicatorTracker::Finish() {
 std::string IndicatorCsvHeader() {
   return "generation,end_time,active_robots,mean_list_size,mean_sigma,sigma_q1,sigma_median,"
          "sigma_q3,births,restarts,inactive,deaths,revivals,receptions,harvests,energy_harvested,"
-         "energy_consumed,energy_balance,altruism_cost_mean,altruism_cost_median,area_covered";
+         "energy_consumed,energy_balance,altruism_cost_mean,altruism_cost_median,area_covered,"
+         "energy_from_harvests,energy_from_revivals";
 }
 
 std::string IndicatorCsvRow(const GenerationRow& row) {
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                      row.generation, row.end_time, row.active_robots, row.mean_list_size,
                      row.mean_sigma, row.sigma_q1, row.sigma_median, row.sigma_q3, row.births,
                      row.restarts, row.inactive, row.deaths, row.revivals, row.receptions,
                      row.harvests, row.energy_harvested, row.energy_consumed, row.energy_balance,
-                     row.altruism_cost_mean, row.altruism_cost_median, row.area_covered);
+                     row.altruism_cost_mean, row.altruism_cost_median, row.area_covered,
+                     row.energy_from_harvests, row.energy_from_revivals);
 }
 
 }  // namespace medea

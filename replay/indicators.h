@@ -4,7 +4,8 @@
 // Generation k of a run with lifetime L (in time units, G = L * kStep) collects:
 //  - lifetime ends (lifetime, selection, inactive) at times in (kG, (k+1)G]: the lifetimes that
 //    ended then, which in asynchronous mode may have started in the previous window;
-//  - births, receptions, harvests, deaths and revivals at times in [kG, (k+1)G).
+//  - births, receptions, harvests, deaths and revivals at times in [kG, (k+1)G), and the energy
+//    those harvests and revivals gave (the energy budget of the window, by the time it came in).
 // A row is complete at the checkpoint at (k+1)G or at the first event after it.
 #pragma once
 
@@ -20,7 +21,7 @@ namespace medea {
 struct GenerationRow {
   std::uint32_t generation = 0;
   Time end_time = 0;
-  std::uint32_t active_robots = 0;    // lifetimes that ended carrying a genome
+  std::uint32_t active_robots = 0;    // lifetimes that ended carrying a genome (at a generation end)
   double mean_list_size = 0.0;        // imported genomes per active robot
   double mean_sigma = 0.0;            // over the genomes born in this window
   double sigma_q1 = 0.0;              // quartiles of the same (linear interpolation)
@@ -39,6 +40,8 @@ struct GenerationRow {
   double altruism_cost_mean = 0.0;    // over this window's harvests (0 if none)
   double altruism_cost_median = 0.0;
   double area_covered = 0.0;          // mean over active lifetimes of visited cells / all cells
+  double energy_from_harvests = 0.0;  // gained by this window's harvests
+  double energy_from_revivals = 0.0;  // given by this window's revivals (their revival level)
 };
 
 class IndicatorTracker final : public EventSink {
@@ -66,6 +69,8 @@ class IndicatorTracker final : public EventSink {
     double harvested = 0.0;
     double consumed = 0.0;
     std::vector<double> costs;
+    double harvest_gains = 0.0;
+    double revival_gains = 0.0;
     std::uint32_t covered_lifetimes = 0;
     double covered_sum = 0.0;
   };
