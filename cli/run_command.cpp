@@ -26,16 +26,21 @@ double SecondsSince(Clock::time_point start) {
 }
 
 // outcome.csv: one row saying whether the swarm survived, for sweeps to collect. Returns the
-// same as a sentence for the terminal.
-Result<std::string> WriteOutcome(const Simulation& sim, const std::string& path) {
+// same as a sentence for the terminal. Its robots_with_genome_at_end (the robots that would run
+// a next generation) is not the last indicators row's active_robots (the robots that lived
+// through the last generation carrying a genome): the sentence gives both (README.md,
+// "outcome.csv").
+Result<std::string> WriteOutcome(const Simulation& sim, std::uint32_t last_generation_active,
+                                 const std::string& path) {
   const Time lifetime = sim.world().lifetime_time();
   const Time extinct = sim.extinction_time();
   std::ofstream csv(path, std::ios::binary);
-  csv << "outcome,extinction_time,extinction_generation,final_active_robots,end_time\n";
+  csv << "outcome,extinction_time,extinction_generation,robots_with_genome_at_end,end_time\n";
   std::string sentence;
   if (extinct < 0) {
     csv << fmt::format("survived,,,{},{}\n", sim.ActiveCount(), sim.now());
-    sentence = fmt::format("survived, {} robots active at the end", sim.ActiveCount());
+    sentence = fmt::format("survived, {} robots carry a genome at the end ({} active in the "
+                           "last generation)", sim.ActiveCount(), last_generation_active);
   } else {
     const Time generation = extinct == 0 ? 0 : (extinct - 1) / lifetime;
     csv << fmt::format("extinct,{},{},{},{}\n", extinct, generation, sim.ActiveCount(), sim.now());
@@ -122,12 +127,14 @@ int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream
 
   const Clock::time_point start = Clock::now();
   std::uint32_t rows = 0;
+  std::uint32_t last_generation_active = 0;
   // Rows are flushed as they complete, so a run that is stopped leaves every finished generation.
   IndicatorTracker tracker(world->lifetime_time(), CoverageCellCount(world->width(), world->height()),
                           [&](const GenerationRow& row) {
     csv << IndicatorCsvRow(row) << "\n";
     csv.flush();
     ++rows;
+    last_generation_active = row.active_robots;
     if (options.progress) err << "\r\033[K";
     if (!options.quiet) {
       fmt::print(out, "gen {:>5}  active {:>4}/{}  list {:>6.2f}  sigma {:.4f}\n", row.generation,
@@ -169,14 +176,14 @@ int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream
   if (options.progress) err << "\r\033[K";
   const double seconds = SecondsSince(start);
   const double robot_steps = static_cast<double>((*sim)->now()) / kStep * s.robot_count;
-  const Result<std::string> outcome = WriteOutcome(**sim, (dir / "outcome.csv").string());
+  const Result<std::string> outcome = WriteOutcome(**sim, last_generation_active, (dir / "outcome.csv").string());
   if (!outcome) {
     err << "medea run: " << outcome.error() << "\n";
     return 1;
   }
   fmt::print(out,
              "done: {} generations of {} robots, seed {}: {:.3g} robot-steps in {:.2f} s "
-             "({:.3g} robot-steps/s); {} active at the end\n",
+             "({:.3g} robot-steps/s); {} carry a genome at the end\n",
              rows, s.robot_count, options.seed, robot_steps, seconds, robot_steps / seconds,
              (*sim)->ActiveCount());
   fmt::print(out, "outcome: {}\n", *outcome);

@@ -43,9 +43,9 @@ Result<RunTables> ReadRun(const std::filesystem::path& dir) {
   std::string orow;
   if (!std::getline(oin, oheader) || !std::getline(oin, orow)) return Error{"cannot read " + outcome};
   run.outcome = SplitCsvLine(orow);
-  if (oheader != "outcome,extinction_time,extinction_generation,final_active_robots,end_time" ||
+  if (oheader != "outcome,extinction_time,extinction_generation,robots_with_genome_at_end,end_time" ||
       run.outcome.size() != 5) {
-    return Error{outcome + ": expected outcome,extinction_time,extinction_generation,final_active_robots,end_time"};
+    return Error{outcome + ": expected outcome,extinction_time,extinction_generation,robots_with_genome_at_end,end_time"};
   }
   return run;
 }
@@ -98,7 +98,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     if (indicator_header.empty()) {
       indicator_header = run->header;
       table << prefix_header << "," << indicator_header << "\n";
-      summary << prefix_header << ",outcome,extinction_generation,final_active_robots";
+      summary << prefix_header << ",outcome,extinction_generation,robots_with_genome_at_end";
       for (std::size_t c = 2; c < columns.size(); ++c) summary << "," << columns[c];
       if (options.mrca) summary << ",mrca_generations,mrca_theoretical_generations";
       summary << "\n";

@@ -3,7 +3,7 @@
 //   table.csv    one row per run and generation: the sweep's parameters, seed, then every
 //                column of the run's indicators.csv, as the run wrote it;
 //   summary.csv  one row per run: parameters, seed, outcome (survived or extinct),
-//                extinction_generation, final_active_robots, the median over the last 10
+//                extinction_generation, robots_with_genome_at_end, the median over the last 10
 //                generations of each indicator (under the indicator's own name), and the
 //                generations back to the MRCA of the final population (mrca_generations, and
 //                mrca_theoretical_generations = time back / lifetime), from run.mlog.

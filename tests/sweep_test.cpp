@@ -237,7 +237,7 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
   std::vector<std::string> rows;
   for (std::string line; std::getline(summary, line);) rows.push_back(line);
   REQUIRE(rows.size() == 4);
-  CHECK(rows[0].rfind("robots.count,seed,outcome,extinction_generation,final_active_robots,active_robots,", 0) == 0);
+  CHECK(rows[0].rfind("robots.count,seed,outcome,extinction_generation,robots_with_genome_at_end,active_robots,", 0) == 0);
   CHECK(rows[0].find(",mrca_generations,mrca_theoretical_generations") != std::string::npos);
   CHECK(rows[1].rfind("20,1,survived,,", 0) == 0);
   CHECK(SplitCsvLine(rows[1]).size() == SplitCsvLine(rows[0]).size());

@@ -34,6 +34,24 @@ check "a run stopped at extinction has fewer rows than generations" \
   test "$(wc -l < "$tmp/extinct/indicators.csv")" -lt 11
 check "the summary line reports the speed" stdout_has "robot-steps/s"
 
+# "Active at the end", two meanings under two names (README.md, "outcome.csv"): outcome.csv's
+# robots_with_genome_at_end is the last checkpoint's active_robots, the last indicators row's
+# active_robots is what the run prints as active in the last generation.
+run run scenarios/commons.toml --generations 3 --seed 2 --out "$tmp/commons"
+check "a commons run exits 0" code_is 0
+check "outcome.csv names its count robots_with_genome_at_end" \
+  grep -q '^outcome,extinction_time,extinction_generation,robots_with_genome_at_end,end_time$' \
+  "$tmp/commons/outcome.csv"
+at_end=$(tail -1 "$tmp/commons/outcome.csv" | cut -d, -f4)
+last_checkpoint=$("$medea" dump --kinds checkpoint "$tmp/commons/run.mlog" | tail -1 | sed 's/.*active_robots=//')
+last_row=$(tail -1 "$tmp/commons/indicators.csv" | cut -d, -f3)
+check "robots_with_genome_at_end is the last checkpoint's active_robots" \
+  test -n "$at_end" -a "$at_end" = "$last_checkpoint"
+check "the run prints both counts at the end" \
+  stdout_has "robots carry a genome at the end ($last_row active in the last generation)"
+check "the new energy budget columns close the indicators header" \
+  grep -q ',area_covered,energy_from_harvests,energy_from_revivals$' "$tmp/commons/indicators.csv"
+
 run run scenarios/two_suns.toml --generations 2 --set robots.count=20 --out "$tmp/again" --quiet
 check "the same seed gives identical indicators" \
   cmp -s <(head -3 "$tmp/ok/indicators.csv") "$tmp/again/indicators.csv"
