@@ -245,10 +245,12 @@ TEST_CASE("shipped free_run_then_energy.toml has the values docs/model.md gives"
   CHECK(s.energy_enabled);
   CHECK(s.energy_from_generation == 75);
   CHECK(s.energy_max == 400.0);
-  CHECK(s.energy_initial == 400.0);
+  CHECK(s.energy_initial == 100.0);  // the study's configuration, below the maximum
   CHECK(s.energy_per_step == 1.0);
   CHECK(s.energy_revival == 500.0);
   CHECK(s.death == DeathRule::kWaitForGenome);
+  CHECK(s.refill == RefillRule::kOnRevival);
+  CHECK(s.energy_maturity_steps == 0);
   CHECK(s.pressure_start_step == 0);
   CHECK_FALSE(s.stop_at_extinction);
 }
@@ -278,11 +280,13 @@ TEST_CASE("shipped commons.toml has the values docs/model.md gives") {
   CHECK(s.energy_enabled);
   CHECK(s.energy_from_generation == 0);
   CHECK(s.energy_max == 800.0);
-  CHECK(s.energy_initial == 800.0);
+  CHECK(s.energy_initial == 100.0);
   CHECK(s.energy_per_step == 1.0);
-  CHECK(s.energy_revival == 800.0);
+  CHECK(s.energy_revival == 400.0);  // one lifetime's worth, not the maximum
   CHECK(s.fixed_cost == 0.0);
   CHECK(s.death == DeathRule::kDeafThenListen);
+  CHECK(s.refill == RefillRule::kAtDeath);
+  CHECK(s.energy_maturity_steps == 410);  // revival + 10
   CHECK(s.pressure_start_step == 0);
   CHECK_FALSE(s.stop_at_extinction);
 }
@@ -524,6 +528,8 @@ TEST_CASE("food, energy and pressure keys") {
     CHECK(s.regrow == defaults.regrow);
     CHECK(s.harvest == defaults.harvest);
     CHECK(s.death == defaults.death);
+    CHECK(s.refill == RefillRule::kOnRevival);
+    CHECK(s.energy_maturity_steps == 0);
     CHECK(s.pressure_start_step == 0);
     CHECK_FALSE(s.stop_at_extinction);
   }
@@ -536,7 +542,7 @@ TEST_CASE("food, energy and pressure keys") {
         "lag_max = 30\n"
         "[energy]\nenabled = true\nfrom_generation = 3\nmax = 90\ninitial = 90\nper_step = 0\n"
         "revival = 100\nharvest = \"fixed_cost\"\nfixed_cost = 4.5\n"
-        "death = \"deaf_then_listen\"\n"
+        "death = \"deaf_then_listen\"\nrefill = \"at_death\"\nmaturity_steps = 7\n"
         "[pressure]\nstart_step = 9000000000\nevery = 5\nincrement = 0\n"
         "[run]\ngenerations = 4\nstop_at_extinction = true\n");
     CHECK(s.inputs ==
@@ -559,6 +565,8 @@ TEST_CASE("food, energy and pressure keys") {
     CHECK(s.harvest == HarvestMode::kFixedCost);
     CHECK(s.fixed_cost == 4.5);
     CHECK(s.death == DeathRule::kDeafThenListen);
+    CHECK(s.refill == RefillRule::kAtDeath);
+    CHECK(s.energy_maturity_steps == 7);
     CHECK(s.pressure_start_step == 9000000000ULL);
     CHECK(s.pressure_every == 5);
     CHECK(s.pressure_increment == 0);
@@ -589,7 +597,8 @@ TEST_CASE("food, energy and pressure errors") {
           "unknown key \"lag\"");
     CHECK(ErrorOf(kEnergy + "maximum = 3\n") ==
           "dir/test.toml:5: energy.maximum: expected a key of [energy] (one of enabled, "
-          "from_generation, max, initial, per_step, revival, harvest, fixed_cost, death), got "
+          "from_generation, max, initial, per_step, revival, harvest, fixed_cost, death, refill, "
+          "maturity_steps), got "
           "unknown key \"maximum\"");
     CHECK(ErrorOf(kEnergy + "[pressure]\nstart = 3\n") ==
           "dir/test.toml:6: pressure.start: expected a key of [pressure] (one of start_step, "
@@ -623,6 +632,13 @@ TEST_CASE("food, energy and pressure errors") {
           "dir/test.toml:5: energy.per_step: expected a number >= 0, got -1");
     CHECK(ErrorOf(kEnergy + "revival = 0\n") ==
           "dir/test.toml:5: energy.revival: expected a number > 0, got 0");
+    CHECK(ErrorOf(kEnergy + "maturity_steps = -1\n") ==
+          "dir/test.toml:5: energy.maturity_steps: expected an integer >= 0, got -1");
+    CHECK(ErrorOf(kEnergy + "maturity_steps = 4294967296\n") ==
+          "dir/test.toml:5: energy.maturity_steps: expected an integer <= 4294967295, got "
+          "4294967296");
+    CHECK(ErrorOf(kEnergy + "maturity_steps = 410.0\n") ==
+          "dir/test.toml:5: energy.maturity_steps: expected an integer >= 0, got 410.0");
     CHECK(ErrorOf(kSun + "[energy]\nenabled = 1\n") ==
           "dir/test.toml:4: energy.enabled: expected true or false, got 1");
     CHECK(ErrorOf(kEnergy + "[pressure]\nstart_step = -1\n") ==
@@ -642,6 +658,15 @@ TEST_CASE("food, energy and pressure errors") {
     CHECK(ErrorOf(kEnergy + "death = \"final\"\n") ==
           "dir/test.toml:5: energy.death: expected one of \"wait_for_genome\", "
           "\"deaf_then_listen\", got \"final\"");
+    CHECK(ErrorOf(kEnergy + "refill = \"later\"\n") ==
+          "dir/test.toml:5: energy.refill: expected one of \"on_revival\", \"at_death\", got "
+          "\"later\"");
+  }
+  SECTION("the ends of the maturity range") {
+    CHECK(SpecOf(kEnergy + "maturity_steps = 0\n").energy_maturity_steps == 0);
+    CHECK(SpecOf(kEnergy + "maturity_steps = 4294967295\n").energy_maturity_steps ==
+          4294967295U);
+    CHECK(SpecOf(kEnergy + "refill = \"on_revival\"\n").refill == RefillRule::kOnRevival);
   }
   SECTION("the food input needs food") {
     CHECK(ErrorOf(kSun + "[controller]\ninputs = [\"food\"]\n") ==
@@ -668,6 +693,12 @@ TEST_CASE("food, energy and pressure errors") {
                          "death = \"deaf_then_listen\"\n") ==
           "dir/test.toml:6: energy.death: expected energy.enabled = true because robots die "
           "when their energy runs out, got \"deaf_then_listen\"");
+    CHECK(ErrorOf(kSun + "[energy]\nrefill = \"at_death\"\n") ==
+          "dir/test.toml:4: energy.refill: expected energy.enabled = true because only a robot "
+          "that ran out of energy is refilled, got \"at_death\"");
+    CHECK(ErrorOf(kSun + "[energy]\nmaturity_steps = 410\n") ==
+          "dir/test.toml:4: energy.maturity_steps: expected energy.enabled = true because only "
+          "a robot that ran out of energy revives, got 410");
     CHECK(ErrorOf(kSun, {"food.count=10"}) ==
           "--set: food.count: expected energy.enabled = true because food without energy is "
           "meaningless, got 10");
@@ -845,6 +876,16 @@ TEST_CASE("canonical text is byte-stable") {
   CHECK(CanonicalScenarioText(GoldenSpec()) == kGoldenDefaultText);
 }
 
+TEST_CASE("canonical text has the keys added after format 1.0 only where they are set") {
+  // Logs of scenarios that do not use them keep their bytes (and their scenario hash).
+  const std::string two_suns = CanonicalScenarioText(SpecOf(kSun));
+  CHECK(two_suns.find("refill") == std::string::npos);
+  CHECK(two_suns.find("maturity_steps") == std::string::npos);
+  const std::string commons = CanonicalScenarioText(
+      SpecOf(kEnergy + "refill = \"at_death\"\nmaturity_steps = 410\n"));
+  CHECK(commons.find("\nrefill = \"at_death\"\nmaturity_steps = 410\n") != std::string::npos);
+}
+
 TEST_CASE("canonical text round-trips the shipped scenario") {
   const std::string text = ReadFile(kSourceDir + "/scenarios/two_suns.toml");
   const ScenarioSpec spec = SpecOf(text);
@@ -937,6 +978,8 @@ ScenarioSpec RandomSpec(std::mt19937_64& rng) {
     s.death = s.generation_mode == GenerationMode::kAsynchronous && rng() % 2 == 0
                   ? DeathRule::kDeafThenListen
                   : DeathRule::kWaitForGenome;
+    s.refill = rng() % 2 == 0 ? RefillRule::kAtDeath : RefillRule::kOnRevival;
+    s.energy_maturity_steps = rng() % 2 == 0 ? 0 : RandomCount(rng, 1);
   }
   if (s.harvest == HarvestMode::kFixedCost) s.fixed_cost = RandomIn(rng, 0.0, 100.0);
   s.regrow = static_cast<RegrowRule>(rng() % (s.harvest == HarvestMode::kWhole ? 2 : 3));

@@ -47,6 +47,8 @@ struct RobotTable {
   std::vector<double> energy;
   std::vector<std::uint8_t> deaf;           // dead and not yet listening (DeathRule::kDeafThenListen)
   std::vector<std::uint8_t> needs_revival;  // lost its genome to exhaustion; refilled on revival
+  // Active steps a revived robot has still to take before it broadcasts (energy.maturity_steps).
+  std::vector<std::uint32_t> silent_steps;
 
   // The lifetime under way.
   std::vector<std::uint32_t> active_steps;

@@ -53,6 +53,7 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   energy.assign(count, 0.0);
   deaf.assign(count, 0);
   needs_revival.assign(count, 0);
+  silent_steps.assign(count, 0);
   active_steps.assign(count, 0);
   harvested.assign(count, 0.0);
   consumed.assign(count, 0.0);
@@ -365,6 +366,8 @@ std::uint64_t Simulation::StateDigest() const {
     d.AddDouble(robots_.energy[r]);
     d.Add(robots_.deaf[r]);
     d.Add(robots_.needs_revival[r]);
+    // Only when the rule is on, so that the digests of runs without it stay what they were.
+    if (world_.spec().energy_maturity_steps > 0) d.Add(robots_.silent_steps[r]);
     d.Add(robots_.active_steps[r]);
     d.AddDouble(robots_.harvested[r]);
     d.AddDouble(robots_.consumed[r]);

@@ -119,6 +119,7 @@ class Simulation {
   void EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause);
   void SetActive(RobotId r, bool active);
   void Die(RobotId r, Time time);
+  void Revive(RobotId r, Time time);  // refills a robot that died, which becomes silent a while
   void ClearList(RobotId r);
   void CheckExtinction(Time time);
 

@@ -99,9 +99,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
   // An exhausted robot is refilled at the end of its generation (free_run_then_energy), or when
   // it finally has a genome to run (commons).
   if (robots_.needs_revival[r] && (spec.death == DeathRule::kWaitForGenome || !list.empty())) {
-    robots_.needs_revival[r] = 0;
-    robots_.energy[r] = spec.energy_revival;
-    Emit(RevivalEvent{time, r, robots_.energy[r]});
+    Revive(r, time);
   }
   if (!list.empty()) {
     SelectionKind method = SelectionKind::kRandom;
@@ -133,11 +131,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     if (restart_after > 0 && robots_.inactive_generations[r] >= restart_after) {
       Emit(RestartEvent{time, r, robots_.inactive_generations[r]});
       robots_.inactive_generations[r] = 0;
-      if (robots_.needs_revival[r]) {
-        robots_.needs_revival[r] = 0;
-        robots_.energy[r] = spec.energy_revival;
-        Emit(RevivalEvent{time, r, robots_.energy[r]});
-      }
+      if (robots_.needs_revival[r]) Revive(r, time);
       GiveRandomGenome(r, time, BirthCause::kRestart);
     }
   }
@@ -155,7 +149,8 @@ void Simulation::Die(RobotId r, Time time) {
   if (spec.death == DeathRule::kDeafThenListen) EndLifetime(r, time);
   SetActive(r, false);
   robots_.genome[r] = kNoGenome;
-  robots_.energy[r] = 0.0;
+  // Refilled at once (commons), keeping the level unspent until it revives, or at its revival.
+  robots_.energy[r] = spec.refill == RefillRule::kAtDeath ? spec.energy_revival : 0.0;
   robots_.needs_revival[r] = 1;
   robots_.inactive_generations[r] = 0;
   if (spec.death == DeathRule::kDeafThenListen) {
@@ -167,6 +162,15 @@ void Simulation::Die(RobotId r, Time time) {
              robots_.epoch[r]);
   }
   if (active_count_ == 0) CheckExtinction(time);
+}
+
+void Simulation::Revive(RobotId r, Time time) {
+  const ScenarioSpec& spec = world_.spec();
+  robots_.needs_revival[r] = 0;
+  robots_.energy[r] = spec.energy_revival;
+  // Maturity: the genomes it carries first stay its own, so revival alone spreads nothing.
+  robots_.silent_steps[r] = spec.energy_maturity_steps;
+  Emit(RevivalEvent{time, r, robots_.energy[r]});
 }
 
 void Simulation::CheckExtinction(Time time) {

@@ -131,7 +131,9 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     }
     ++robots_.steps[r];
     Schedule(time + robots_.period[r], EventRank::kRobotStep, r);
-    broadcasting_[r] = radio && robots_.active[r];
+    broadcasting_[r] = radio && robots_.active[r] && robots_.silent_steps[r] == 0;
+    // A revived robot's silent steps count down only while it is active (energy.maturity_steps).
+    if (robots_.active[r] && robots_.silent_steps[r] > 0) --robots_.silent_steps[r];
     if (broadcasting_[r]) Schedule(time, EventRank::kBroadcast, r);
   }
   step_order_.swap(order_);

@@ -545,7 +545,7 @@ void ReadFood(const TableReader& food, ScenarioSpec& spec) {
 
 void ReadEnergy(const TableReader& energy, ScenarioSpec& spec) {
   energy.CheckKeys({"enabled", "from_generation", "max", "initial", "per_step", "revival",
-                    "harvest", "fixed_cost", "death"});
+                    "harvest", "fixed_cost", "death", "refill", "maturity_steps"});
   spec.energy_enabled = energy.Flag("enabled", spec.energy_enabled);
   spec.energy_from_generation = energy.Count("from_generation", spec.energy_from_generation, 0);
   spec.energy_max = energy.Number("max", spec.energy_max, kPositive);
@@ -560,6 +560,9 @@ void ReadEnergy(const TableReader& energy, ScenarioSpec& spec) {
   spec.death = energy.Choice("death", spec.death,
                              {DeathRule::kWaitForGenome, DeathRule::kDeafThenListen},
                              DeathRuleName);
+  spec.refill = energy.Choice("refill", spec.refill, {RefillRule::kOnRevival, RefillRule::kAtDeath},
+                              RefillRuleName);
+  spec.energy_maturity_steps = energy.Count("maturity_steps", spec.energy_maturity_steps, 0);
 }
 
 void ReadPressure(const TableReader& pressure, ScenarioSpec& spec) {
@@ -641,6 +644,14 @@ void CheckFoodAndEnergy(const ScenarioTables& t, const ScenarioSpec& spec) {
     if (spec.death != DeathRule::kWaitForGenome) {
       t.energy.Fail(t.energy.Get("death"), "death",
                     fmt::format("{}robots die when their energy runs out", kNeedsEnergy));
+    }
+    if (spec.refill != RefillRule::kOnRevival) {
+      t.energy.Fail(t.energy.Get("refill"), "refill",
+                    fmt::format("{}only a robot that ran out of energy is refilled", kNeedsEnergy));
+    }
+    if (spec.energy_maturity_steps > 0) {
+      t.energy.Fail(t.energy.Get("maturity_steps"), "maturity_steps",
+                    fmt::format("{}only a robot that ran out of energy revives", kNeedsEnergy));
     }
   }
   if (spec.energy_from_generation >= spec.generations) {

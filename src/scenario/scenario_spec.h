@@ -61,6 +61,12 @@ enum class DeathRule {
                     //   revival (commons)
 };
 
+// When a robot that died gets its revival level (docs/model.md, "Deaths and revivals").
+enum class RefillRule {
+  kOnRevival,  // when it revives (free_run_then_energy)
+  kAtDeath,    // at once, at its death; it keeps the level, unspent, until it revives (commons)
+};
+
 struct ScenarioSpec {
   std::string name = "unnamed";
 
@@ -126,6 +132,10 @@ struct ScenarioSpec {
   HarvestMode harvest = HarvestMode::kWhole;
   double fixed_cost = 0.0;           // kFixedCost only
   DeathRule death = DeathRule::kWaitForGenome;
+  RefillRule refill = RefillRule::kOnRevival;
+  // A robot that revives does not broadcast during its first energy_maturity_steps active steps
+  // (counted across its generation ends). 0: off.
+  std::uint32_t energy_maturity_steps = 0;
 
   // [pressure] Increasing pressure (commons): from step pressure_start_step, food.lag_max grows
   // by pressure_increment every pressure_every steps. pressure_start_step 0: off.

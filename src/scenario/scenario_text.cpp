@@ -134,6 +134,13 @@ void AppendEnergy(std::string& out, const ScenarioSpec& spec) {
   AppendName(out, "harvest", HarvestModeName(spec.harvest));
   AppendFloat(out, "fixed_cost", spec.fixed_cost);
   AppendName(out, "death", DeathRuleName(spec.death));
+  // Keys added after log format 1.0 are written only when set, so that the text (and the hash
+  // in every log header) of a scenario that does not use them stays what it was.
+  const ScenarioSpec defaults;
+  if (spec.refill != defaults.refill) AppendName(out, "refill", RefillRuleName(spec.refill));
+  if (spec.energy_maturity_steps != defaults.energy_maturity_steps) {
+    AppendInteger(out, "maturity_steps", spec.energy_maturity_steps);
+  }
 }
 
 void AppendPressure(std::string& out, const ScenarioSpec& spec) {
@@ -225,6 +232,14 @@ std::string_view DeathRuleName(DeathRule rule) {
   switch (rule) {
     case DeathRule::kWaitForGenome: return "wait_for_genome";
     case DeathRule::kDeafThenListen: return "deaf_then_listen";
+  }
+  return "?";
+}
+
+std::string_view RefillRuleName(RefillRule rule) {
+  switch (rule) {
+    case RefillRule::kOnRevival: return "on_revival";
+    case RefillRule::kAtDeath: return "at_death";
   }
   return "?";
 }

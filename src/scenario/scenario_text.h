@@ -7,7 +7,9 @@
 // of docs/scenario_format.md: top-level `name`, then [world] (width, height, one
 // [[world.obstacle]] per obstacle), [robots], [controller], [medea], [clock], [sun], [food],
 // [energy], [pressure], [run], each with every key in the documented order, one blank line
-// between tables, "\n" line ends.
+// between tables, "\n" line ends. The exception: keys added after log format 1.0
+// (energy.refill, energy.maturity_steps) appear only when they differ from their defaults, so
+// that logs of scenarios that do not use them keep their bytes.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +32,7 @@ std::string_view InputGroupName(InputGroup group);
 std::string_view RegrowRuleName(RegrowRule rule);
 std::string_view HarvestModeName(HarvestMode mode);
 std::string_view DeathRuleName(DeathRule rule);
+std::string_view RefillRuleName(RefillRule rule);
 
 // A double as a TOML float: the shortest text that reads back as the same double, with ".0"
 // added when it would otherwise read as an integer ("1024.0", "0.1", "1e+20"). Non-finite values
