@@ -31,7 +31,9 @@ void PrintGeneration(const RunProgress& progress, const RunCommandOptions& optio
 
 std::string OutcomeSentence(const RunSummary& summary) {
   if (!summary.extinction_time) {
-    return fmt::format("survived, {} robots active at the end", summary.final_active_robots);
+    return fmt::format("survived, {} robots carry a genome at the end ({} active in the last "
+                       "generation)", summary.robots_with_genome_at_end,
+                       summary.last_generation_active);
   }
   return fmt::format("extinct at step {} (generation {})", *summary.extinction_time / kStep,
                      *summary.extinction_generation);
@@ -41,9 +43,9 @@ void PrintSummary(const RunSummary& summary, std::uint64_t seed, std::ostream& o
   const double robot_steps = static_cast<double>(summary.end_time) / kStep * summary.robot_count;
   fmt::print(out,
              "done: {} generations of {} robots, seed {}: {:.3g} robot-steps in {:.2f} s "
-             "({:.3g} robot-steps/s); {} active at the end\n",
+             "({:.3g} robot-steps/s); {} carry a genome at the end\n",
              summary.generations, summary.robot_count, seed, robot_steps, summary.seconds,
-             robot_steps / summary.seconds, summary.final_active_robots);
+             robot_steps / summary.seconds, summary.robots_with_genome_at_end);
   fmt::print(out, "outcome: {}\n", OutcomeSentence(summary));
   if (!summary.log_path.empty()) {
     fmt::print(out, "wrote {}, {}, {} and {} ({} events, {} bytes)\n", summary.indicators_path,

@@ -21,7 +21,7 @@ inline constexpr const char* kRunOutcomeName = "outcome.csv";
 
 // The header line of outcome.csv.
 inline constexpr const char* kOutcomeCsvHeader =
-    "outcome,extinction_time,extinction_generation,final_active_robots,end_time";
+    "outcome,extinction_time,extinction_generation,robots_with_genome_at_end,end_time";
 
 // True if the run in `run_dir` is complete (see above).
 bool RunIsComplete(const std::string& run_dir);

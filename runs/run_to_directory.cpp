@@ -94,10 +94,10 @@ Result<Ok> WriteOutcome(const RunSummary& summary) {
   csv << kOutcomeCsvHeader << "\n";
   if (summary.extinction_time) {
     csv << fmt::format("extinct,{},{},{},{}\n", *summary.extinction_time,
-                       *summary.extinction_generation, summary.final_active_robots,
+                       *summary.extinction_generation, summary.robots_with_genome_at_end,
                        summary.end_time);
   } else {
-    csv << fmt::format("survived,,,{},{}\n", summary.final_active_robots, summary.end_time);
+    csv << fmt::format("survived,,,{},{}\n", summary.robots_with_genome_at_end, summary.end_time);
   }
   csv.close();
   if (!csv) return Error{"cannot write " + summary.outcome_path};
@@ -106,7 +106,7 @@ Result<Ok> WriteOutcome(const RunSummary& summary) {
 
 void SummariseEnd(const Simulation& sim, RunSummary* summary) {
   summary->end_time = sim.now();
-  summary->final_active_robots = sim.ActiveCount();
+  summary->robots_with_genome_at_end = sim.ActiveCount();
   if (const Time extinct = sim.extinction_time(); extinct >= 0) {
     summary->extinction_time = extinct;
     summary->extinction_generation = extinct == 0 ? 0 : (extinct - 1) / sim.world().lifetime_time();
@@ -138,6 +138,7 @@ void Simulate(Simulation& sim, HeldSink& held, OpenOutputs& outputs,
                              outputs.indicators << IndicatorCsvRow(row) << "\n";
                              outputs.indicators.flush();
                              ++summary->generations;
+                             summary->last_generation_active = row.active_robots;
                              if (options.on_generation) {
                                options.on_generation(RunProgress{row, generations, elapsed()});
                              }

@@ -37,7 +37,11 @@ struct RunSummary {
   std::uint32_t generations = 0;       // rows written to indicators.csv
   std::uint32_t robot_count = 0;
   Time end_time = 0;
-  std::uint32_t final_active_robots = 0;
+  // Robots carrying a genome after the last selections (those that would run a next generation);
+  // not the last indicators row's active_robots, the robots that lived through the last
+  // generation carrying a genome (README.md, "outcome.csv").
+  std::uint32_t robots_with_genome_at_end = 0;
+  std::uint32_t last_generation_active = 0;  // the last indicators row's active_robots
   std::optional<Time> extinction_time;         // none: the swarm survived
   std::optional<Time> extinction_generation;
   double seconds = 0.0;                // running the simulation, wall clock

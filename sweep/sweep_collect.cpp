@@ -98,7 +98,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     if (indicator_header.empty()) {
       indicator_header = run->header;
       table << prefix_header << "," << indicator_header << "\n";
-      summary << prefix_header << ",outcome,extinction_generation,final_active_robots";
+      summary << prefix_header << ",outcome,extinction_generation,robots_with_genome_at_end";
       for (std::size_t c = 2; c < columns.size(); ++c) summary << "," << columns[c];
       if (options.mrca) summary << ",mrca_generations,mrca_theoretical_generations";
       summary << "\n";

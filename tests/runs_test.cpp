@@ -67,7 +67,7 @@ TEST_CASE("RunToDirectory writes the log, scenario, indicators and outcome of a 
   const std::vector<std::string> outcome = Lines(summary.outcome_path);
   REQUIRE(outcome.size() == 2);
   CHECK(outcome[0] == kOutcomeCsvHeader);
-  CHECK(outcome[1] == "survived,,," + std::to_string(summary.final_active_robots) + "," +
+  CHECK(outcome[1] == "survived,,," + std::to_string(summary.robots_with_genome_at_end) + "," +
                           std::to_string(summary.end_time));
 
   // The events held while the simulation was created reach the log first, in order: the log is
