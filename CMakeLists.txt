@@ -18,6 +18,7 @@ endif()
 # Link-time optimisation in optimised builds: inlining across files (the controller into the
 # math functions, motion into the world) is worth about 4% on bench_two_suns. It changes no
 # result: the contract rests on IEEE operations in a fixed order, which inlining keeps.
+# With clang it needs lld (cmake/clang_lto_linker.cmake says why).
 include(CheckIPOSupported)
 check_ipo_supported(RESULT MEDEA_IPO_SUPPORTED OUTPUT MEDEA_IPO_OUTPUT LANGUAGES CXX)
 
@@ -45,7 +46,11 @@ endif()
 
 if(MEDEA_IPO_SUPPORTED AND NOT MEDEA_SANITIZE AND NOT MEDEA_BUILD_FUZZ
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    include(cmake/clang_lto_linker.cmake)
+  else()
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
 endif()
 
 if(MEDEA_SANITIZE)
