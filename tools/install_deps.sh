@@ -4,7 +4,8 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config clang
+  # lld: clang's link-time optimised builds link with it (cmake/clang_lto_linker.cmake)
+  build-essential cmake ninja-build pkg-config clang lld
   capnproto libcapnp-dev libzstd-dev libfmt-dev catch2 libcli11-dev libtomlplusplus-dev
   # medea sweep --slurm and its test (tests/slurm: a single-node cluster on localhost), medea
   # plot (gnuplot's pngcairo and svg terminals), the plot test's SVG check (xmllint)
