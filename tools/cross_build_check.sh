@@ -4,26 +4,29 @@
 # with each, and compares the logs byte for byte with each other and with golden/. The gcc
 # build is limited to the 4-lane sensing kernel and the clang build picks the widest default the
 # CPU has (AVX-512 on 256-bit registers, else AVX2), so the two kernels are compared end to end.
+# The clang build has the tests too: tools/test.sh runs ctest on it after this check.
 #   tools/cross_build_check.sh [BUILD_ROOT]     (default: build-cross; called by tools/test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=${1:-build-cross}
-common=(-DMEDEA_BUILD_TESTS=OFF -DMEDEA_BUILD_BENCH=OFF)
+common=(-DMEDEA_BUILD_BENCH=OFF)
 
-build() {  # build DIR CC CXX cmake-args...
-  local dir=$1 cc=$2 cxx=$3
-  shift 3
+build() {  # build DIR CC CXX TARGET cmake-args...
+  local dir=$1 cc=$2 cxx=$3 target=$4
+  shift 4
   mkdir -p "$dir"
   CC=$cc CXX=$cxx cmake -S . -B "$dir" -G Ninja "${common[@]}" "$@" > "$dir.configure.log" 2>&1 ||
     { cat "$dir.configure.log"; exit 1; }
   rm -f "$dir.configure.log"
-  cmake --build "$dir" -j "$(nproc)" --target medea
+  cmake --build "$dir" -j "$(nproc)" --target "$target"
 }
 
 echo "== cross-build check: gcc -O0 (4-lane sensing)"
-build "$root/gcc-O0" gcc g++ -DCMAKE_BUILD_TYPE=Debug -DMEDEA_SENSING_4_LANES_ONLY=ON
+build "$root/gcc-O0" gcc g++ medea -DCMAKE_BUILD_TYPE=Debug -DMEDEA_BUILD_TESTS=OFF \
+  -DMEDEA_SENSING_4_LANES_ONLY=ON
 echo "== cross-build check: clang -O3 -march=native"
-build "$root/clang-O3-native" clang clang++ -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-march=native
+build "$root/clang-O3-native" clang clang++ all -DCMAKE_BUILD_TYPE=Release -DMEDEA_BUILD_TESTS=ON \
+  -DCMAKE_CXX_FLAGS=-march=native
 
 status=0
 # Each build against golden/ (logs, dumps, digests, verify, frozen logs) ...

@@ -8,7 +8,9 @@
 #  4. sweeps end to end (tests/sweep: kill and resume, a failing point, plots) on both builds,
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
 #  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
-#     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs (cross_build_check.sh);
+#     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs
+#     (cross_build_check.sh), and every Catch2 test again on that clang build, so that both
+#     compilers' builds are tested;
 #  6. a short libFuzzer session on every reader of outside bytes (tools/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +42,8 @@ tests/sweep/run_sweep_tests.sh build-asan/cli/medea
 
 echo "== determinism across builds (gcc -O0, clang -O3 -march=native)"
 tools/cross_build_check.sh build-cross
+echo "== tests on the clang -O3 -march=native build (built by the cross-build check)"
+ctest --test-dir build-cross/clang-O3-native --output-on-failure -j "$jobs"
 echo "== fuzzing the log reader and the scenario parser (clang, libFuzzer)"
 tools/fuzz.sh build-fuzz 20
 echo "== all tests passed"
