@@ -20,7 +20,7 @@ endif()
 # Link-time optimisation in optimised builds: inlining across files (the controller into the
 # math functions, motion into the world) pays on bench_two_suns (docs/performance.md, "Build
 # options"). It changes no result: the contract rests on IEEE operations in a fixed order, which
-# inlining keeps.
+# inlining keeps. With clang it needs lld (cmake/clang_lto_linker.cmake says why).
 include(CheckIPOSupported)
 check_ipo_supported(RESULT MEDEA_IPO_SUPPORTED OUTPUT MEDEA_IPO_OUTPUT LANGUAGES CXX)
 
@@ -48,7 +48,11 @@ endif()
 
 if(MEDEA_IPO_SUPPORTED AND NOT MEDEA_SANITIZE AND NOT MEDEA_BUILD_FUZZ
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    include(cmake/clang_lto_linker.cmake)
+  else()
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
 endif()
 
 if(MEDEA_SANITIZE)
