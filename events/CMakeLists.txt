@@ -1,9 +1,12 @@
-# The event vocabulary (no dependencies) and the log format (Cap'n Proto in zstd frames).
+# The event vocabulary and the log format (Cap'n Proto in zstd frames).
 
+# The vocabulary (event.h, event_sink.h) is below the engine, which emits it: it depends on
+# src/common only (ids, time), never on src/engine.
 add_library(medea_event_vocabulary STATIC
   event.cpp
 )
 medea_target_defaults(medea_event_vocabulary)
+target_link_libraries(medea_event_vocabulary PUBLIC medea_common)
 
 # The log schema, compiled by capnp into the build tree. The generated code is not ours: it gets
 # no -Wall -Wextra, and its include directory is SYSTEM so its inline code does not warn in ours.

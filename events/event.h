@@ -11,8 +11,8 @@
 #include <variant>
 #include <vector>
 
-#include "engine/ids.h"
-#include "engine/time.h"
+#include "common/ids.h"
+#include "common/time.h"
 
 namespace medea {
 

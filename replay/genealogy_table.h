@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "common/result.h"
-#include "engine/time.h"
+#include "common/time.h"
 #include "events/event.h"
 #include "events/event_sink.h"
 #include "events/log_format.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "common/check.h"
-#include "engine/ids.h"
+#include "common/ids.h"
 
 namespace medea {
 

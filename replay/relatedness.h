@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/time.h"
+#include "common/time.h"
 #include "events/event_sink.h"
 #include "numeric/random_stream.h"
 

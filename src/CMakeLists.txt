@@ -1,5 +1,10 @@
 # The engine: pure computation, no file I/O.
 
+# Below everything else: ids, time, Result, checks, CPU features. Headers only, and no include
+# from any other folder of the project.
+add_library(medea_common INTERFACE)
+target_include_directories(medea_common INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
 add_library(medea_numeric STATIC
   numeric/det_math.cpp
   numeric/random_stream.cpp
@@ -7,11 +12,13 @@ add_library(medea_numeric STATIC
   numeric/angle_arrays.cpp
 )
 medea_target_defaults(medea_numeric)
+target_link_libraries(medea_numeric PUBLIC medea_common)
 
 add_library(medea_geometry STATIC
   geometry/ray_cast.cpp
 )
 medea_target_defaults(medea_geometry)
+target_link_libraries(medea_geometry PUBLIC medea_common)
 
 # Scenario text <-> ScenarioSpec. Parses text handed to it; the caller reads files.
 add_library(medea_scenario STATIC
@@ -20,7 +27,7 @@ add_library(medea_scenario STATIC
   scenario/toml_describe.cpp
 )
 medea_target_defaults(medea_scenario)
-target_link_libraries(medea_scenario PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(medea_scenario PUBLIC medea_common tomlplusplus::tomlplusplus fmt::fmt)
 
 add_library(medea_engine STATIC
   engine/capsule_grid.cpp
@@ -45,4 +52,7 @@ target_compile_definitions(medea_engine PUBLIC MEDEA_ENGINE_VERSION="${MEDEA_ENG
 if(MEDEA_SENSING_4_LANES_ONLY)
   target_compile_definitions(medea_engine PRIVATE MEDEA_SENSING_4_LANES_ONLY)
 endif()
-target_link_libraries(medea_engine PUBLIC medea_numeric medea_geometry medea_event_vocabulary fmt::fmt)
+# The engine sends events through the vocabulary (events/event.h, event_sink.h), which sits below
+# it: the vocabulary links and includes nothing of the engine.
+target_link_libraries(medea_engine
+  PUBLIC medea_common medea_numeric medea_geometry medea_event_vocabulary fmt::fmt)

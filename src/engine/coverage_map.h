@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "engine/ids.h"
+#include "common/ids.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 

@@ -35,7 +35,7 @@
 #include <vector>
 
 #include "common/check.h"
-#include "engine/time.h"
+#include "common/time.h"
 
 namespace medea {
 

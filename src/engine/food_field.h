@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/ids.h"
-#include "engine/time.h"
+#include "common/ids.h"
+#include "common/time.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 

@@ -2,7 +2,7 @@
 // robot's state, so that tests can check each formula on its own.
 #pragma once
 
-#include "engine/time.h"
+#include "common/time.h"
 #include "scenario/scenario_spec.h"
 
 namespace medea {

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "engine/ids.h"
+#include "common/ids.h"
 
 namespace medea {
 

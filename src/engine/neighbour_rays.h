@@ -30,7 +30,7 @@
 #include <xmmintrin.h>
 #endif
 
-#include "engine/ids.h"
+#include "common/ids.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/world.h"
 #include "geometry/ray_cast.h"

@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
+#include "common/ids.h"
+#include "common/time.h"
 #include "engine/genome_list.h"
-#include "engine/ids.h"
-#include "engine/time.h"
 #include "geometry/vec2.h"
 #include "numeric/random_stream.h"
 

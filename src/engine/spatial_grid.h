@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/ids.h"
+#include "common/ids.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 

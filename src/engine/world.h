@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "common/result.h"
+#include "common/time.h"
 #include "engine/capsule_grid.h"
 #include "engine/controller.h"
-#include "engine/time.h"
 #include "geometry/vec2.h"
 #include "scenario/scenario_spec.h"
 
