@@ -66,3 +66,12 @@ medea_test(genealogy_tests
 medea_test(sweep_tests
   SOURCES sweep_test.cpp
   LIBS medea_sweep medea_commands)
+
+# The layering (tests/layering/check_layering.sh states it): which folder may include which, and
+# that the event vocabulary's target links nothing of the engine. The second test shows that the
+# check fails on forbidden includes.
+add_test(NAME layering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR}
+          "$<JOIN:$<TARGET_PROPERTY:medea_event_vocabulary,LINK_LIBRARIES>,$<COMMA>>")
+add_test(NAME layering_check_refuses_forbidden_includes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_test.sh)
