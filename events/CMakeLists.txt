@@ -24,6 +24,7 @@ target_link_libraries(medea_log_schema PUBLIC CapnProto::capnp)
 add_library(medea_log STATIC
   crc32c.cpp
   event_codec.cpp
+  frame_reading.cpp
   log_writer.cpp
   log_reader.cpp
 )

@@ -1,7 +1,5 @@
 #include "events/log_reader.h"
 
-#include <capnp/message.h>
-#include <capnp/serialize.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -10,46 +8,14 @@
 
 #include <cerrno>
 #include <cstring>
-#include <exception>
+#include <array>
 #include <utility>
 
 #include "events/coding.h"
 #include "events/crc32c.h"
-#include "events/event_codec.h"
+#include "events/frame_reading.h"
 
 namespace medea {
-namespace {
-
-// Cap'n Proto counts every struct and list it hands out against this limit; each is read once,
-// so a well-formed frame uses at most its own size. Twice that plus slack refuses messages
-// whose pointers alias (the amplification attack) without refusing any honest frame.
-capnp::ReaderOptions FrameReaderOptions(std::size_t words) {
-  capnp::ReaderOptions options;
-  options.traversalLimitInWords = 2 * words + 64;
-  options.nestingLimit = 8;  // root -> list -> event -> kind -> weights
-  return options;
-}
-
-// Runs `decode` on a flat message; returns what went wrong, or an empty string. The message
-// must fill `words` exactly: no trailing bytes go unchecked.
-template <typename Fn>
-std::string DecodeMessage(const std::uint64_t* data, std::size_t words, Fn&& decode) {
-  try {
-    const auto* begin = reinterpret_cast<const capnp::word*>(data);
-    capnp::FlatArrayMessageReader reader(kj::arrayPtr(begin, words), FrameReaderOptions(words));
-    if (reader.getEnd() != begin + words) {
-      return fmt::format("the message ends {} bytes before its frame does",
-                         (begin + words - reader.getEnd()) * sizeof(capnp::word));
-    }
-    return decode(reader);
-  } catch (const kj::Exception& e) {
-    return fmt::format("Cap'n Proto decoding failed: {}", e.getDescription().cStr());
-  } catch (const std::exception& e) {
-    return fmt::format("decoding failed: {}", e.what());
-  }
-}
-
-}  // namespace
 
 struct LogReader::Decompressor {
   Decompressor() : dctx(ZSTD_createDCtx()) {}
@@ -135,11 +101,8 @@ Result<Ok> LogReader::ReadHeader() {
   if (crc != DecodeFixed32(fixed + kHeaderCrcOffset)) {
     return Error{"damaged file header at offset 0: checksum mismatch"};
   }
-  std::string error = DecodeMessage(message_.data(), body_length / 8, [&](auto& reader) {
-    DecodeHeader(reader.template getRoot<schema::Header>(), &header_);
-    return std::string();
-  });
-  if (!error.empty()) return Error{"damaged file header at offset 0: " + error};
+  Result<Ok> body = DecodeHeaderBody(message_, &header_);
+  if (!body.ok()) return Error{"damaged file header at offset 0: " + body.error()};
   pos_ = kFileHeaderFixedSize + body_length;
   return Ok{};
 }
@@ -180,152 +143,96 @@ void LogReader::Seek(const FrameInfo& frame) {
 
 bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
   if (events != nullptr) events->clear();
-  // Loops only to step over frames of a tag this build does not know, in a newer-minor log.
-  for (;;) {
+  FrameHeader frame;
+  // Loops only to step over frames of a tag this build does not know, in a newer-minor log:
+  // checked, their length known, they are safe to step over.
+  do {
     if (status_.end != LogEnd::kNotYet) return false;
-    const std::uint64_t offset = pos_;
-    if (offset > file_size_) return Corrupt(offset, "frame offset beyond the end of the file");
-    const std::uint64_t remaining = file_size_ - offset;
-    if (remaining == 0) {
-      return Truncated(fmt::format("the log ends after {} frames ({} events) without a "
-                                   "trailer: the run did not finish",
-                                   status_.frames, status_.events));
-    }
-    if (remaining < kFrameHeaderSize) {
-      return Truncated(fmt::format("the log is cut {} bytes into the frame header at offset {}",
-                                   remaining, offset));
-    }
-    std::uint8_t h[kFrameHeaderSize];
-    if (!ReadAt(offset, h, sizeof h)) return false;
-    if (Crc32c(h, kFrameHeaderCrcOffset) != DecodeFixed32(h + kFrameHeaderCrcOffset)) {
-      return Corrupt(offset, "frame header checksum mismatch");
-    }
-    const std::uint32_t tag = DecodeFixed32(h + 0);
-    const std::uint32_t compressed_length = DecodeFixed32(h + 4);
-    const std::uint32_t uncompressed_length = DecodeFixed32(h + 8);
-    const std::uint32_t event_count = DecodeFixed32(h + 12);
-    const auto first_time = static_cast<Time>(DecodeFixed64(h + 16));
-    const auto last_time = static_cast<Time>(DecodeFixed64(h + 24));
-    const bool newer_minor = header_.format_minor > kFormatMinor;
-    const bool known_tag = tag == kFrameEvents || tag == kFrameTrailer;
-    if (!known_tag && !newer_minor) {
-      return Corrupt(offset, fmt::format("unknown frame tag {}", tag));
-    }
-    if (compressed_length == 0 || compressed_length > kMaxFrameCompressedBytes) {
-      return Corrupt(offset, fmt::format("bad length: compressed length {} (limit {})",
-                                         compressed_length, kMaxFrameCompressedBytes));
-    }
-    if (uncompressed_length == 0 || uncompressed_length % 8 != 0 ||
-        uncompressed_length > kMaxFramePayloadBytes) {
-      return Corrupt(offset, fmt::format("bad length: uncompressed length {} (a multiple of 8 "
-                                         "up to {})",
-                                         uncompressed_length, kMaxFramePayloadBytes));
-    }
-    if (tag == kFrameEvents && (event_count == 0 || event_count > kMaxFrameEvents)) {
-      return Corrupt(offset, fmt::format("bad event count {} (1 to {})", event_count,
-                                         kMaxFrameEvents));
-    }
-    if (tag == kFrameTrailer && (event_count != 0 || first_time != 0 || last_time != 0)) {
-      return Corrupt(offset, "trailer frame header with event fields set");
-    }
-    const std::uint64_t size = kFrameHeaderSize + std::uint64_t{compressed_length};
-    if (remaining < size) {
-      return Truncated(fmt::format("the log is cut inside the frame at offset {} ({} of its {} "
-                                   "bytes are present)",
-                                   offset, remaining, size));
-    }
-    compressed_.resize(compressed_length);
-    if (!ReadAt(offset + kFrameHeaderSize, compressed_.data(), compressed_length)) return false;
-    if (Crc32c(compressed_.data(), compressed_length) !=
-        DecodeFixed32(h + kFramePayloadCrcOffset)) {
-      return Corrupt(offset, "payload checksum mismatch");
-    }
-    if (!known_tag) {  // a newer minor's frame kind: checked, length known, safe to step over
-      pos_ = offset + size;
-      continue;
-    }
+    if (!ReadFrameHeader(&frame) || !ReadPayload(frame)) return false;
+    if (!frame.known_tag()) pos_ += frame.frame_size();
+  } while (!frame.known_tag());
+  if (frame.tag == kFrameTrailer) return ReadTrailer(frame);
 
-    FrameInfo frame;
-    frame.offset = offset;
-    frame.size = size;
-    frame.index = status_.frames;
-    frame.first_event = status_.events;
-    frame.event_count = event_count;
-    frame.first_time = first_time;
-    frame.last_time = last_time;
-
-    const bool decode = tag == kFrameTrailer || events != nullptr;
-    if (decode) {
-      const std::size_t words = uncompressed_length / 8;
-      message_.resize(words);
-      if (ZSTD_findFrameCompressedSize(compressed_.data(), compressed_length) !=
-          compressed_length) {
-        return Corrupt(offset, "decompression failed: the payload is not exactly one zstd frame");
-      }
-      const std::size_t got = ZSTD_decompressDCtx(decompressor_->dctx, message_.data(),
-                                                  uncompressed_length, compressed_.data(),
-                                                  compressed_length);
-      if (ZSTD_isError(got)) {
-        return Corrupt(offset, fmt::format("decompression failed: {}", ZSTD_getErrorName(got)));
-      }
-      if (got != uncompressed_length) {
-        return Corrupt(offset, fmt::format("decompression failed: {} bytes, the header says {}",
-                                           got, uncompressed_length));
-      }
-    }
-
-    if (tag == kFrameTrailer) {
-      std::uint64_t event_total = 0;
-      std::uint64_t frame_total = 0;
-      std::string error = DecodeMessage(message_.data(), message_.size(), [&](auto& reader) {
-        auto trailer = reader.template getRoot<schema::Trailer>();
-        event_total = trailer.getEventCount();
-        frame_total = trailer.getFrameCount();
-        return std::string();
-      });
-      if (!error.empty()) return Corrupt(offset, error);
-      if (event_total != status_.events || frame_total != status_.frames) {
-        return Corrupt(offset, fmt::format("the trailer counts {} events in {} frames, the log "
-                                           "holds {} in {}",
-                                           event_total, frame_total, status_.events,
-                                           status_.frames));
-      }
-      pos_ = offset + size;
-      if (pos_ != file_size_) {
-        return Corrupt(pos_, fmt::format("{} unexpected bytes after the trailer",
-                                         file_size_ - pos_));
-      }
-      status_.end = LogEnd::kComplete;
-      status_.offset = pos_;
-      status_.message = fmt::format("complete: {} events in {} frames", status_.events,
-                                    status_.frames);
-      return false;
-    }
-
-    std::uint64_t skipped = 0;
-    if (events != nullptr) {
-      std::string error = DecodeMessage(message_.data(), message_.size(), [&](auto& reader) {
-        return DecodeEventFrame(reader.template getRoot<schema::EventFrame>(), event_count,
-                                newer_minor, events, &skipped);
-      });
-      if (error.empty() && skipped == 0 &&
-          (EventTime(events->front()) != first_time || EventTime(events->back()) != last_time)) {
-        error = fmt::format("the frame header says its events span t={}..{}, they span t={}..{}",
-                            first_time, last_time, EventTime(events->front()),
-                            EventTime(events->back()));
-      }
-      if (!error.empty()) {
-        events->clear();
-        return Corrupt(offset, error);
-      }
-    }
-    pos_ = offset + size;
-    ++status_.frames;
-    status_.events += event_count;
-    status_.skipped_unknown += skipped;
-    *info = frame;
-    return true;
+  std::uint64_t skipped = 0;
+  if (events != nullptr) {
+    if (!Decompress(frame)) return false;
+    Result<std::uint64_t> decoded = DecodeEventPayload(frame, message_, newer_minor(), events);
+    if (!decoded.ok()) return Corrupt(pos_, decoded.error());
+    skipped = *decoded;
   }
+  *info = FrameInfo{.offset = pos_,
+                    .size = frame.frame_size(),
+                    .index = status_.frames,
+                    .first_event = status_.events,
+                    .event_count = frame.event_count,
+                    .first_time = frame.first_time,
+                    .last_time = frame.last_time};
+  pos_ += frame.frame_size();
+  ++status_.frames;
+  status_.events += frame.event_count;
+  status_.skipped_unknown += skipped;
+  return true;
+}
+
+bool LogReader::ReadFrameHeader(FrameHeader* frame) {
+  const std::uint64_t offset = pos_;
+  if (offset > file_size_) return Corrupt(offset, "frame offset beyond the end of the file");
+  const std::uint64_t remaining = file_size_ - offset;
+  if (remaining == 0) {
+    return Truncated(fmt::format("the log ends after {} frames ({} events) without a "
+                                 "trailer: the run did not finish",
+                                 status_.frames, status_.events));
+  }
+  if (remaining < kFrameHeaderSize) {
+    return Truncated(fmt::format("the log is cut {} bytes into the frame header at offset {}",
+                                 remaining, offset));
+  }
+  std::array<std::uint8_t, kFrameHeaderSize> bytes;
+  if (!ReadAt(offset, bytes.data(), bytes.size())) return false;
+  Result<FrameHeader> parsed = ParseFrameHeader(bytes, newer_minor());
+  if (!parsed.ok()) return Corrupt(offset, parsed.error());
+  if (remaining < parsed->frame_size()) {
+    return Truncated(fmt::format("the log is cut inside the frame at offset {} ({} of its {} "
+                                 "bytes are present)",
+                                 offset, remaining, parsed->frame_size()));
+  }
+  *frame = *parsed;
+  return true;
+}
+
+bool LogReader::ReadPayload(const FrameHeader& frame) {
+  compressed_.resize(frame.compressed_length);
+  if (!ReadAt(pos_ + kFrameHeaderSize, compressed_.data(), compressed_.size())) return false;
+  Result<Ok> checked = CheckPayloadChecksum(frame, compressed_);
+  if (!checked.ok()) return Corrupt(pos_, checked.error());
+  return true;
+}
+
+bool LogReader::Decompress(const FrameHeader& frame) {
+  Result<Ok> done = DecompressPayload(decompressor_->dctx, frame, compressed_, &message_);
+  if (!done.ok()) return Corrupt(pos_, done.error());
+  return true;
+}
+
+bool LogReader::ReadTrailer(const FrameHeader& frame) {
+  if (!Decompress(frame)) return false;
+  Result<TrailerCounts> counts = DecodeTrailerPayload(message_);
+  if (!counts.ok()) return Corrupt(pos_, counts.error());
+  if (counts->events != status_.events || counts->frames != status_.frames) {
+    return Corrupt(pos_, fmt::format("the trailer counts {} events in {} frames, the log holds "
+                                     "{} in {}",
+                                     counts->events, counts->frames, status_.events,
+                                     status_.frames));
+  }
+  pos_ += frame.frame_size();
+  if (pos_ != file_size_) {
+    return Corrupt(pos_, fmt::format("{} unexpected bytes after the trailer", file_size_ - pos_));
+  }
+  status_.end = LogEnd::kComplete;
+  status_.offset = pos_;
+  status_.message =
+      fmt::format("complete: {} events in {} frames", status_.events, status_.frames);
+  return false;
 }
 
 bool LogReader::ReadAt(std::uint64_t offset, void* data, std::size_t size) {

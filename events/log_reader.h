@@ -25,6 +25,8 @@
 
 namespace medea {
 
+struct FrameHeader;  // events/frame_reading.h
+
 enum class LogEnd {
   kNotYet,     // still reading
   kComplete,
@@ -87,8 +89,15 @@ class LogReader {
   LogReader(int fd, std::string path, std::uint64_t file_size);
   Result<Ok> ReadHeader();
 
-  // Reads and checks the frame at pos_. Decodes it into *events unless events is null.
+  // Reads and checks the frame at pos_. Decodes it into *events unless events is null. The steps
+  // below read the bytes of the frame at pos_ and check them with events/frame_reading.h; each
+  // returns false once the log has ended there (then see status_).
   bool NextFrame(FrameInfo* info, std::vector<Event>* events);
+  bool ReadFrameHeader(FrameHeader* frame);  // and that the whole frame is in the file
+  bool ReadPayload(const FrameHeader& frame);  // into compressed_
+  bool Decompress(const FrameHeader& frame);   // compressed_ into message_
+  bool ReadTrailer(const FrameHeader& frame);  // always false: the log ends, complete or not
+  bool newer_minor() const { return header_.format_minor > kFormatMinor; }
   bool ReadAt(std::uint64_t offset, void* data, std::size_t size);
   bool Truncated(std::string message);
   bool Corrupt(std::uint64_t frame_offset, std::string message);

@@ -41,9 +41,9 @@ if(MEDEA_SENSING_4_LANES_ONLY)
   target_compile_definitions(engine_tests PRIVATE MEDEA_SENSING_4_LANES_ONLY)
 endif()
 
-# zstd: the damage tests craft frames of their own.
+# zstd: the damage tests craft frames of their own, the frame-step tests decompress.
 medea_test(log_tests
-  SOURCES log_roundtrip_test.cpp log_damage_test.cpp event_text_test.cpp
+  SOURCES log_roundtrip_test.cpp log_damage_test.cpp log_frame_reading_test.cpp event_text_test.cpp
   LIBS medea_log medea_replay zstd::libzstd_shared)
 
 # The replayer: dump, verify, diff (and a `medea run` killed mid-way), in-process.
