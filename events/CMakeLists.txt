@@ -22,6 +22,7 @@ target_link_libraries(medea_log_schema PUBLIC CapnProto::capnp)
 
 # The log: writer and reader (see docs/log_format.md; constants in log_format.h).
 add_library(medea_log STATIC
+  byte_io.cpp
   crc32c.cpp
   event_codec.cpp
   frame_reading.cpp

@@ -1,14 +1,10 @@
 #include "events/log_reader.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <zstd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <array>
+#include <cstring>
 #include <utility>
 
 #include "events/coding.h"
@@ -26,37 +22,33 @@ struct LogReader::Decompressor {
 };
 
 Result<std::unique_ptr<LogReader>> LogReader::Open(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error{fmt::format("{}: cannot open: {}", path, std::strerror(errno))};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) {
-    const std::string message = fmt::format("{}: cannot stat: {}", path, std::strerror(errno));
-    ::close(fd);
-    return Error{message};
-  }
-  std::unique_ptr<LogReader> reader(
-      new LogReader(fd, path, static_cast<std::uint64_t>(st.st_size)));
+  Result<std::unique_ptr<ByteSource>> source = OpenFileSource(path);
+  if (!source.ok()) return Error{fmt::format("{}: {}", path, source.error())};
+  return Open(std::move(*source), path);
+}
+
+Result<std::unique_ptr<LogReader>> LogReader::Open(std::unique_ptr<ByteSource> source,
+                                                   const std::string& name) {
+  std::unique_ptr<LogReader> reader(new LogReader(std::move(source), name));
   Result<Ok> header = reader->ReadHeader();
-  if (!header.ok()) return Error{fmt::format("{}: {}", path, header.error())};
+  if (!header.ok()) return Error{fmt::format("{}: {}", name, header.error())};
   return reader;
 }
 
-LogReader::LogReader(int fd, std::string path, std::uint64_t file_size)
-    : fd_(fd),
+LogReader::LogReader(std::unique_ptr<ByteSource> source, std::string path)
+    : source_(std::move(source)),
       path_(std::move(path)),
-      file_size_(file_size),
+      file_size_(source_->size()),
       decompressor_(std::make_unique<Decompressor>()) {}
 
-LogReader::~LogReader() { ::close(fd_); }
+LogReader::~LogReader() = default;
 
 Result<Ok> LogReader::ReadHeader() {
   std::uint8_t fixed[kFileHeaderFixedSize] = {};
   const std::size_t have =
       file_size_ < kFileHeaderFixedSize ? static_cast<std::size_t>(file_size_) : sizeof fixed;
   if (file_size_ == 0) return Error{"not a medea log (empty file)"};
-  if (::pread(fd_, fixed, have, 0) != static_cast<ssize_t>(have)) {
-    return Error{fmt::format("cannot read the file header: {}", std::strerror(errno))};
-  }
+  if (Result<Ok> read = ReadHeaderBytes(0, fixed, have); !read.ok()) return read;
   const std::size_t magic_have = have < kMagicSize ? have : kMagicSize;
   if (std::memcmp(fixed, kMagic.data(), magic_have) != 0) {
     return Error{"not a medea log (bad magic)"};
@@ -92,9 +84,9 @@ Result<Ok> LogReader::ReadHeader() {
                              kFileHeaderFixedSize + body_length, file_size_)};
   }
   message_.resize(body_length / 8);
-  if (::pread(fd_, message_.data(), body_length, kFileHeaderFixedSize) !=
-      static_cast<ssize_t>(body_length)) {
-    return Error{fmt::format("cannot read the file header: {}", std::strerror(errno))};
+  if (Result<Ok> read = ReadHeaderBytes(kFileHeaderFixedSize, message_.data(), body_length);
+      !read.ok()) {
+    return read;
   }
   std::uint32_t crc = Crc32c(fixed, kHeaderCrcOffset);
   crc = Crc32cExtend(crc, message_.data(), body_length);
@@ -104,6 +96,13 @@ Result<Ok> LogReader::ReadHeader() {
   Result<Ok> body = DecodeHeaderBody(message_, &header_);
   if (!body.ok()) return Error{"damaged file header at offset 0: " + body.error()};
   pos_ = kFileHeaderFixedSize + body_length;
+  return Ok{};
+}
+
+Result<Ok> LogReader::ReadHeaderBytes(std::uint64_t offset, void* data, std::size_t size) {
+  Result<std::size_t> got = ReadFully(*source_, offset, data, size);
+  if (!got.ok()) return Error{fmt::format("cannot read the file header: {}", got.error())};
+  if (*got < size) return Error{"cannot read the file header: the file shrank while being read"};
   return Ok{};
 }
 
@@ -236,17 +235,10 @@ bool LogReader::ReadTrailer(const FrameHeader& frame) {
 }
 
 bool LogReader::ReadAt(std::uint64_t offset, void* data, std::size_t size) {
-  auto* p = static_cast<std::uint8_t*>(data);
-  while (size > 0) {
-    const ssize_t n = ::pread(fd_, p, size, static_cast<off_t>(offset));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return Corrupt(pos_, fmt::format("read error: {}", std::strerror(errno)));
-    if (n == 0) {
-      return Truncated(fmt::format("the file shrank to {} bytes while being read", offset));
-    }
-    p += n;
-    offset += static_cast<std::uint64_t>(n);
-    size -= static_cast<std::size_t>(n);
+  Result<std::size_t> got = ReadFully(*source_, offset, data, size);
+  if (!got.ok()) return ReadFailed(offset, got.error());
+  if (*got < size) {
+    return Truncated(fmt::format("the file shrank to {} bytes while being read", offset + *got));
   }
   return true;
 }
@@ -263,6 +255,15 @@ bool LogReader::Corrupt(std::uint64_t frame_offset, std::string message) {
   status_.offset = frame_offset;
   status_.message =
       fmt::format("{}: corrupt frame at offset {}: {}", path_, frame_offset, message);
+  return false;
+}
+
+bool LogReader::ReadFailed(std::uint64_t offset, const std::string& error) {
+  status_.end = LogEnd::kCorrupt;
+  status_.offset = pos_;
+  status_.message = fmt::format("{}: read error at offset {}: {}: the file could not be read "
+                                "there (not damage found in the log)",
+                                path_, offset, error);
   return false;
 }
 

@@ -8,6 +8,10 @@
 //   corrupt    a frame failed a check (checksum, length, decompression, decoding, unknown tag):
 //              `offset` is where that frame starts and `message` says what was wrong. Reading
 //              stops there; the events before it are good.
+//              An I/O error while reading ends reading the same way (corrupt, at the frame being
+//              read), with a message that says "read error" rather than naming a damaged frame:
+//              not truncated, since the file may hold more, and a log that could not be read to
+//              its end must not pass for the prefix of an unfinished run.
 // A frame's events are decoded and checked in full before the first is returned, so a damaged
 // frame never yields an event. Buffers are bounded by the format's limits whatever the file
 // says. A file whose header is unreadable (not a log, cut inside the header, a newer major
@@ -20,6 +24,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "events/byte_io.h"
 #include "events/event.h"
 #include "events/log_format.h"
 
@@ -60,6 +65,9 @@ class LogReader {
   // medea log (bad magic)", "log format 2.0 is newer than this medea reads (1.x); upgrade
   // medea", a header that is cut short or fails its checksum.
   static Result<std::unique_ptr<LogReader>> Open(const std::string& path);
+  // The same over any source (tests inject short reads and errors); `name` stands for the path.
+  static Result<std::unique_ptr<LogReader>> Open(std::unique_ptr<ByteSource> source,
+                                                 const std::string& name);
   ~LogReader();
 
   LogReader(const LogReader&) = delete;
@@ -86,8 +94,9 @@ class LogReader {
   void Seek(const FrameInfo& frame);
 
  private:
-  LogReader(int fd, std::string path, std::uint64_t file_size);
+  LogReader(std::unique_ptr<ByteSource> source, std::string path);
   Result<Ok> ReadHeader();
+  Result<Ok> ReadHeaderBytes(std::uint64_t offset, void* data, std::size_t size);
 
   // Reads and checks the frame at pos_. Decodes it into *events unless events is null. The steps
   // below read the bytes of the frame at pos_ and check them with events/frame_reading.h; each
@@ -101,8 +110,9 @@ class LogReader {
   bool ReadAt(std::uint64_t offset, void* data, std::size_t size);
   bool Truncated(std::string message);
   bool Corrupt(std::uint64_t frame_offset, std::string message);
+  bool ReadFailed(std::uint64_t offset, const std::string& error);
 
-  int fd_;
+  std::unique_ptr<ByteSource> source_;
   const std::string path_;
   const std::uint64_t file_size_;
   LogHeader header_;

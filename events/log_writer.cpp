@@ -2,12 +2,9 @@
 
 #include <capnp/message.h>
 #include <capnp/serialize.h>
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 #include <zstd.h>
 
-#include <cerrno>
 #include <cstring>
 #include <utility>
 
@@ -27,8 +24,6 @@ void FlattenMessage(capnp::MessageBuilder& builder, std::vector<std::uint8_t>* o
   capnp::writeMessage(stream, segments);
 }
 
-std::string ErrnoText() { return std::strerror(errno); }
-
 }  // namespace
 
 struct LogWriter::Compressor {
@@ -42,6 +37,26 @@ struct LogWriter::Compressor {
 Result<std::unique_ptr<LogWriter>> LogWriter::Create(const std::string& path,
                                                      const LogHeader& header,
                                                      const LogWriterOptions& options) {
+  // Nothing is created for a header or options that cannot be written.
+  Result<std::vector<std::uint8_t>> bytes = FileHeaderBytes(path, header, options);
+  if (!bytes.ok()) return Error{bytes.error()};
+  Result<std::unique_ptr<ByteSink>> sink = CreateFileSink(path);
+  if (!sink.ok()) return Error{fmt::format("{}: cannot create log: {}", path, sink.error())};
+  return Start(std::move(*sink), path, options, *bytes);
+}
+
+Result<std::unique_ptr<LogWriter>> LogWriter::Create(std::unique_ptr<ByteSink> sink,
+                                                     const std::string& name,
+                                                     const LogHeader& header,
+                                                     const LogWriterOptions& options) {
+  Result<std::vector<std::uint8_t>> bytes = FileHeaderBytes(name, header, options);
+  if (!bytes.ok()) return Error{bytes.error()};
+  return Start(std::move(sink), name, options, *bytes);
+}
+
+Result<std::vector<std::uint8_t>> LogWriter::FileHeaderBytes(const std::string& path,
+                                                             const LogHeader& header,
+                                                             const LogWriterOptions& options) {
   if (options.frame_events < 1 || options.frame_events > kMaxFrameEvents) {
     return Error{fmt::format("log writer: frame_events must be 1..{}, got {}", kMaxFrameEvents,
                              options.frame_events)};
@@ -72,10 +87,14 @@ Result<std::unique_ptr<LogWriter>> LogWriter::Create(const std::string& path,
   std::uint32_t crc = Crc32c(bytes.data(), kHeaderCrcOffset);
   crc = Crc32cExtend(crc, body.data(), body.size());
   EncodeFixed32(bytes.data() + kHeaderCrcOffset, crc);
+  return bytes;
+}
 
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Error{fmt::format("{}: cannot create log: {}", path, ErrnoText())};
-  std::unique_ptr<LogWriter> writer(new LogWriter(fd, path, options));
+Result<std::unique_ptr<LogWriter>> LogWriter::Start(std::unique_ptr<ByteSink> sink,
+                                                    const std::string& path,
+                                                    const LogWriterOptions& options,
+                                                    const std::vector<std::uint8_t>& bytes) {
+  std::unique_ptr<LogWriter> writer(new LogWriter(std::move(sink), path, options));
   writer->WriteAll(bytes.data(), bytes.size());
   if (!writer->ok()) {
     std::string message = writer->error();
@@ -85,8 +104,9 @@ Result<std::unique_ptr<LogWriter>> LogWriter::Create(const std::string& path,
   return writer;
 }
 
-LogWriter::LogWriter(int fd, std::string path, const LogWriterOptions& options)
-    : fd_(fd),
+LogWriter::LogWriter(std::unique_ptr<ByteSink> sink, std::string path,
+                     const LogWriterOptions& options)
+    : sink_(std::move(sink)),
       path_(std::move(path)),
       options_(options),
       compressor_(std::make_unique<Compressor>()) {
@@ -189,23 +209,23 @@ void LogWriter::WriteFrame(std::uint32_t tag, std::uint32_t event_count, Time fi
 
 void LogWriter::WriteAll(const std::uint8_t* data, std::size_t size) {
   while (size > 0 && ok()) {
-    const ssize_t n = ::write(fd_, data, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error_ = fmt::format("{}: write failed: {}", path_, ErrnoText());
+    Result<std::size_t> n = sink_->Write(data, size);
+    if (!n.ok()) {
+      error_ = fmt::format("{}: write failed: {}", path_, n.error());
       return;
     }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-    bytes_written_ += static_cast<std::uint64_t>(n);
+    data += *n;
+    size -= *n;
+    bytes_written_ += *n;
   }
 }
 
 void LogWriter::CloseFile() {
   finished_ = true;
-  if (fd_ < 0) return;
-  if (::close(fd_) != 0 && ok()) error_ = fmt::format("{}: close failed: {}", path_, ErrnoText());
-  fd_ = -1;
+  if (sink_ == nullptr) return;
+  Result<Ok> closed = sink_->Close();
+  if (!closed.ok() && ok()) error_ = fmt::format("{}: close failed: {}", path_, closed.error());
+  sink_.reset();
 }
 
 }  // namespace medea

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "events/byte_io.h"
 #include "events/event_sink.h"
 #include "events/log_format.h"
 
@@ -34,6 +35,11 @@ class LogWriter final : public EventSink {
  public:
   // Creates (or truncates) `path` and writes the file header. header.format_* are ignored.
   static Result<std::unique_ptr<LogWriter>> Create(const std::string& path,
+                                                   const LogHeader& header,
+                                                   const LogWriterOptions& options = {});
+  // The same over any sink (tests inject short writes and errors); `name` stands for the path.
+  static Result<std::unique_ptr<LogWriter>> Create(std::unique_ptr<ByteSink> sink,
+                                                   const std::string& name,
                                                    const LogHeader& header,
                                                    const LogWriterOptions& options = {});
 
@@ -65,15 +71,24 @@ class LogWriter final : public EventSink {
  private:
   struct Compressor;  // the zstd context, kept out of this header
 
-  LogWriter(int fd, std::string path, const LogWriterOptions& options);
+  LogWriter(std::unique_ptr<ByteSink> sink, std::string path, const LogWriterOptions& options);
+  // The checked options and the file header's bytes; an error names `path`.
+  static Result<std::vector<std::uint8_t>> FileHeaderBytes(const std::string& path,
+                                                           const LogHeader& header,
+                                                           const LogWriterOptions& options);
+  static Result<std::unique_ptr<LogWriter>> Start(std::unique_ptr<ByteSink> sink,
+                                                  const std::string& path,
+                                                  const LogWriterOptions& options,
+                                                  const std::vector<std::uint8_t>& bytes);
 
   void CloseFrame();
   // Compresses message_ (a flat Cap'n Proto message) and writes one frame.
   void WriteFrame(std::uint32_t tag, std::uint32_t event_count, Time first_time, Time last_time);
+  // Writes all of it, a short write continuing where it stopped; on an error sets error_.
   void WriteAll(const std::uint8_t* data, std::size_t size);
   void CloseFile();
 
-  int fd_;
+  std::unique_ptr<ByteSink> sink_;  // null once closed
   const std::string path_;
   const LogWriterOptions options_;
   std::unique_ptr<Compressor> compressor_;

@@ -43,7 +43,9 @@ endif()
 
 # zstd: the damage tests craft frames of their own, the frame-step tests decompress.
 medea_test(log_tests
-  SOURCES log_roundtrip_test.cpp log_damage_test.cpp log_frame_reading_test.cpp event_text_test.cpp
+  SOURCES
+    log_roundtrip_test.cpp log_damage_test.cpp log_frame_reading_test.cpp log_io_fault_test.cpp
+    event_text_test.cpp
   LIBS medea_log medea_replay zstd::libzstd_shared)
 
 # The replayer: dump, verify, diff (and a `medea run` killed mid-way), in-process.
