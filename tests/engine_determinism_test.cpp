@@ -157,3 +157,14 @@ TEST_CASE("genome ids are unique and every birth names a parent that was receive
   }
   CHECK(born.size() > 30);
 }
+
+TEST_CASE("the sigma coin's key is one-to-one for every receiver World accepts", "[determinism]") {
+  std::set<std::uint64_t> keys;
+  for (Time t : {Time{0}, Time{1}, kStep, StepsToTime(123456)}) {
+    for (RobotId r : {RobotId{0}, RobotId{1}, RobotId{kMaxRobotCount - 1}}) {
+      CHECK(keys.insert(SigmaCoinKey(t, r)).second);
+    }
+  }
+  // What World's bound on robots.count prevents: one receiver more would alias the next time.
+  CHECK(SigmaCoinKey(0, kMaxRobotCount) == SigmaCoinKey(1, 0));
+}

@@ -72,6 +72,37 @@ struct Run {
   std::uint32_t begin, end;
 };
 
+// The filter's single-precision bounds, computed from the query in one place for every kernel
+// (the AVX-512 one too), so that all make the same decisions.
+struct FilterBounds {
+  float reach2, contact2, radio2, nearby2;  // squared: compared with d2
+  float strip;           // |y| <= strip: within a radius (and the margin) of the line y = 0
+  float strip_diagonal;  // |x - y| <= strip_diagonal: the same of the line x = y
+};
+[[gnu::always_inline]] inline FilterBounds FilterBoundsOf(const Query& q) {
+  // The distance to the line x = y is |x - y| / sqrt(2). Widening the bound by 1e-4 covers the
+  // rounding of sqrt(2) and of the product many times over: no disc in the strip is dropped.
+  return FilterBounds{.reach2 = q.reach_f * q.reach_f,
+                      .contact2 = q.contact_f * q.contact_f,
+                      .radio2 = q.radio_f * q.radio_f,
+                      .nearby2 = q.nearby_f * q.nearby_f,
+                      .strip = q.strip_f,
+                      .strip_diagonal = q.strip_f * 1.41421356f * 1.0001f};
+}
+
+// The snapshot's arrays the pass reads, by slot.
+struct SnapshotArrays {
+  const double* xs;
+  const double* ys;
+  const RobotId* ids;
+  const float* fxs;
+  const float* fys;
+};
+[[gnu::always_inline]] inline SnapshotArrays ArraysOf(const NeighbourSnapshot& snapshot) {
+  return SnapshotArrays{snapshot.xs(), snapshot.ys(), snapshot.ids(), snapshot.xs_float(),
+                        snapshot.ys_float()};
+}
+
 inline constexpr std::uint32_t kMaxChunk = 64;  // candidates filtered per chunk
 inline constexpr std::uint32_t kNearbyCapacity = 24;  // NearbyRobots::kCapacity
 
@@ -166,23 +197,19 @@ template <int W>
   using F = typename L::F;
   using I = typename L::I;
   static_assert(NeighbourSnapshot::kPadding >= W);
-  const NeighbourSnapshot& snapshot = *q.snapshot;
-  const double* xs = snapshot.xs();
-  const double* ys = snapshot.ys();
-  const RobotId* ids = snapshot.ids();
-  const float* fxs = snapshot.xs_float();
-  const float* fys = snapshot.ys_float();
-  const F reach2 = L::Splat(q.reach_f * q.reach_f);
-  const F contact2 = L::Splat(q.contact_f * q.contact_f);
-  const F radio2 = L::Splat(q.radio_f * q.radio_f);
-  const F t = L::Splat(q.strip_f), td = L::Splat(q.strip_f * 1.41421356f * 1.0001f);
+  const auto [xs, ys, ids, fxs, fys] = ArraysOf(*q.snapshot);
+  const FilterBounds bounds = FilterBoundsOf(q);
+  const F reach2 = L::Splat(bounds.reach2);
+  const F contact2 = L::Splat(bounds.contact2);
+  const F radio2 = L::Splat(bounds.radio2);
+  const F t = L::Splat(bounds.strip), td = L::Splat(bounds.strip_diagonal);
   const F zero = L::Splat(0.0f);
   const F px = L::Splat(static_cast<float>(q.p.x)), py = L::Splat(static_cast<float>(q.p.y));
   const F vc = L::Splat(static_cast<float>(q.c)), vs = L::Splat(static_cast<float>(q.s));
   const I self_slot = L::SplatI(static_cast<int>(q.self_slot));
   const I iota = L::Iota();
   const bool radio = q.within != nullptr;
-  const F nearby2 = L::Splat(q.nearby_f * q.nearby_f);
+  const F nearby2 = L::Splat(bounds.nearby2);
   double* best = q.best;
 
   std::uint32_t passing[kMaxChunk + W];

@@ -94,17 +94,13 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
                                                   std::size_t run_count) {
   constexpr std::uint32_t W = 8;
   static_assert(NeighbourSnapshot::kPadding >= W);
-  const NeighbourSnapshot& snapshot = *q.snapshot;
-  const double* xs = snapshot.xs();
-  const double* ys = snapshot.ys();
-  const RobotId* ids = snapshot.ids();
-  const float* fxs = snapshot.xs_float();
-  const float* fys = snapshot.ys_float();
-  // The same single-precision bounds as CastAtRuns<W>, computed the same way.
-  const __m256 reach2 = _mm256_set1_ps(q.reach_f * q.reach_f);
-  const __m256 contact2 = _mm256_set1_ps(q.contact_f * q.contact_f);
-  const __m256 t = _mm256_set1_ps(q.strip_f);
-  const __m256 td = _mm256_set1_ps(q.strip_f * 1.41421356f * 1.0001f);
+  const auto [xs, ys, ids, fxs, fys] = neighbour_rays::ArraysOf(*q.snapshot);
+  // The same single-precision bounds as CastAtRuns<W>.
+  const neighbour_rays::FilterBounds bounds = neighbour_rays::FilterBoundsOf(q);
+  const __m256 reach2 = _mm256_set1_ps(bounds.reach2);
+  const __m256 contact2 = _mm256_set1_ps(bounds.contact2);
+  const __m256 t = _mm256_set1_ps(bounds.strip);
+  const __m256 td = _mm256_set1_ps(bounds.strip_diagonal);
   const __m256 zero = _mm256_setzero_ps();
   const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 px = _mm256_set1_ps(static_cast<float>(q.p.x));
@@ -121,10 +117,10 @@ MEDEA_AVX512_TARGET inline void CastAtRuns8Avx512(const Query& q, const Run* run
   const __m256d ppx = _mm256_set1_pd(q.p.x), ppy = _mm256_set1_pd(q.p.y);
   const __m256d exact_radio2 = _mm256_set1_pd(q.radio2);
   const __m256 radio_inner2 = _mm256_set1_ps(q.radio_inner_f * q.radio_inner_f);
-  const __m256 radio_outer2 = _mm256_set1_ps(q.radio_f * q.radio_f);
+  const __m256 radio_outer2 = _mm256_set1_ps(bounds.radio2);
   const bool radio = q.within != nullptr;
   const bool nearby = q.nearby != nullptr;
-  const __m256 nearby2 = _mm256_set1_ps(q.nearby_f * q.nearby_f);
+  const __m256 nearby2 = _mm256_set1_ps(bounds.nearby2);
   std::uint32_t n_nearby = nearby ? *q.nearby_count : 0;
   static_assert(kProximityRays == 8);
   // Rays 0-3 and 4-7 of each coordinate, for permutex2var to pick a pair's ray from.

@@ -267,8 +267,8 @@ void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
   // The sender's coin for this transmission, drawn statelessly from (time, receiver) so that the
   // grid's visiting order cannot change which receiver gets which sigma.
   const ScenarioSpec& spec = world_.spec();
-  const std::uint64_t bits = RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender,
-                                        (static_cast<std::uint64_t>(time) << 20) | receiver);
+  const std::uint64_t bits =
+      RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
   double sigma = robots_.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
   sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
   list.Offer(GenomeCopy{id, sender, sigma, robots_.depth[sender]}, robots_.Weights(sender));

@@ -63,7 +63,9 @@ Result<World> World::Compile(const ScenarioSpec& spec) {
   const std::uint32_t checkpoint_steps =
       spec.checkpoint_every == 0 ? spec.lifetime : spec.checkpoint_every;
   world.checkpoint_period_ = StepsToTime(checkpoint_steps);
-  if (spec.robot_count >= (1u << 20)) return Invalid("robots.count must be below 1048576");
+  if (spec.robot_count >= kMaxRobotCount) {  // for SigmaCoinKey (world.h)
+    return Invalid(fmt::format("robots.count must be below {}", kMaxRobotCount));
+  }
   world.sun_period_ =
       (spec.sun_positions.size() > 1 && spec.sun_switch_every_generations > 0)
           ? StepsToTime(std::int64_t{spec.lifetime} * spec.sun_switch_every_generations)

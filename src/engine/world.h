@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/ids.h"
 #include "common/result.h"
 #include "common/time.h"
 #include "engine/capsule_grid.h"
@@ -18,6 +19,15 @@
 namespace medea {
 
 inline constexpr int kProximityRays = 8;
+
+// The sigma coin of a reception is drawn from one word that packs its time and receiver, the
+// receiver in the low kReceiverKeyBits bits. The packing is one-to-one only for receivers below
+// kMaxRobotCount, which World::Compile enforces on robots.count.
+inline constexpr int kReceiverKeyBits = 20;
+inline constexpr std::uint32_t kMaxRobotCount = std::uint32_t{1} << kReceiverKeyBits;
+inline constexpr std::uint64_t SigmaCoinKey(Time time, RobotId receiver) {
+  return (static_cast<std::uint64_t>(time) << kReceiverKeyBits) | receiver;
+}
 
 // The smallest cell size that keeps a grid over the arena under about four million cells.
 // Grid cell sizes only change how much work a query does, never its answer (every query returns
