@@ -42,9 +42,11 @@ if(MEDEA_SENSING_4_LANES_ONLY)
   target_compile_definitions(engine_tests PRIVATE MEDEA_SENSING_4_LANES_ONLY)
 endif()
 
-# zstd: the damage tests craft frames of their own.
+# zstd: the damage tests craft frames of their own, the frame-step tests decompress.
 medea_test(log_tests
-  SOURCES log_roundtrip_test.cpp log_damage_test.cpp event_text_test.cpp
+  SOURCES
+    log_roundtrip_test.cpp log_damage_test.cpp log_frame_reading_test.cpp log_io_fault_test.cpp
+    event_text_test.cpp
   LIBS medea_log medea_replay zstd::libzstd_shared)
 
 # The replayer: dump, verify, diff (and a run killed mid-way), in-process.
@@ -77,3 +79,12 @@ medea_test(runs_tests
 medea_test(view_tests
   SOURCES view_test.cpp
   LIBS medea_view medea_log ZLIB::ZLIB)
+
+# The layering (tests/layering/check_layering.sh states it): which folder may include which, and
+# that the event vocabulary's target links nothing of the engine. The second test shows that the
+# check fails on forbidden includes.
+add_test(NAME layering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR}
+          "$<JOIN:$<TARGET_PROPERTY:medea_event_vocabulary,LINK_LIBRARIES>,$<COMMA>>")
+add_test(NAME layering_check_refuses_forbidden_includes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_test.sh)

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "engine/ids.h"
+#include "common/ids.h"
 
 namespace medea {
 
