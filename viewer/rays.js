@@ -1,4 +1,4 @@
-// A robot's 8 proximity rays (SPEC geometry, as the engine's sensors cast them): at 0, 45, ...,
+// A robot's 8 proximity rays (docs/model.md, as the engine's sensors cast them): at 0, 45, ...,
 // 315 degrees from the heading, from the body's edge, up to sensor_range, against the border
 // walls (the lines x = 0, x = width, y = 0, y = height), obstacle capsules (centre segment and
 // half the thickness) and the other robots' discs. Returns each ray's hit distance from its
