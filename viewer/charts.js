@@ -52,17 +52,22 @@ function formatTick(v) {
   return v.toPrecision(2);
 }
 
+// Sizes `canvas` to cssWidth x cssHeight CSS pixels at the screen's pixel ratio, which it returns.
+export function sizeCanvas(canvas, cssWidth, cssHeight) {
+  const ratio = globalThis.devicePixelRatio || 1;
+  canvas.width = Math.round(cssWidth * ratio);
+  canvas.height = Math.round(cssHeight * ratio);
+  canvas.style.width = `${cssWidth}px`;
+  canvas.style.height = `${cssHeight}px`;
+  return ratio;
+}
+
 // One chart over generations: line(s) and an optional band, drawn into `canvas`.
 class GenerationChart {
   constructor(canvas, spec, indicators, palette, cssWidth, cssHeight) {
     this.canvas = canvas;
     this.spec = spec;
-    const ratio = globalThis.devicePixelRatio || 1;
-    canvas.width = Math.round(cssWidth * ratio);
-    canvas.height = Math.round(cssHeight * ratio);
-    canvas.style.width = `${cssWidth}px`;
-    canvas.style.height = `${cssHeight}px`;
-    this.ratio = ratio;
+    this.ratio = sizeCanvas(canvas, cssWidth, cssHeight);
     this.w = cssWidth;
     this.h = cssHeight;
     const index = (name) => indicators.columns.indexOf(name);
@@ -207,12 +212,7 @@ export class DensityChart {
     this.span = span;
     this.canvas = canvas;
     this.density = density;
-    const ratio = globalThis.devicePixelRatio || 1;
-    canvas.width = Math.round(cssWidth * ratio);
-    canvas.height = Math.round(cssHeight * ratio);
-    canvas.style.width = `${cssWidth}px`;
-    canvas.style.height = `${cssHeight}px`;
-    this.ratio = ratio;
+    this.ratio = sizeCanvas(canvas, cssWidth, cssHeight);
     this.w = cssWidth;
     this.h = cssHeight;
     this.pad = DENSITY_PAD;

@@ -2,6 +2,7 @@
 // the left, depth in generations to the right, one row per leaf. Edges take the colour of their
 // branch (the lineage colouring's); a selected lineage's branch is drawn bold, the rest faded.
 
+import { sizeCanvas } from "./charts.js";
 import { branchColour } from "./colours.js";
 import { branchMarks, layoutTree, parseNewick, treeNodeOfLineage } from "./genealogy.js";
 
@@ -22,12 +23,7 @@ export class TreeView {
       const row = rowOfId.get(label);
       return branchColour(run.meta.palette, row === undefined ? -1 : run.births.branch[row]);
     });
-    const ratio = globalThis.devicePixelRatio || 1;
-    canvas.width = Math.round(cssWidth * ratio);
-    canvas.height = Math.round(cssHeight * ratio);
-    canvas.style.width = `${cssWidth}px`;
-    canvas.style.height = `${cssHeight}px`;
-    this.ratio = ratio;
+    this.ratio = sizeCanvas(canvas, cssWidth, cssHeight);
     this.w = cssWidth;
     this.h = cssHeight;
     this.highlighted = null;
