@@ -62,6 +62,19 @@ export function sizeCanvas(canvas, cssWidth, cssHeight) {
   return ratio;
 }
 
+// An off-screen canvas the size of chart.canvas, white, scaled to CSS pixels: where a chart draws
+// the parts that do not move with the cursor.
+function blankLayer(chart) {
+  const layer = document.createElement("canvas");
+  layer.width = chart.canvas.width;
+  layer.height = chart.canvas.height;
+  const ctx = layer.getContext("2d");
+  ctx.scale(chart.ratio, chart.ratio);
+  ctx.fillStyle = "#fff";
+  ctx.fillRect(0, 0, chart.w, chart.h);
+  return { layer, ctx };
+}
+
 // One chart over generations: line(s) and an optional band, drawn into `canvas`.
 class GenerationChart {
   constructor(canvas, spec, indicators, palette, cssWidth, cssHeight) {
@@ -90,13 +103,7 @@ class GenerationChart {
   }
 
   drawBody(palette) {
-    const layer = document.createElement("canvas");
-    layer.width = this.canvas.width;
-    layer.height = this.canvas.height;
-    const ctx = layer.getContext("2d");
-    ctx.scale(this.ratio, this.ratio);
-    ctx.fillStyle = "#fff";
-    ctx.fillRect(0, 0, this.w, this.h);
+    const { layer, ctx } = blankLayer(this);
     ctx.font = "11px system-ui, sans-serif";
     ctx.fillStyle = "#333";
     ctx.fillText(this.spec.title, CHART_PAD.left, 11);
@@ -246,13 +253,7 @@ export class DensityChart {
   }
 
   drawBody(meta) {
-    const layer = document.createElement("canvas");
-    layer.width = this.canvas.width;
-    layer.height = this.canvas.height;
-    const ctx = layer.getContext("2d");
-    ctx.scale(this.ratio, this.ratio);
-    ctx.fillStyle = "#fff";
-    ctx.fillRect(0, 0, this.w, this.h);
+    const { layer, ctx } = blankLayer(this);
     const pixels = document.createElement("canvas");
     pixels.width = this.density.timeBins;
     pixels.height = this.density.distanceBins;
