@@ -15,8 +15,9 @@
 namespace medea {
 namespace {
 
-// Page bytes per robot and frame, base64 included, measured on two_suns: positions, heading,
-// state and genome come to about 1.8; energy adds a byte at most.
+// Page bytes per robot and frame, base64 included: a generous estimate of positions, heading,
+// state and genome together (docs/performance.md, "The replay page", has the measured figure);
+// energy adds a byte at most.
 constexpr double kBytesPerRobotFrame = 2.0;
 constexpr double kEnergyBytesPerRobotFrame = 1.0;
 constexpr double kTemplateAllowance = 300'000;
