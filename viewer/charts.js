@@ -75,6 +75,16 @@ function blankLayer(chart) {
   return { layer, ctx };
 }
 
+// Puts a chart's still parts (chart.body) back on its canvas and returns the context, scaled to
+// CSS pixels, for the cursor to be drawn on top.
+function redrawBody(chart) {
+  const ctx = chart.canvas.getContext("2d");
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(chart.body, 0, 0);
+  ctx.scale(chart.ratio, chart.ratio);
+  return ctx;
+}
+
 // One chart over generations: line(s) and an optional band, drawn into `canvas`.
 class GenerationChart {
   constructor(canvas, spec, indicators, palette, cssWidth, cssHeight) {
@@ -166,10 +176,7 @@ class GenerationChart {
     const key = `${Math.round(this.xOf(generation) * this.ratio)} ${Math.floor(generation)}`;
     if (this.cursorAt === key) return;
     this.cursorAt = key;
-    const ctx = this.canvas.getContext("2d");
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.body, 0, 0);
-    ctx.scale(this.ratio, this.ratio);
+    const ctx = redrawBody(this);
     const x = this.xOf(generation);
     ctx.strokeStyle = "#d6336c";
     ctx.lineWidth = 1;
@@ -280,10 +287,7 @@ export class DensityChart {
     const key = Math.round(x * this.ratio);
     if (this.cursorAt === key) return;
     this.cursorAt = key;
-    const ctx = this.canvas.getContext("2d");
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.body, 0, 0);
-    ctx.scale(this.ratio, this.ratio);
+    const ctx = redrawBody(this);
     ctx.strokeStyle = "#d6336c";
     ctx.beginPath();
     ctx.moveTo(x, top);
