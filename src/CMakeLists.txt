@@ -37,13 +37,16 @@ add_library(medea_engine STATIC
   engine/food_field.cpp
   engine/food_rules.cpp
   engine/genome_list.cpp
+  engine/model_state.cpp
   engine/motion.cpp
   engine/neighbour_snapshot.cpp
+  engine/robot_table.cpp
   engine/sensors.cpp
   engine/simulation.cpp
   engine/simulation_lifetimes.cpp
   engine/simulation_steps.cpp
   engine/spatial_grid.cpp
+  engine/speed_caches.cpp
   engine/state_digest.cpp
   engine/world.cpp
 )

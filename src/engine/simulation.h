@@ -17,14 +17,10 @@
 #include <vector>
 
 #include "common/result.h"
-#include "engine/coverage_map.h"
-#include "engine/event_queue.h"
+#include "engine/model_state.h"
 #include "engine/motion.h"
 #include "engine/sensors.h"
-#include "engine/food_field.h"
-#include "engine/neighbour_snapshot.h"
-#include "engine/robot_table.h"
-#include "engine/spatial_grid.h"
+#include "engine/speed_caches.h"
 #include "engine/world.h"
 #include "events/event_sink.h"
 
@@ -63,27 +59,34 @@ class Simulation {
   void Run();
   // Handles every event before time `limit` (and never past the end). Returns !Done().
   bool RunUntil(Time limit);
-  bool Done() const { return done_; }
-  Time now() const { return now_; }
+  bool Done() const { return state_.done; }
+  Time now() const { return state_.now; }
 
   const World& world() const { return world_; }
-  const RobotTable& robots() const { return robots_; }
-  const FoodField& food() const { return food_; }
-  const CoverageMap& coverage() const { return coverage_; }
-  std::uint32_t ActiveCount() const { return active_count_; }
-  std::size_t sun_index() const { return sun_index_; }
-  bool energy_phase() const { return energy_phase_; }
-  std::uint32_t lag_max() const { return lag_max_; }
+  const RobotTable& robots() const { return state_.robots; }
+  const FoodField& food() const { return state_.food; }
+  const CoverageMap& coverage() const { return state_.coverage; }
+  std::uint32_t ActiveCount() const { return state_.active_count; }
+  std::size_t sun_index() const { return state_.sun_index; }
+  bool energy_phase() const { return state_.energy_phase; }
+  std::uint32_t lag_max() const { return state_.lag_max; }
   // The time no robot was active and none could become active again; -1 while the swarm lives.
-  Time extinction_time() const { return extinction_time_; }
+  Time extinction_time() const { return state_.extinction_time; }
   // Digest of the full state (engine/state_digest.h), as logged at every checkpoint.
   std::uint64_t StateDigest() const;
 
  private:
   Simulation(World world, const RunOptions& options, EventSink* sink);
+  // Set-up, in this order (simulation.cpp).
   Result<Ok> Initialise();
-  Result<Ok> PlaceRobots();
+  Result<Ok> ValidateOptions() const;
+  void Allocate();
+  Result<Ok> PlaceRobots();  // and each robot's first visited cell
   Result<Ok> PlaceFood();
+  void StartEnergy();
+  void SeedStreams();
+  void GiveFirstGenomes();
+  void ScheduleFirstEvents();
 
   void Emit(const Event& event) {
     if (sink_ != nullptr) sink_->Record(event);
@@ -103,12 +106,9 @@ class Simulation {
   void ComputeInputs(RobotId r, double* inputs);
   // SenseProximity for r, with r's nearby list when lists are on.
   void SenseRobot(RobotId r, double* out, double radio_radius, std::vector<RobotId>* within);
-  // r's nearby list, or null when it cannot be used now.
-  const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
   void Harvest(RobotId r, Time time);
   void ConsumeEnergy(RobotId r, Time time);
   void Receive(RobotId receiver, RobotId sender, Time time);
-  void RefreshSnapshot();
 
   // Lifetimes: generation ends, selection, death, revival (simulation_lifetimes.cpp).
   void HandleGenerationEnds(const std::vector<ScheduledEvent>& batch);
@@ -127,52 +127,16 @@ class Simulation {
   RunOptions options_;
   EventSink* sink_;
 
-  EventQueue queue_;
-  RobotTable robots_;
-  SpatialGrid grid_;                 // current positions, for collisions during moves
-  NeighbourSnapshot snapshot_;       // positions as of the last refresh, for still-world queries
-  bool snapshot_stale_ = true;
-  std::uint64_t snapshot_version_ = 0;  // rebuilds so far
-  // A broadcast senses for the sender's next step in the same pass that finds its receivers
-  // (when the scenario has proximity inputs and the radio circle lies within sensor reach):
-  // proximity_cache_[r * 8 ..] holds the reading, valid while proximity_version_[r] is the
-  // snapshot's version.
-  bool fuse_sensing_with_radio_ = false;
-  std::vector<double> proximity_cache_;
-  std::vector<std::uint64_t> proximity_version_;
-  // Every sensing pass also lists the robots near the sensing one (NearbyRobots, sensors.h), the
-  // only ones its next move can touch: a robot moves at most v_max a step, so robots further
-  // than 2 radii + 2 v_max apart in the snapshot cannot meet before it is rebuilt. Robot r's
-  // list is nearby_ids_[r * NearbyRobots::kRoom ..], valid while nearby_version_[r] is the
-  // snapshot's version and it did not overflow; otherwise its moves ask the grid.
-  double nearby_radius_ = 0;  // 0: no lists (2 v_max beyond sensor reach)
-  std::vector<RobotId> nearby_ids_;
-  std::vector<std::uint32_t> nearby_count_;
-  std::vector<std::uint64_t> nearby_version_;
-  std::vector<RobotId> receivers_;
-  FoodField food_;
-  std::vector<Time> regrow_at_;      // per item: when it comes back (meaningful while away)
-  CoverageMap coverage_;
-  RandomStream step_order_rng_;
-  GenomeId next_genome_id_ = 0;
-  std::uint32_t active_count_ = 0;
-  std::size_t sun_index_ = 0;
-  bool energy_phase_ = false;        // food and energy count (after any free run)
-  std::uint32_t lag_max_ = 0;        // EP_LagMax in steps, raised by increasing pressure
-  Time extinction_time_ = -1;
-  std::uint32_t global_sequence_ = 0;  // sequence counter of global events
-  Time now_ = 0;
-  bool done_ = false;
+  ModelState state_;
+  SpeedCaches caches_;
 
-  // Scratch, reused to keep the hot path free of allocation.
+  // Scratch, reused to keep the hot path free of allocation. Between two times it holds
+  // nothing the next time reads.
   std::vector<ScheduledEvent> batch_;
   std::vector<RobotId> order_;
   std::vector<RobotId> step_order_;        // the last step batch, in the order robots moved
   std::vector<std::uint8_t> broadcasting_;  // robot has a pending Broadcast at the current time
-  // heard_[sender * count + receiver]: the genome the receiver last stored from the sender in
-  // the receiver's current generation. Row by sender, as a broadcast reads it.
-  std::vector<GenomeId> heard_;
-  static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
+  std::vector<RobotId> receivers_;
   // Scratch of HandleSteps: the robots that think in this step, in batch order, and their
   // inputs and layers' sums (then activations), robot after robot.
   std::vector<RobotId> thinking_;
@@ -181,11 +145,11 @@ class Simulation {
   std::vector<double> second_sums_;
   LandmarkScratch landmark_scratch_;
   TurnScratch turn_scratch_;
+  std::vector<std::uint32_t> tournament_;
+  std::vector<FoodId> contacts_;
   // The sun's bearing in each row of inputs_ (the distance follows), or kNoColumn.
   static constexpr std::size_t kNoColumn = ~std::size_t{0};
   std::size_t sun_input_column_ = kNoColumn;
-  std::vector<std::uint32_t> tournament_;
-  std::vector<FoodId> contacts_;
 };
 
 }  // namespace medea

@@ -38,67 +38,62 @@ void Simulation::HandleGenerationEnds(const std::vector<ScheduledEvent>& batch) 
   // (robot id) is as good as any; genome ids are assigned in that order.
   for (const ScheduledEvent& e : batch) {
     const RobotId r = e.entity;
-    if (e.token != robots_.epoch[r]) continue;  // the clock restarted since: a stale end
+    if (e.token != state_.robots.epoch[r]) continue;  // the clock restarted since: a stale end
     EndGeneration(r, e.time);
-    Schedule(e.time + std::int64_t{world_.spec().lifetime} * robots_.period[r],
-             EventRank::kGenerationEnd, r, robots_.epoch[r]);
+    Schedule(e.time + std::int64_t{world_.spec().lifetime} * state_.robots.period[r],
+             EventRank::kGenerationEnd, r, state_.robots.epoch[r]);
   }
-  if (active_count_ == 0) CheckExtinction(batch.front().time);
+  if (state_.active_count == 0) CheckExtinction(batch.front().time);
 }
 
 void Simulation::SetActive(RobotId r, bool active) {
-  if ((robots_.active[r] != 0) == active) return;
-  robots_.active[r] = active ? 1 : 0;
+  if ((state_.robots.active[r] != 0) == active) return;
+  state_.robots.active[r] = active ? 1 : 0;
   if (active) {
-    ++active_count_;
+    ++state_.active_count;
   } else {
-    --active_count_;
+    --state_.active_count;
   }
 }
 
 void Simulation::ClearList(RobotId r) {
-  robots_.lists[r].Clear();
-  if (!heard_.empty()) {
-    // The receiver's column: rare (once per lifetime), so the strided writes do not matter.
-    for (std::size_t sender = 0; sender < robots_.count; ++sender) {
-      heard_[sender * robots_.count + r] = kNoGenome;
-    }
-  }
+  state_.robots.lists[r].Clear();
+  caches_.ForgetReceiver(r);
 }
 
 void Simulation::EndLifetime(RobotId r, Time time) {
-  Emit(LifetimeEvent{time, r, robots_.active[r] ? robots_.genome[r] : kNoGenome,
-                     robots_.active_steps[r], coverage_.visited(r), robots_.harvested[r],
-                     robots_.consumed[r]});
-  robots_.active_steps[r] = 0;
-  robots_.harvested[r] = 0.0;
-  robots_.consumed[r] = 0.0;
-  coverage_.Clear(r);
-  coverage_.Visit(r, robots_.position[r]);
+  Emit(LifetimeEvent{time, r, state_.robots.active[r] ? state_.robots.genome[r] : kNoGenome,
+                     state_.robots.active_steps[r], state_.coverage.visited(r), state_.robots.harvested[r],
+                     state_.robots.consumed[r]});
+  state_.robots.active_steps[r] = 0;
+  state_.robots.harvested[r] = 0.0;
+  state_.robots.consumed[r] = 0.0;
+  state_.coverage.Clear(r);
+  state_.coverage.Visit(r, state_.robots.position[r]);
 }
 
 void Simulation::EndGeneration(RobotId r, Time time) {
   const ScenarioSpec& spec = world_.spec();
   EndLifetime(r, time);
-  GenomeList& list = robots_.lists[r];
-  const bool was_active = robots_.active[r] != 0;
-  const GenomeId ended = was_active ? robots_.genome[r] : kNoGenome;
+  GenomeList& list = state_.robots.lists[r];
+  const bool was_active = state_.robots.active[r] != 0;
+  const GenomeId ended = was_active ? state_.robots.genome[r] : kNoGenome;
   if (was_active) {
-    std::span<const double> w = robots_.Weights(r);
-    std::copy(w.begin(), w.end(), robots_.PreviousWeights(r).begin());
-    robots_.has_previous[r] = 1;
+    std::span<const double> w = state_.robots.Weights(r);
+    std::copy(w.begin(), w.end(), state_.robots.PreviousWeights(r).begin());
+    state_.robots.has_previous[r] = 1;
   }
-  if (robots_.deaf[r]) {
+  if (state_.robots.deaf[r]) {
     // The generation after a death (commons): from now on the robot listens.
     MEDEA_CHECK(list.empty());
-    robots_.deaf[r] = 0;
-    ++robots_.inactive_generations[r];
-    Emit(InactiveEvent{time, r, kNoGenome, robots_.inactive_generations[r]});
+    state_.robots.deaf[r] = 0;
+    ++state_.robots.inactive_generations[r];
+    Emit(InactiveEvent{time, r, kNoGenome, state_.robots.inactive_generations[r]});
     return;
   }
   // An exhausted robot is refilled at the end of its generation (free_run_then_energy), or when
   // it finally has a genome to run (commons).
-  if (robots_.needs_revival[r] && (spec.death == DeathRule::kWaitForGenome || !list.empty())) {
+  if (state_.robots.needs_revival[r] && (spec.death == DeathRule::kWaitForGenome || !list.empty())) {
     Revive(r, time);
   }
   if (!list.empty()) {
@@ -106,8 +101,8 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     const std::size_t chosen = Select(r, &method);
     const GenomeCopy& parent = list.entry(chosen);
     const std::span<const double> parent_weights = list.weights(chosen);
-    std::span<double> child = robots_.Weights(r);
-    RandomStream& rng = robots_.mutation_rng[r];
+    std::span<double> child = state_.robots.Weights(r);
+    RandomStream& rng = state_.robots.mutation_rng[r];
     if (options_.mutate) {
       for (std::size_t m = 0; m < child.size(); ++m) {
         const double w = parent_weights[m] + parent.sigma * rng.Normal();
@@ -117,21 +112,21 @@ void Simulation::EndGeneration(RobotId r, Time time) {
       std::copy(parent_weights.begin(), parent_weights.end(), child.begin());
     }
     Emit(SelectionEvent{time, r, ended, static_cast<std::uint32_t>(list.size()), parent.id, method});
-    robots_.sigma[r] = parent.sigma;
-    robots_.depth[r] = parent.depth + 1;
+    state_.robots.sigma[r] = parent.sigma;
+    state_.robots.depth[r] = parent.depth + 1;
     SetActive(r, true);
-    robots_.inactive_generations[r] = 0;
+    state_.robots.inactive_generations[r] = 0;
     EmitBirth(r, time, parent.id, BirthCause::kSelection);
   } else {
-    robots_.inactive_generations[r] = was_active ? 0 : robots_.inactive_generations[r] + 1;
+    state_.robots.inactive_generations[r] = was_active ? 0 : state_.robots.inactive_generations[r] + 1;
     SetActive(r, false);
-    robots_.genome[r] = kNoGenome;
-    Emit(InactiveEvent{time, r, ended, robots_.inactive_generations[r]});
+    state_.robots.genome[r] = kNoGenome;
+    Emit(InactiveEvent{time, r, ended, state_.robots.inactive_generations[r]});
     const std::uint32_t restart_after = spec.restart_after_inactive_generations;
-    if (restart_after > 0 && robots_.inactive_generations[r] >= restart_after) {
-      Emit(RestartEvent{time, r, robots_.inactive_generations[r]});
-      robots_.inactive_generations[r] = 0;
-      if (robots_.needs_revival[r]) Revive(r, time);
+    if (restart_after > 0 && state_.robots.inactive_generations[r] >= restart_after) {
+      Emit(RestartEvent{time, r, state_.robots.inactive_generations[r]});
+      state_.robots.inactive_generations[r] = 0;
+      if (state_.robots.needs_revival[r]) Revive(r, time);
       GiveRandomGenome(r, time, BirthCause::kRestart);
     }
   }
@@ -140,58 +135,58 @@ void Simulation::EndGeneration(RobotId r, Time time) {
 
 void Simulation::Die(RobotId r, Time time) {
   const ScenarioSpec& spec = world_.spec();
-  Emit(DeathEvent{time, r, robots_.genome[r]});
+  Emit(DeathEvent{time, r, state_.robots.genome[r]});
   // The genome it loses is its previous active genome, for kin tournament selection later.
-  std::span<const double> w = robots_.Weights(r);
-  std::copy(w.begin(), w.end(), robots_.PreviousWeights(r).begin());
-  robots_.has_previous[r] = 1;
+  std::span<const double> w = state_.robots.Weights(r);
+  std::copy(w.begin(), w.end(), state_.robots.PreviousWeights(r).begin());
+  state_.robots.has_previous[r] = 1;
   // The clock restarts at death (commons): the lifetime, with the genome it carried, ends now.
   if (spec.death == DeathRule::kDeafThenListen) EndLifetime(r, time);
   SetActive(r, false);
-  robots_.genome[r] = kNoGenome;
+  state_.robots.genome[r] = kNoGenome;
   // Refilled at once (commons), keeping the level unspent until it revives, or at its revival.
-  robots_.energy[r] = spec.refill == RefillRule::kAtDeath ? spec.energy_revival : 0.0;
-  robots_.needs_revival[r] = 1;
-  robots_.inactive_generations[r] = 0;
+  state_.robots.energy[r] = spec.refill == RefillRule::kAtDeath ? spec.energy_revival : 0.0;
+  state_.robots.needs_revival[r] = 1;
+  state_.robots.inactive_generations[r] = 0;
   if (spec.death == DeathRule::kDeafThenListen) {
     // Then one generation deaf, on the restarted clock.
-    robots_.deaf[r] = 1;
+    state_.robots.deaf[r] = 1;
     ClearList(r);
-    ++robots_.epoch[r];
-    Schedule(time + std::int64_t{spec.lifetime} * robots_.period[r], EventRank::kGenerationEnd, r,
-             robots_.epoch[r]);
+    ++state_.robots.epoch[r];
+    Schedule(time + std::int64_t{spec.lifetime} * state_.robots.period[r], EventRank::kGenerationEnd, r,
+             state_.robots.epoch[r]);
   }
-  if (active_count_ == 0) CheckExtinction(time);
+  if (state_.active_count == 0) CheckExtinction(time);
 }
 
 void Simulation::Revive(RobotId r, Time time) {
   const ScenarioSpec& spec = world_.spec();
-  robots_.needs_revival[r] = 0;
-  robots_.energy[r] = spec.energy_revival;
+  state_.robots.needs_revival[r] = 0;
+  state_.robots.energy[r] = spec.energy_revival;
   // Maturity: the genomes it carries first stay its own, so revival alone spreads nothing.
-  robots_.silent_steps[r] = spec.energy_maturity_steps;
-  Emit(RevivalEvent{time, r, robots_.energy[r]});
+  state_.robots.silent_steps[r] = spec.energy_maturity_steps;
+  Emit(RevivalEvent{time, r, state_.robots.energy[r]});
 }
 
 void Simulation::CheckExtinction(Time time) {
-  if (extinction_time_ >= 0 || active_count_ != 0) return;
+  if (state_.extinction_time >= 0 || state_.active_count != 0) return;
   if (world_.spec().restart_after_inactive_generations != 0) return;  // restarts can revive it
   // No robot broadcasts any more; robots still holding received genomes will run them.
-  for (const GenomeList& list : robots_.lists) {
+  for (const GenomeList& list : state_.robots.lists) {
     if (!list.empty()) return;
   }
-  extinction_time_ = time;
+  state_.extinction_time = time;
   if (world_.spec().stop_at_extinction) {
     Emit(CheckpointEvent{time, StateDigest(), 0});
-    done_ = true;
+    state_.done = true;
   }
 }
 
 std::size_t Simulation::Select(RobotId r, SelectionKind* method) {
-  const GenomeList& list = robots_.lists[r];
-  RandomStream& rng = robots_.selection_rng[r];
+  const GenomeList& list = state_.robots.lists[r];
+  RandomStream& rng = state_.robots.selection_rng[r];
   const ScenarioSpec& spec = world_.spec();
-  if (spec.selection == SelectionMethod::kRandom || !robots_.has_previous[r]) {
+  if (spec.selection == SelectionMethod::kRandom || !state_.robots.has_previous[r]) {
     *method = SelectionKind::kRandom;
     return static_cast<std::size_t>(rng.Below(list.size()));
   }
@@ -203,7 +198,7 @@ std::size_t Simulation::Select(RobotId r, SelectionKind* method) {
   for (std::uint32_t i = 0; i < tournament_.size(); ++i) tournament_[i] = i;
   std::size_t best = 0;
   double best_distance = 0.0;
-  const std::span<const double> previous = robots_.PreviousWeights(r);
+  const std::span<const double> previous = state_.robots.PreviousWeights(r);
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = i + static_cast<std::size_t>(rng.Below(list.size() - i));
     std::swap(tournament_[i], tournament_[j]);
@@ -219,19 +214,19 @@ std::size_t Simulation::Select(RobotId r, SelectionKind* method) {
 }
 
 void Simulation::GiveRandomGenome(RobotId r, Time time, BirthCause cause) {
-  RandomStream& rng = robots_.genome_rng[r];
-  for (double& w : robots_.Weights(r)) w = rng.Uniform(-1.0, 1.0);
-  robots_.sigma[r] = world_.spec().sigma_initial;
-  robots_.depth[r] = 0;
+  RandomStream& rng = state_.robots.genome_rng[r];
+  for (double& w : state_.robots.Weights(r)) w = rng.Uniform(-1.0, 1.0);
+  state_.robots.sigma[r] = world_.spec().sigma_initial;
+  state_.robots.depth[r] = 0;
   SetActive(r, true);
   EmitBirth(r, time, kNoGenome, cause);
 }
 
 void Simulation::EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause) {
-  robots_.genome[r] = next_genome_id_++;
+  state_.robots.genome[r] = state_.next_genome_id++;
   if (sink_ == nullptr) return;
-  const std::span<const double> w = robots_.Weights(r);
-  Emit(BirthEvent{time, r, robots_.genome[r], parent, robots_.depth[r], robots_.sigma[r], cause,
+  const std::span<const double> w = state_.robots.Weights(r);
+  Emit(BirthEvent{time, r, state_.robots.genome[r], parent, state_.robots.depth[r], state_.robots.sigma[r], cause,
                   std::vector<double>(w.begin(), w.end())});
 }
 

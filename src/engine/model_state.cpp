@@ -1,0 +1,64 @@
+#include "engine/model_state.h"
+
+#include "engine/state_digest.h"
+
+namespace medea {
+
+std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
+  const RobotTable& robots = state.robots;
+  Digest64 d;
+  d.Add(static_cast<std::uint64_t>(state.now));
+  d.Add(state.next_genome_id);
+  d.Add(state.sun_index);
+  d.Add(state.energy_phase);
+  d.Add(state.lag_max);
+  d.Add(state.active_count);
+  d.Add(static_cast<std::uint64_t>(state.extinction_time));
+  d.Add(state.step_order_rng.counter());
+  for (RobotId r = 0; r < robots.count; ++r) {
+    d.AddDouble(robots.position[r].x);
+    d.AddDouble(robots.position[r].y);
+    d.AddDouble(robots.heading[r]);
+    d.Add(robots.active[r]);
+    d.Add(robots.genome[r]);
+    d.AddDouble(robots.sigma[r]);
+    d.Add(robots.depth[r]);
+    d.AddDoubles(robots.Weights(r));
+    d.Add(robots.has_previous[r]);
+    d.AddDoubles({robots.previous_weights.data() + std::size_t{r} * robots.weight_count,
+                  robots.weight_count});
+    d.Add(robots.inactive_generations[r]);
+    d.AddDouble(robots.energy[r]);
+    d.Add(robots.deaf[r]);
+    d.Add(robots.needs_revival[r]);
+    // Only when the rule is on, so that the digests of runs without it stay what they were.
+    if (maturity_rule) d.Add(robots.silent_steps[r]);
+    d.Add(robots.active_steps[r]);
+    d.AddDouble(robots.harvested[r]);
+    d.AddDouble(robots.consumed[r]);
+    d.Add(state.coverage.visited(r));
+    for (std::uint64_t word : state.coverage.bits(r)) d.Add(word);
+    d.Add(static_cast<std::uint64_t>(robots.period[r]));
+    d.Add(robots.steps[r]);
+    d.Add(robots.epoch[r]);
+    d.Add(robots.genome_rng[r].counter());
+    d.Add(robots.selection_rng[r].counter());
+    d.Add(robots.mutation_rng[r].counter());
+    const GenomeList& list = robots.lists[r];
+    d.Add(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      d.Add(list.entry(i).id);
+      d.Add(list.entry(i).sender);
+      d.AddDouble(list.entry(i).sigma);
+      d.Add(list.entry(i).depth);
+      d.AddDoubles(list.weights(i));
+    }
+  }
+  for (FoodId item = 0; item < state.food.size(); ++item) {
+    d.Add(state.food.available(item));
+    if (!state.food.available(item)) d.Add(static_cast<std::uint64_t>(state.regrow_at[item]));
+  }
+  return d.value();
+}
+
+}  // namespace medea

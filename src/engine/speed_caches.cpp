@@ -1,0 +1,86 @@
+#include "engine/speed_caches.h"
+
+#include <algorithm>
+
+namespace medea {
+
+void SpeedCaches::Configure(const World& world) {
+  const ScenarioSpec& spec = world.spec();
+  const std::uint32_t n = spec.robot_count;
+  const double r = world.robot_radius();
+  robot_count_ = n;
+  width_ = spec.width;
+  height_ = spec.height;
+  // The live grid answers only contact queries (reach: a diameter) during moves: cells of two
+  // diameters hold few robots even in a packed cluster, and a query visits at most 2 x 2 cells.
+  const double min_cell = MinGridCell(spec.width, spec.height);
+  grid_cell_ = std::max(4 * r, min_cell);
+  grid_.Reset(width_, height_, grid_cell_, n);
+  // Snapshot cells of one sensor reach: a sensing query (the square of half-side reach) covers
+  // 2 or 3 rows of 2 or 3 cells. Each row costs a few operations and the vector filter is cheap
+  // per candidate, so larger cells cost little and smaller ones add rows to every query
+  // (docs/performance.md, "Snapshot cell size").
+  const double reach = spec.sensor_range + 2 * r;
+  snapshot_.Configure(spec.width, spec.height, std::max({reach, 2 * r, min_cell}), n);
+  snapshot_stale_ = true;
+  fuse_sensing_with_radio_ =
+      spec.radio_radius <= reach &&
+      std::find(spec.inputs.begin(), spec.inputs.end(), InputGroup::kProximity) != spec.inputs.end();
+  proximity_.assign(std::size_t{n} * kProximityRays, 1.0);
+  proximity_version_.assign(n, kNoVersion);
+  const double nearby_radius = 2 * r + 2 * spec.v_max;
+  nearby_radius_ = nearby_radius <= reach ? nearby_radius : 0.0;
+  nearby_ids_.assign(nearby_radius_ > 0 ? std::size_t{n} * NearbyRobots::kRoom : 0, 0);
+  nearby_count_.assign(n, 0);
+  nearby_version_.assign(n, kNoVersion);
+  heard_.assign(n <= kMaxHeardMatrixRobots ? std::size_t{n} * n : 0, kNoGenome);
+}
+
+void SpeedCaches::Rebuild(const std::vector<Vec2>& positions,
+                          const std::vector<GenomeList>& lists) {
+  grid_.Reset(width_, height_, grid_cell_, robot_count_);
+  for (RobotId r = 0; r < positions.size(); ++r) grid_.Insert(r, positions[r]);
+  snapshot_stale_ = true;
+  std::fill(proximity_version_.begin(), proximity_version_.end(), kNoVersion);
+  std::fill(nearby_version_.begin(), nearby_version_.end(), kNoVersion);
+  if (heard_.empty()) return;
+  std::fill(heard_.begin(), heard_.end(), kNoGenome);
+  // Entries keep their arrival order, so the last one from a sender is the one it last stored.
+  for (RobotId receiver = 0; receiver < lists.size(); ++receiver) {
+    const GenomeList& list = lists[receiver];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const GenomeCopy& copy = list.entry(i);
+      heard_[std::size_t{copy.sender} * robot_count_ + receiver] = copy.id;
+    }
+  }
+}
+
+void SpeedCaches::RefreshSnapshot(const std::vector<Vec2>& positions) {
+  if (!snapshot_stale_) return;
+  snapshot_.Rebuild(positions);
+  snapshot_stale_ = false;
+  ++snapshot_version_;
+}
+
+const NearbyRobots* SpeedCaches::UsableNearby(RobotId r, NearbyRobots* storage) {
+  // The list holds the robots near r in the snapshot of this step's start: r has not moved
+  // since (each robot moves once a step) and no other robot has moved more than v_max.
+  if (nearby_radius_ == 0 || nearby_version_[r] != snapshot_version_ ||
+      nearby_count_[r] > NearbyRobots::kCapacity) {
+    return nullptr;
+  }
+  storage->radius = nearby_radius_;
+  storage->ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+  storage->count = nearby_count_[r];
+  return storage;
+}
+
+void SpeedCaches::ForgetReceiver(RobotId receiver) {
+  if (heard_.empty()) return;
+  // The receiver's column: rare (once per lifetime), so the strided writes do not matter.
+  for (std::size_t sender = 0; sender < robot_count_; ++sender) {
+    heard_[sender * robot_count_ + receiver] = kNoGenome;
+  }
+}
+
+}  // namespace medea

@@ -1,0 +1,116 @@
+// SpeedCaches: everything the engine derives from the model state (engine/model_state.h) only
+// to go faster. Nothing in here is state: each cache is a pure function of the state, so a
+// simulation that drops them all (Reset) and rebuilds them from its ModelState takes the same
+// decisions, bit for bit. A snapshot therefore writes the ModelState and none of this.
+//
+// The caches, and what each is derived from:
+//  - the live grid: the robots' current positions (for contact tests during moves);
+//  - the neighbour snapshot: the positions as of its last rebuild, stale once a robot moves;
+//  - each robot's proximity reading, sensed in its broadcast's pass (valid for one snapshot);
+//  - each robot's nearby list, the robots its next move can touch (valid for one snapshot);
+//  - the heard matrix: which genome each receiver last stored from each sender, which its
+//    genome list also tells, at a higher cost.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/ids.h"
+#include "engine/genome_list.h"
+#include "engine/neighbour_snapshot.h"
+#include "engine/sensors.h"
+#include "engine/spatial_grid.h"
+#include "engine/world.h"
+#include "geometry/vec2.h"
+
+namespace medea {
+
+class SpeedCaches {
+ public:
+  // Sizes every cache for the world's robots and decides which ones the scenario can use.
+  void Configure(const World& world);
+  // Drops what was derived and rebuilds it from the state: the grid from the positions, the
+  // heard matrix from the genome lists. The snapshot is stale after it.
+  void Rebuild(const std::vector<Vec2>& positions, const std::vector<GenomeList>& lists);
+
+  // --- Positions. The one invalidation: a robot moved, so the snapshot is stale.
+  SpatialGrid& grid() { return grid_; }
+  void RobotMoved() { snapshot_stale_ = true; }
+  // Rebuilds the snapshot if a robot moved since the last rebuild.
+  void RefreshSnapshot(const std::vector<Vec2>& positions);
+  const NeighbourSnapshot& snapshot() const { return snapshot_; }
+
+  // --- Proximity readings sensed by a broadcast for the sender's next step.
+  // Whether a broadcast senses too: the scenario has proximity inputs and the radio circle lies
+  // within sensor reach, so one query can serve both.
+  bool fuse_sensing_with_radio() const { return fuse_sensing_with_radio_; }
+  // r's reading from the current snapshot, or null if it has none.
+  const double* ProximityReading(RobotId r) const {
+    return proximity_version_[r] == snapshot_version_
+               ? proximity_.data() + std::size_t{r} * kProximityRays
+               : nullptr;
+  }
+  // Where to sense r's reading; it is valid for the current snapshot once written.
+  double* ProximitySlot(RobotId r) {
+    proximity_version_[r] = snapshot_version_;
+    return proximity_.data() + std::size_t{r} * kProximityRays;
+  }
+
+  // --- Nearby lists: a robot moves at most v_max a step, so robots further than 2 radii +
+  // 2 v_max apart in the snapshot cannot meet before it is rebuilt.
+  bool has_nearby_lists() const { return nearby_radius_ > 0; }
+  // Storage for r's list, filled by the sensing pass; call NearbyFilled after it.
+  NearbyRobots NearbySlot(RobotId r) {
+    NearbyRobots nearby;
+    nearby.radius = nearby_radius_;
+    nearby.ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+    return nearby;
+  }
+  void NearbyFilled(RobotId r, std::uint32_t count) {
+    nearby_count_[r] = count;
+    nearby_version_[r] = snapshot_version_;
+  }
+  // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
+  const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
+
+  // --- The heard matrix.
+  // Row of the genomes each receiver last stored from sender, or null without a matrix.
+  const GenomeId* HeardRow(RobotId sender) const {
+    return heard_.empty() ? nullptr : heard_.data() + std::size_t{sender} * robot_count_;
+  }
+  // Records that receiver stores genome id from sender now, unless it holds it already (then
+  // false). A genome id lives in one robot only, so "already in the list" is "the last genome
+  // stored from this sender in this generation is this one": O(1) instead of a list scan.
+  bool RecordHeard(RobotId sender, RobotId receiver, GenomeId id, const GenomeList& list) {
+    if (heard_.empty()) return !list.Contains(id);
+    GenomeId& heard = heard_[std::size_t{sender} * robot_count_ + receiver];
+    if (heard == id) return false;
+    heard = id;
+    return true;
+  }
+  // The receiver's list was cleared.
+  void ForgetReceiver(RobotId receiver);
+
+ private:
+  static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
+  static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
+
+  std::uint32_t robot_count_ = 0;
+  double width_ = 0, height_ = 0, grid_cell_ = 0;
+  SpatialGrid grid_;
+  NeighbourSnapshot snapshot_;
+  bool snapshot_stale_ = true;
+  std::uint64_t snapshot_version_ = 0;  // rebuilds so far
+  bool fuse_sensing_with_radio_ = false;
+  std::vector<double> proximity_;  // robot r's reading at [r * kProximityRays ..]
+  std::vector<std::uint64_t> proximity_version_;
+  double nearby_radius_ = 0;  // 0: no lists (2 v_max beyond sensor reach)
+  std::vector<RobotId> nearby_ids_;  // robot r's list at [r * NearbyRobots::kRoom ..]
+  std::vector<std::uint32_t> nearby_count_;
+  std::vector<std::uint64_t> nearby_version_;
+  // heard_[sender * count + receiver], row by sender as a broadcast reads it; empty above
+  // kMaxHeardMatrixRobots robots.
+  std::vector<GenomeId> heard_;
+};
+
+}  // namespace medea
