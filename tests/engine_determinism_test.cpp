@@ -73,6 +73,32 @@ TEST_CASE("one broadcast's receptions are logged in receiver id order", "[determ
   }
 }
 
+// The speed caches are derived from the model state only (engine/speed_caches.h): dropping and
+// rebuilding them between times, as a run restored from a snapshot does, changes no event. Small
+// and dense (every cache in use: fused sensing, nearby lists, the heard matrix), and with the
+// radio beyond sensor reach (no fusion).
+TEST_CASE("rebuilding the speed caches between times changes nothing", "[determinism]") {
+  for (const double radio : {32.0, 80.0}) {
+    ScenarioSpec spec = testing::SmallTwoSuns(40, 4);
+    spec.width = 300;
+    spec.height = 200;
+    spec.sun_positions = {{150, 100}};
+    spec.radio_radius = radio;
+    const std::vector<Event> expected = RunEvents(spec, 5);
+    Result<World> world = World::Compile(spec);
+    REQUIRE(world.ok());
+    VectorSink sink;
+    RunOptions options;
+    options.seed = 5;
+    auto sim = Simulation::Create(std::move(world.value()), options, &sink);
+    REQUIRE(sim.ok());
+    // About once a step, at varying times between two steps.
+    for (Time t = 1; (*sim)->RunUntil(t); t += 1300) (*sim)->RebuildSpeedCaches();
+    REQUIRE(Digests(sink.events).size() == 4);
+    REQUIRE(sink.events == expected);
+  }
+}
+
 TEST_CASE("different seeds give different runs", "[determinism]") {
   const ScenarioSpec spec = testing::SmallTwoSuns(20, 3);
   const std::vector<std::uint64_t> a = Digests(RunEvents(spec, 1));

@@ -307,6 +307,10 @@ void Simulation::HandleCheckpoint(Time time) {
   Schedule(time + world_.checkpoint_period(), EventRank::kCheckpoint, 0);
 }
 
+void Simulation::RebuildSpeedCaches() {
+  caches_.Rebuild(state_.robots.position, state_.robots.lists);
+}
+
 std::uint64_t Simulation::StateDigest() const {
   return DigestOf(state_, world_.spec().energy_maturity_steps > 0);
 }

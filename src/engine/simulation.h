@@ -74,6 +74,9 @@ class Simulation {
   Time extinction_time() const { return state_.extinction_time; }
   // Digest of the full state (engine/state_digest.h), as logged at every checkpoint.
   std::uint64_t StateDigest() const;
+  // Drops the speed caches and derives them again from the model state, as a restored run
+  // does. Between two times it changes nothing that follows: no event, no digest.
+  void RebuildSpeedCaches();
 
  private:
   Simulation(World world, const RunOptions& options, EventSink* sink);
