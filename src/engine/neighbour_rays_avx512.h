@@ -18,8 +18,8 @@
 // through a lookup table. Here a comparison is one mask, and the left-packing of a register is
 // one compress (register form: vpcompressd to memory is slow on Intel) and a popcount.
 //
-// Why 256-bit registers: on some CPUs with AVX-512 (the Xeon this kernel was tuned on among
-// them), 512-bit instructions lower the core's clock for the whole program, not only for the
+// Why 256-bit registers: on some CPUs with AVX-512 (several Intel Xeon generations among them),
+// 512-bit instructions lower the core's clock for the whole program, not only for the
 // code that uses them. Sensing is only part of a step, so a 16-lane version of this kernel on
 // 512-bit registers, though faster on its own (bench_sensing), made the whole run
 // (bench_two_suns) slower. Taking 16 lanes a step on two 256-bit registers was slower too: it

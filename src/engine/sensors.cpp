@@ -29,6 +29,7 @@
 #include "geometry/ray_cast.h"
 #include "numeric/angle_arrays.h"
 #include "numeric/det_math.h"
+#include "numeric/lanes.h"
 
 namespace medea {
 static_assert(NearbyRobots::kCapacity == neighbour_rays::kNearbyCapacity);
@@ -102,16 +103,9 @@ CastFunction CastFor(SensingKernel kernel) {
                                (std::bit_cast<std::uint64_t>(b) & ~mask));
 }
 
-// Two doubles and their comparison masks (GCC and Clang vector extensions).
-using F64x2 = double __attribute__((vector_size(16)));
-using I64x2 = std::int64_t __attribute__((vector_size(16)));
-[[gnu::always_inline]] inline F64x2 Select2(I64x2 mask, F64x2 a, F64x2 b) {
-  return reinterpret_cast<F64x2>((reinterpret_cast<I64x2>(a) & mask) |
-                                 (reinterpret_cast<I64x2>(b) & ~mask));
-}
-[[gnu::always_inline]] inline F64x2 Abs2(F64x2 v) {
-  return reinterpret_cast<F64x2>(reinterpret_cast<I64x2>(v) & 0x7fffffffffffffff);
-}
+using dm::lanes::F64x2;
+using dm::lanes::Abs;
+using dm::lanes::Select;
 
 void Sense(CastFunction cast, const World& world, const RobotTable& robots,
            const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
@@ -201,12 +195,12 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
       std::memcpy(&dy, rays.dy + 2 * pair, sizeof dy);
       F64x2& b = best_v[pair];
       if (near_x) {
-        const F64x2 t = Select2(dx < 0.0, ox, w - ox) / Abs2(dx);
-        b = Select2((t >= 0.0) & (t < b), t, b);
+        const F64x2 t = Select(dx < 0.0, ox, w - ox) / Abs(dx);
+        b = Select((t >= 0.0) & (t < b), t, b);
       }
       if (near_y) {
-        const F64x2 t = Select2(dy < 0.0, oy, h - oy) / Abs2(dy);
-        b = Select2((t >= 0.0) & (t < b), t, b);
+        const F64x2 t = Select(dy < 0.0, oy, h - oy) / Abs(dy);
+        b = Select((t >= 0.0) & (t < b), t, b);
       }
     }
   }

@@ -1,5 +1,5 @@
-// Four doubles at a time, for the array forms of det_math's functions (tanh_array.cpp,
-// angle_arrays.cpp; internal to src/numeric).
+// Doubles four (or two) at a time: the array forms of det_math's functions (tanh_array.cpp,
+// angle_arrays.cpp) and the ray tests of proximity sensing (engine/sensors.cpp).
 //
 // GCC and Clang vector extensions: arithmetic is element-wise IEEE (each lane exactly the scalar
 // operation; -ffp-contract=off forbids fusing a multiply and an add here too), a comparison gives
@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "common/cpu_features.h"
+#include "numeric/det_math_constants.h"
 
 // The helpers are always inlined into their callers, so no vector crosses a call and GCC's note
 // about the ABI of 32-byte vectors (given at the end of each file that includes this) does not
@@ -27,6 +28,9 @@ namespace medea::dm::lanes {
 using F64x4 = double __attribute__((vector_size(32)));
 using I64x4 = std::int64_t __attribute__((vector_size(32)));
 using U64x4 = std::uint64_t __attribute__((vector_size(32)));
+// Two lanes: 16-byte vectors are native on every x86-64 and ARM64 CPU.
+using F64x2 = double __attribute__((vector_size(16)));
+using I64x2 = std::int64_t __attribute__((vector_size(16)));
 
 inline constexpr std::uint64_t kSignBit = 0x8000000000000000ULL;
 
@@ -42,6 +46,14 @@ inline constexpr std::uint64_t kSignBit = 0x8000000000000000ULL;
   return FromBits((Bits(a) & mask) | (Bits(b) & ~mask));
 }
 [[gnu::always_inline]] inline F64x4 Abs(F64x4 v) { return FromBits(Bits(v) & ~kSignBit); }
+// The same on two lanes, with a comparison's mask as it comes.
+[[gnu::always_inline]] inline F64x2 Select(I64x2 mask, F64x2 a, F64x2 b) {
+  return reinterpret_cast<F64x2>((reinterpret_cast<I64x2>(a) & mask) |
+                                 (reinterpret_cast<I64x2>(b) & ~mask));
+}
+[[gnu::always_inline]] inline F64x2 Abs(F64x2 v) {
+  return reinterpret_cast<F64x2>(reinterpret_cast<I64x2>(v) & 0x7fffffffffffffff);
+}
 [[gnu::always_inline]] inline U64x4 SignOf(F64x4 v) { return Bits(v) & kSignBit; }
 
 // The biased exponent field of each lane, as det_math.cpp's ExponentField.
@@ -55,6 +67,22 @@ template <std::size_t N>
   F64x4 r = Splat(c[N - 1]);
   for (std::size_t i = N - 1; i-- > 0;) r = c[i] + z * r;
   return r;
+}
+
+// det_math.cpp's ExpNormalRange lane by lane: e^x as ExpReduced(x, k) * 2^k, k = round(x / ln 2),
+// with the same operations in the same order. Lanes outside the normal range (|x| >= 707)
+// compute garbage (k's bits wrap as unsigned integers): callers select them away.
+[[gnu::always_inline]] inline F64x4 ExpNormalRange(F64x4 x) {
+  const F64x4 shifted = x * kInvLn2 + kRoundShift;
+  const F64x4 k = shifted - kRoundShift;
+  const F64x4 hi = x - k * kLn2Hi;
+  const F64x4 lo = k * kLn2Lo;
+  const F64x4 r = hi - lo;
+  const F64x4 p = (r * r) * Horner(kExpQ, r);
+  const F64x4 reduced = 1.0 + (hi - (lo - p));
+  const U64x4 k_int = Bits(shifted) - kRoundShiftBits;
+  const F64x4 scale = FromBits((k_int + 1023) << 52);
+  return reduced * scale;
 }
 
 [[gnu::always_inline]] inline bool Any(U64x4 mask) {

@@ -1,6 +1,5 @@
 #include "numeric/tanh_array.h"
 
-#include "numeric/det_math_constants.h"
 #include "numeric/lanes.h"
 
 namespace medea::dm {
@@ -19,20 +18,9 @@ constexpr std::uint64_t kOneBits = 0x3ff0000000000000;
   const F64x4 z = x * x;
   const F64x4 series = x + x * (z * Horner(kTanhP, z));
 
-  // Otherwise 1 - 2 / (e^{2|x|} + 1), with ExpNormalRange's operations: k = round(2|x| / ln 2),
-  // e^{2|x| - k ln2} by ExpReduced, times 2^k built from k's bits. Lanes outside the range
-  // compute garbage here (unsigned integers, so it wraps), and their selects below drop it.
-  const F64x4 a = 2.0 * ax;
-  const F64x4 shifted = a * kInvLn2 + kRoundShift;
-  const F64x4 k = shifted - kRoundShift;
-  const F64x4 hi = a - k * kLn2Hi;
-  const F64x4 lo = k * kLn2Lo;
-  const F64x4 r = hi - lo;
-  const F64x4 p = (r * r) * Horner(kExpQ, r);
-  const F64x4 reduced = 1.0 + (hi - (lo - p));
-  const U64x4 k_int = Bits(shifted) - kRoundShiftBits;
-  const F64x4 scale = FromBits((k_int + 1023) << 52);
-  const F64x4 t = 1.0 - 2.0 / (reduced * scale + 1.0);
+  // Otherwise 1 - 2 / (e^{2|x|} + 1); lanes outside the range compute garbage here, and their
+  // selects below drop it.
+  const F64x4 t = 1.0 - 2.0 / (ExpNormalRange(2.0 * ax) + 1.0);
   const F64x4 from_exp = FromBits(Bits(t) | sign);
 
   // From kTanhSaturated on (and NaN, for which every comparison is false): +-1, or x + x.
