@@ -8,7 +8,7 @@
 #include <exception>
 #include <string>
 
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/crc32c.h"
 #include "events/event_codec.h"
 

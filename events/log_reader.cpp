@@ -7,7 +7,7 @@
 #include <cstring>
 #include <utility>
 
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/crc32c.h"
 #include "events/frame_reading.h"
 

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "common/check.h"
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/crc32c.h"
 #include "events/event_codec.h"
 

@@ -47,6 +47,7 @@ add_library(medea_engine STATIC
   engine/simulation_steps.cpp
   engine/spatial_grid.cpp
   engine/speed_caches.cpp
+  engine/state_codec.cpp
   engine/state_digest.cpp
   engine/world.cpp
 )

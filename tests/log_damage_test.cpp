@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/crc32c.h"
 #include "events/log_format.h"
 #include "events/log_reader.h"

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/crc32c.h"
 #include "events/frame_reading.h"
 #include "events/log_format.h"

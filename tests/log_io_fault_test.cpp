@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "events/byte_io.h"
-#include "events/coding.h"
+#include "common/coding.h"
 #include "events/log_format.h"
 #include "events/log_reader.h"
 #include "events/log_writer.h"

@@ -49,10 +49,13 @@ class CoverageMap {
 
   std::uint32_t total_cells() const { return static_cast<std::uint32_t>(nx_ * ny_); }
 
-  // The bitmap of robot r's visited cells, as words (for the state digest).
+  // The bitmap of robot r's visited cells, as words (for the state digest and snapshots).
   std::span<const std::uint64_t> bits(RobotId r) const {
     return {bits_.data() + words_per_robot_ * r, words_per_robot_};
   }
+  std::size_t words_per_robot() const { return words_per_robot_; }
+  // Sets robot r's visited cells from a snapshot's bits(r). REQUIRES: words_per_robot() words.
+  void Restore(RobotId r, std::span<const std::uint64_t> words);
 
  private:
   int nx_ = 1;

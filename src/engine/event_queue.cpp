@@ -39,6 +39,22 @@ void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
   if (next.empty()) next.swap(*drained);
 }
 
+std::vector<ScheduledEvent> EventQueue::Pending() const {
+  std::vector<ScheduledEvent> pending;
+  pending.reserve(size_);
+  for (std::size_t b = 0; b < kBucketCount; ++b) {
+    const std::vector<ScheduledEvent>& slot = buckets_[b];
+    // Only the current bucket has popped events, before head_.
+    const bool current = b == static_cast<std::size_t>(cursor_) % kBucketCount;
+    pending.insert(pending.end(), slot.begin() + static_cast<std::ptrdiff_t>(current ? head_ : 0),
+                   slot.end());
+  }
+  pending.insert(pending.end(), overflow_.begin(), overflow_.end());
+  MEDEA_CHECK(pending.size() == size_);
+  std::sort(pending.begin(), pending.end(), EventBefore);
+  return pending;
+}
+
 void EventQueue::PullOverflow() {
   const std::int64_t window_end = cursor_ + static_cast<std::int64_t>(kBucketCount);
   while (!overflow_.empty() && BucketOf(overflow_.front().time) < window_end) {

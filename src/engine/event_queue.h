@@ -88,6 +88,9 @@ class EventQueue {
   }
 
   bool Empty() const { return size_ == 0; }
+  // Every event pushed and not popped yet, in key order (a snapshot of the queue: pushed into an
+  // empty queue, they pop in the same order, since the order is a function of the set).
+  std::vector<ScheduledEvent> Pending() const;
   std::size_t size() const { return size_; }
 
   // REQUIRES: !Empty().

@@ -8,6 +8,7 @@
 
 #include "common/check.h"
 #include "engine/motion.h"
+#include "engine/state_codec.h"
 #include "geometry/ray_cast.h"
 #include "numeric/det_math.h"
 
@@ -39,6 +40,47 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(World world, const RunOpt
   Result<Ok> init = sim->Initialise();
   if (!init) return Error{init.error()};
   return sim;
+}
+
+Result<std::unique_ptr<Simulation>> Simulation::Restore(World world, const RunOptions& options,
+                                                        EventSink* sink,
+                                                        std::span<const std::uint8_t> state) {
+  std::unique_ptr<Simulation> sim(new Simulation(std::move(world), options, sink));
+  if (Result<Ok> valid = sim->ValidateOptions(); !valid) return Error{valid.error()};
+  sim->Allocate();
+  // The food's places come from the seed; which items are there, from the state.
+  if (Result<Ok> placed = sim->PlaceFood(); !placed) return Error{placed.error()};
+  sim->SeedStreams();  // each stream's key; its counter comes from the state
+  if (Result<Ok> decoded = DecodeState(state, &sim->state_); !decoded) {
+    return Error{"snapshot: " + decoded.error()};
+  }
+  if (Result<Ok> checked = sim->CheckRestored(); !checked) {
+    return Error{"snapshot: " + checked.error()};
+  }
+  sim->RebuildSpeedCaches();
+  return sim;
+}
+
+Result<Ok> Simulation::CheckRestored() const {
+  const ScenarioSpec& spec = world_.spec();
+  const RobotTable& robots = state_.robots;
+  if (state_.sun_index >= std::max<std::size_t>(1, spec.sun_positions.size())) {
+    return Error{"sun index out of range"};
+  }
+  for (const ScheduledEvent& e : state_.queue.Pending()) {
+    const bool robot = IsRobotRank(e.rank);
+    const bool food = e.rank == EventRank::kFoodRegrow;
+    const std::uint32_t limit = robot ? robots.count : food ? spec.food_count : kPressureEntity + 1;
+    if (e.entity >= limit || e.time < state_.now || e.rank > EventRank::kBroadcast) {
+      return Error{"a pending event refers to nothing in this run"};
+    }
+  }
+  for (const GenomeList& list : robots.lists) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (list.entry(i).sender >= robots.count) return Error{"a genome list names no robot"};
+    }
+  }
+  return Ok{};
 }
 
 Result<Ok> Simulation::PlaceRobots() {
@@ -232,7 +274,9 @@ void Simulation::Run() {
   }
 }
 
-bool Simulation::RunUntil(Time limit) {
+bool Simulation::RunUntil(Time limit) { return RunBefore(limit, EventRank::kEnvironmentChange); }
+
+bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
   const Time end = world_.end_time();
   while (!state_.done && !state_.queue.Empty()) {
     const ScheduledEvent& top = state_.queue.Top();
@@ -242,7 +286,7 @@ bool Simulation::RunUntil(Time limit) {
       state_.done = true;
       break;
     }
-    if (top.time >= limit) return true;
+    if (top.time > limit || (top.time == limit && top.rank >= limit_rank)) return true;
     if (top.time == end && top.rank < EventRank::kGenerationEnd) {
       state_.queue.Pop();
       continue;
@@ -306,6 +350,8 @@ void Simulation::HandleCheckpoint(Time time) {
   Emit(CheckpointEvent{time, StateDigest(), ActiveCount()});
   Schedule(time + world_.checkpoint_period(), EventRank::kCheckpoint, 0);
 }
+
+std::vector<std::uint8_t> Simulation::SaveState() const { return EncodeState(state_); }
 
 void Simulation::RebuildSpeedCaches() {
   caches_.Rebuild(state_.robots.position, state_.robots.lists);

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "common/result.h"
@@ -53,12 +54,20 @@ class Simulation {
   // REQUIRES: sink outlives the simulation (it may be null: events are then dropped).
   static Result<std::unique_ptr<Simulation>> Create(World world, const RunOptions& options,
                                                     EventSink* sink);
+  // A simulation that goes on from a state saved by SaveState, in a run of the same world and
+  // options: from there it emits the very events the saved run emitted. Emits nothing itself.
+  static Result<std::unique_ptr<Simulation>> Restore(World world, const RunOptions& options,
+                                                     EventSink* sink,
+                                                     std::span<const std::uint8_t> state);
 
   // Runs to the end of the scenario (world.end_time()), or to extinction when the scenario
   // stops there.
   void Run();
   // Handles every event before time `limit` (and never past the end). Returns !Done().
   bool RunUntil(Time limit);
+  // Handles every event up to and including the checkpoint at time t, and none of the robot
+  // steps at t: the moment a snapshot is taken. Returns !Done().
+  bool RunThroughCheckpoint(Time t) { return RunBefore(t, EventRank::kRobotStep); }
   bool Done() const { return state_.done; }
   Time now() const { return state_.now; }
 
@@ -74,12 +83,19 @@ class Simulation {
   Time extinction_time() const { return state_.extinction_time; }
   // Digest of the full state (engine/state_digest.h), as logged at every checkpoint.
   std::uint64_t StateDigest() const;
+  // The model state as bytes (engine/state_codec.h), for Restore. Between two times.
+  std::vector<std::uint8_t> SaveState() const;
   // Drops the speed caches and derives them again from the model state, as a restored run
   // does. Between two times it changes nothing that follows: no event, no digest.
   void RebuildSpeedCaches();
 
  private:
   Simulation(World world, const RunOptions& options, EventSink* sink);
+  // Handles every event before (time, rank) in the queue's order. Returns !Done().
+  bool RunBefore(Time time, EventRank rank);
+  // Checks what a decoded state refers to: robots, food items, suns and senders that exist.
+  Result<Ok> CheckRestored() const;
+
   // Set-up, in this order (simulation.cpp).
   Result<Ok> Initialise();
   Result<Ok> ValidateOptions() const;

@@ -53,6 +53,9 @@ class RandomStream {
   double Normal();                    // N(0, 1), Marsaglia polar method with our own Log
 
   std::uint64_t counter() const { return counter_; }
+  // Moves the stream to draw `counter` next, as a restored run does (the counter is the
+  // stream's whole state: see NextBits).
+  void set_counter(std::uint64_t counter) { counter_ = counter; }
   std::uint64_t seed() const { return seed_; }
   std::uint32_t entity() const { return entity_; }
 

@@ -1,5 +1,5 @@
-// Little-endian fixed-width integers, byte by byte, so the log's framing has the same bytes on
-// every host and needs no alignment.
+// Little-endian fixed-width integers, byte by byte, so the log's framing and the engine's state
+// snapshots have the same bytes on every host and need no alignment.
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,240 @@
+#include "engine/state_codec.h"
+
+#include <string>
+#include <type_traits>
+
+#include "common/byte_stream.h"
+
+namespace medea {
+namespace {
+
+// "DMSTATE" and the encoding's version: a change of the layout below changes the version.
+constexpr std::uint64_t kStateMagic = 0x0145544154534d44;  // "DMSTATE\x01", little-endian
+
+// One list of fields for both directions, so that the encoder and the decoder cannot disagree:
+// Io is Encoder or Decoder below, and Transfer visits every field of the state in one order.
+class Encoder {
+ public:
+  static constexpr bool kReading = false;
+  template <typename T>
+  void Value(const T& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      out.F64(v);
+    } else if constexpr (sizeof(T) == 1) {
+      out.U8(static_cast<std::uint8_t>(v));
+    } else if constexpr (sizeof(T) == 4) {
+      out.U32(static_cast<std::uint32_t>(v));
+    } else {
+      out.U64(static_cast<std::uint64_t>(v));
+    }
+  }
+  // A length the decoder checks against its own (n is the state's).
+  void Count(std::uint64_t n, std::uint64_t /*expected*/) { out.U64(n); }
+  ByteWriter out;
+};
+
+class Decoder {
+ public:
+  static constexpr bool kReading = true;
+  explicit Decoder(std::span<const std::uint8_t> bytes) : in(bytes) {}
+  template <typename T>
+  void Value(T& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      v = in.F64();
+    } else if constexpr (std::is_same_v<T, bool>) {
+      v = in.U8() != 0;
+    } else if constexpr (sizeof(T) == 1) {
+      v = static_cast<T>(in.U8());
+    } else if constexpr (sizeof(T) == 4) {
+      v = static_cast<T>(in.U32());
+    } else {
+      v = static_cast<T>(in.U64());
+    }
+  }
+  void Count(std::uint64_t /*n*/, std::uint64_t expected) {
+    if (in.U64() != expected && error.empty()) error = "snapshot sizes differ from the run's";
+  }
+  ByteReader in;
+  std::string error;
+};
+
+template <typename Io, typename T>
+void Column(Io& io, std::vector<T>& column) {
+  io.Count(column.size(), column.size());
+  for (T& v : column) io.Value(v);
+}
+
+template <typename Io>
+void TransferStream(Io& io, RandomStream& stream) {
+  std::uint64_t counter = stream.counter();
+  io.Value(counter);
+  if constexpr (Io::kReading) stream.set_counter(counter);
+}
+
+template <typename Io>
+void TransferQueue(Io& io, EventQueue& queue) {
+  std::vector<ScheduledEvent> pending;
+  std::uint64_t count = 0;
+  if constexpr (!Io::kReading) {
+    pending = queue.Pending();
+    count = pending.size();
+  }
+  io.Value(count);
+  if constexpr (Io::kReading) {
+    // Each event takes 21 bytes: refuse a count the bytes cannot hold before allocating.
+    if (!io.in.CanRead(count, 21)) return;
+    pending.resize(count);
+  }
+  for (ScheduledEvent& e : pending) {
+    io.Value(e.time);
+    io.Value(e.rank);
+    io.Value(e.entity);
+    io.Value(e.sequence);
+    io.Value(e.token);
+  }
+  if constexpr (Io::kReading) {
+    queue = EventQueue();
+    for (const ScheduledEvent& e : pending) queue.Push(e);
+  }
+}
+
+template <typename Io>
+void TransferList(Io& io, GenomeList& list, std::uint32_t weight_count,
+                  std::vector<double>& weights) {
+  std::uint64_t size = list.size();
+  io.Value(size);
+  if constexpr (Io::kReading) {
+    list.Clear();
+    if (!io.in.CanRead(size, 24 + 8 * std::size_t{weight_count})) return;
+  }
+  weights.resize(weight_count);
+  for (std::size_t i = 0; i < size; ++i) {
+    GenomeCopy copy;
+    if constexpr (!Io::kReading) {
+      copy = list.entry(i);
+      const std::span<const double> w = list.weights(i);
+      weights.assign(w.begin(), w.end());
+    }
+    io.Value(copy.id);
+    io.Value(copy.sender);
+    io.Value(copy.sigma);
+    io.Value(copy.depth);
+    for (double& w : weights) io.Value(w);
+    // A list holds each id once and never more than its cap: Offer refuses anything else.
+    if constexpr (Io::kReading) {
+      if (!list.Offer(copy, weights) && io.error.empty()) io.error = "snapshot list is invalid";
+    }
+  }
+}
+
+template <typename Io>
+void TransferRobots(Io& io, RobotTable& r) {
+  io.Count(r.count, r.count);
+  io.Count(r.weight_count, r.weight_count);
+  io.Count(r.output_count, r.output_count);
+  for (Vec2& p : r.position) {
+    io.Value(p.x);
+    io.Value(p.y);
+  }
+  Column(io, r.heading);
+  Column(io, r.heading_cos);
+  Column(io, r.heading_sin);
+  Column(io, r.active);
+  Column(io, r.genome);
+  Column(io, r.sigma);
+  Column(io, r.depth);
+  Column(io, r.weights);
+  Column(io, r.has_previous);
+  Column(io, r.previous_weights);
+  Column(io, r.inactive_generations);
+  Column(io, r.energy);
+  Column(io, r.deaf);
+  Column(io, r.needs_revival);
+  Column(io, r.silent_steps);
+  Column(io, r.active_steps);
+  Column(io, r.harvested);
+  Column(io, r.consumed);
+  Column(io, r.period);
+  Column(io, r.steps);
+  Column(io, r.sequence);
+  Column(io, r.epoch);
+  Column(io, r.outputs);
+  for (RandomStream& s : r.genome_rng) TransferStream(io, s);
+  for (RandomStream& s : r.selection_rng) TransferStream(io, s);
+  for (RandomStream& s : r.mutation_rng) TransferStream(io, s);
+  std::vector<double> weights;
+  for (GenomeList& list : r.lists) TransferList(io, list, r.weight_count, weights);
+}
+
+template <typename Io>
+void TransferFood(Io& io, FoodField& food, std::vector<Time>& regrow_at) {
+  io.Count(food.size(), food.size());
+  for (FoodId item = 0; item < food.size(); ++item) {
+    bool available = food.available(item);
+    io.Value(available);
+    if constexpr (Io::kReading) food.SetAvailable(item, available);
+  }
+  Column(io, regrow_at);
+}
+
+template <typename Io>
+void TransferCoverage(Io& io, CoverageMap& coverage, std::uint32_t robot_count) {
+  const std::size_t words = coverage.words_per_robot();
+  io.Count(words, words);
+  std::vector<std::uint64_t> bits(words);
+  for (RobotId r = 0; r < robot_count; ++r) {
+    if constexpr (!Io::kReading) {
+      const std::span<const std::uint64_t> own = coverage.bits(r);
+      bits.assign(own.begin(), own.end());
+    }
+    for (std::uint64_t& w : bits) io.Value(w);
+    if constexpr (Io::kReading) coverage.Restore(r, bits);
+  }
+}
+
+template <typename Io>
+void Transfer(Io& io, ModelState& s) {
+  std::uint64_t magic = kStateMagic;
+  io.Value(magic);
+  if (magic != kStateMagic) return;
+  io.Value(s.now);
+  io.Value(s.done);
+  io.Value(s.global_sequence);
+  io.Value(s.next_genome_id);
+  io.Value(s.active_count);
+  io.Value(s.sun_index);
+  io.Value(s.energy_phase);
+  io.Value(s.lag_max);
+  io.Value(s.extinction_time);
+  TransferStream(io, s.step_order_rng);
+  TransferQueue(io, s.queue);
+  TransferRobots(io, s.robots);
+  TransferFood(io, s.food, s.regrow_at);
+  TransferCoverage(io, s.coverage, s.robots.count);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> EncodeState(const ModelState& state) {
+  Encoder encoder;
+  // Transfer only reads the state when encoding.
+  Transfer(encoder, const_cast<ModelState&>(state));
+  return encoder.out.Take();
+}
+
+Result<Ok> DecodeState(std::span<const std::uint8_t> bytes, ModelState* state) {
+  Decoder decoder(bytes);
+  std::uint64_t magic = 0;
+  {
+    ByteReader peek(bytes);
+    magic = peek.U64();
+  }
+  if (magic != kStateMagic) return Error{"not a medea state snapshot (or of another version)"};
+  Transfer(decoder, *state);
+  if (!decoder.error.empty()) return Error{decoder.error};
+  if (!decoder.in.ok()) return Error{"snapshot is cut short"};
+  if (!decoder.in.AtEnd()) return Error{"snapshot has bytes after its end"};
+  return Ok{};
+}
+
+}  // namespace medea
