@@ -24,8 +24,13 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
              "indicators.csv, outcome.csv (survived or extinct), scenario.toml (the canonical\n"
              "scenario) and the event log run.mlog into --out. Exit 0; 1 if a file cannot be\n"
              "written; 2 on bad input.");
-  cmd->add_option("scenario", run->scenario_path, "Scenario file (TOML), e.g. scenarios/two_suns.toml")
-      ->required();
+  CLI::Option* scenario = cmd->add_option(
+      "scenario", run->scenario_path, "Scenario file (TOML), e.g. scenarios/two_suns.toml");
+  CLI::Option* resume = cmd->add_option(
+      "--resume", run->resume_dir,
+      "Go on with the stopped or killed run in DIR from its log's last snapshot, to the files\n"
+      "an uninterrupted run writes (no scenario, --seed or --set: the log has them)");
+  resume->excludes(scenario);
   cmd->add_option("--seed", run->seed, "Random seed (an integer from 0 to 2^64 - 1)")
       ->check(UnsignedInteger())
       ->capture_default_str();
@@ -38,8 +43,20 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", run->quiet, "Do not print a line per generation");
   cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
-  cmd->callback([run, no_log, &chosen] {
-    chosen = [run, no_log] {
+  cmd->callback([run, no_log, cmd, &chosen] {
+    chosen = [run, no_log, cmd] {
+      if (run->resume_dir.empty() && run->scenario_path.empty()) {
+        std::cerr << "medea run: a scenario file is required (or --resume DIR)\n";
+        return 2;
+      }
+      if (!run->resume_dir.empty() &&
+          (!run->overrides.empty() || run->generations || cmd->count("--seed") > 0 ||
+           cmd->count("--out") > 0 || cmd->count("--pose-every") > 0 || *no_log)) {
+        std::cerr << "medea run: --resume takes the run's own scenario, seed and files; it "
+                     "cannot be combined with --seed, --set, --generations, --out, --pose-every "
+                     "or --no-log\n";
+        return 2;
+      }
       run->progress = isatty(STDERR_FILENO) != 0 && !run->quiet;
       run->write_log = !*no_log;
       return RunCommand(*run, std::cout, std::cerr);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <ostream>
 
 #include "runs/run_to_directory.h"
@@ -12,12 +14,12 @@ namespace medea {
 namespace {
 
 void PrintGeneration(const RunProgress& progress, const RunCommandOptions& options,
-                     std::uint32_t robot_count, std::ostream& out, std::ostream& err) {
+                     std::ostream& out, std::ostream& err) {
   const GenerationRow& row = progress.row;
   if (options.progress) err << "\r\033[K";
   if (!options.quiet) {
     fmt::print(out, "gen {:>5}  active {:>4}/{}  list {:>6.2f}  sigma {:.4f}\n", row.generation,
-               row.active_robots, robot_count, row.mean_list_size, row.mean_sigma);
+               row.active_robots, progress.robot_count, row.mean_list_size, row.mean_sigma);
     out.flush();
   }
   if (options.progress) {
@@ -39,12 +41,12 @@ std::string OutcomeSentence(const RunSummary& summary) {
                      *summary.extinction_generation);
 }
 
-void PrintSummary(const RunSummary& summary, std::uint64_t seed, std::ostream& out) {
+void PrintSummary(const RunSummary& summary, std::ostream& out) {
   const double robot_steps = static_cast<double>(summary.end_time) / kStep * summary.robot_count;
   fmt::print(out,
              "done: {} generations of {} robots, seed {}: {:.3g} robot-steps in {:.2f} s "
              "({:.3g} robot-steps/s); {} carry a genome at the end\n",
-             summary.generations, summary.robot_count, seed, robot_steps, summary.seconds,
+             summary.generations, summary.robot_count, summary.seed, robot_steps, summary.seconds,
              robot_steps / summary.seconds, summary.robots_with_genome_at_end);
   fmt::print(out, "outcome: {}\n", OutcomeSentence(summary));
   if (!summary.log_path.empty()) {
@@ -57,9 +59,72 @@ void PrintSummary(const RunSummary& summary, std::uint64_t seed, std::ostream& o
   }
 }
 
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+void NoteStopSignal(int signal) { g_stop_signal = signal; }
+
+// Until the run returns, SIGINT and SIGTERM ask it to stop at its next checkpoint.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = NoteStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// The end of a run stopped by a signal: the line that says how to resume, then the process
+// ends by the same signal, as it would have without the snapshot.
+[[noreturn]] void EndBySignal(const RunError& error, std::ostream& err) {
+  err << "medea run: " << error.message << "\n";
+  err.flush();
+  std::signal(error.signal, SIG_DFL);
+  std::raise(error.signal);
+  std::_Exit(128 + error.signal);
+}
+
+int ReportRun(const RunResult& result, const RunCommandOptions& options, std::ostream& out,
+              std::ostream& err) {
+  if (options.progress) err << "\r\033[K";
+  if (!result.ok()) {
+    if (result.error().failure == RunFailure::kStopped) EndBySignal(result.error(), err);
+    err << "medea run: " << result.error().message << "\n";
+    return result.error().failure == RunFailure::kBadInput ? 2 : 1;
+  }
+  PrintSummary(result.summary(), out);
+  return 0;
+}
+
+int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  RunDirectoryOptions run;
+  run.out_dir = options.resume_dir;
+  run.on_generation = [&](const RunProgress& progress) {
+    PrintGeneration(progress, options, out, err);
+  };
+  run.stop_signal = &g_stop_signal;
+  std::string note;
+  StopOnSignals stop;
+  const RunResult result = ResumeInDirectory(run, &note);
+  if (!note.empty()) err << "medea run: " << note;
+  return ReportRun(result, options, out, err);
+}
+
 }  // namespace
 
 int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (!options.resume_dir.empty()) return ResumeCommand(options, out, err);
   std::vector<std::string> overrides = options.overrides;
   if (options.generations) overrides.push_back(fmt::format("run.generations={}", *options.generations));
   Result<ScenarioSpec> spec = LoadScenarioFile(options.scenario_path, overrides);
@@ -73,16 +138,12 @@ int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream
   run.pose_every = options.pose_every;
   run.write_log = options.write_log;
   run.on_generation = [&](const RunProgress& progress) {
-    PrintGeneration(progress, options, spec->robot_count, out, err);
+    PrintGeneration(progress, options, out, err);
   };
+  run.stop_signal = &g_stop_signal;
+  StopOnSignals stop;
   const RunResult result = RunToDirectory(*spec, options.seed, run);
-  if (options.progress) err << "\r\033[K";
-  if (!result.ok()) {
-    err << "medea run: " << result.error().message << "\n";
-    return result.error().failure == RunFailure::kBadInput ? 2 : 1;
-  }
-  PrintSummary(result.summary(), options.seed, out);
-  return 0;
+  return ReportRun(result, options, out, err);
 }
 
 }  // namespace medea

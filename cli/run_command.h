@@ -13,6 +13,7 @@ namespace medea {
 
 struct RunCommandOptions {
   std::string scenario_path;
+  std::string resume_dir;  // --resume DIR: go on with the stopped run in DIR instead
   std::uint64_t seed = 1;
   std::string out_dir = "out";
   std::vector<std::string> overrides;        // --set key=value
@@ -24,6 +25,8 @@ struct RunCommandOptions {
 };
 
 // Returns the process exit code: 0 on success, 2 on bad input, 1 on a failure while running.
+// On SIGINT or SIGTERM the run stops at its next checkpoint, after a snapshot, says how to
+// resume, and ends the process by that signal (exit status 130 or 143 in a shell).
 int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace medea

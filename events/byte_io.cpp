@@ -91,6 +91,18 @@ Result<std::unique_ptr<ByteSource>> OpenFileSource(const std::string& path) {
       std::make_unique<FileSource>(fd, static_cast<std::uint64_t>(st.st_size)));
 }
 
+Result<std::unique_ptr<ByteSink>> OpenFileSinkAt(const std::string& path, std::uint64_t offset) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return Error{ErrnoText()};
+  const auto at = static_cast<off_t>(offset);
+  if (::ftruncate(fd, at) != 0 || ::lseek(fd, at, SEEK_SET) != at) {
+    const std::string message = ErrnoText();
+    ::close(fd);
+    return Error{message};
+  }
+  return std::unique_ptr<ByteSink>(std::make_unique<FileSink>(fd));
+}
+
 Result<std::unique_ptr<ByteSink>> CreateFileSink(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Error{ErrnoText()};

@@ -40,5 +40,7 @@ Result<std::size_t> ReadFully(ByteSource& source, std::uint64_t offset, void* da
 Result<std::unique_ptr<ByteSource>> OpenFileSource(const std::string& path);
 // Creates or truncates `path`. The error is the system's sentence alone.
 Result<std::unique_ptr<ByteSink>> CreateFileSink(const std::string& path);
+// Opens an existing file for writing, cut to its first `offset` bytes, writing from there.
+Result<std::unique_ptr<ByteSink>> OpenFileSinkAt(const std::string& path, std::uint64_t offset);
 
 }  // namespace medea

@@ -63,6 +63,9 @@ Result<Ok> CheckFrameHeaderFields(const FrameHeader& h, bool newer_minor) {
   if (h.tag == kFrameTrailer && (h.event_count != 0 || h.first_time != 0 || h.last_time != 0)) {
     return Error{"trailer frame header with event fields set"};
   }
+  if (h.tag == kFrameSnapshot && (h.event_count != 0 || h.first_time != h.last_time)) {
+    return Error{"snapshot frame header with an event count or a time span"};
+  }
   return Ok{};
 }
 
@@ -148,6 +151,25 @@ Result<TrailerCounts> DecodeTrailerPayload(std::span<const std::uint64_t> messag
   });
   if (!error.empty()) return Error{std::move(error)};
   return counts;
+}
+
+Result<SnapshotPayload> DecodeSnapshotPayload(const FrameHeader& header,
+                                              std::span<const std::uint64_t> message) {
+  SnapshotPayload payload;
+  std::string error = DecodeMessage(message, [&](auto& reader) {
+    auto snapshot = reader.template getRoot<schema::Snapshot>();
+    payload.time = snapshot.getTime();
+    payload.generation = snapshot.getGeneration();
+    const capnp::Data::Reader state = snapshot.getState();
+    payload.state.assign(state.begin(), state.end());
+    return std::string();
+  });
+  if (!error.empty()) return Error{std::move(error)};
+  if (payload.time != header.first_time) {
+    return Error{fmt::format("the snapshot's time {} is not its frame header's {}", payload.time,
+                             header.first_time)};
+  }
+  return payload;
 }
 
 Result<Ok> DecodeHeaderBody(std::span<const std::uint64_t> message, LogHeader* header) {

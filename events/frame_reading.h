@@ -34,7 +34,9 @@ struct FrameHeader {
   Time last_time = 0;
   std::uint32_t payload_crc = 0;
 
-  bool known_tag() const { return tag == kFrameEvents || tag == kFrameTrailer; }
+  bool known_tag() const {
+    return tag == kFrameEvents || tag == kFrameTrailer || tag == kFrameSnapshot;
+  }
   // Frame header and payload.
   std::uint64_t frame_size() const { return kFrameHeaderSize + std::uint64_t{compressed_length}; }
 };
@@ -65,6 +67,15 @@ struct TrailerCounts {
   std::uint64_t frames = 0;
 };
 Result<TrailerCounts> DecodeTrailerPayload(std::span<const std::uint64_t> message);
+
+// A snapshot frame's message (since 1.1), checked against its header's time.
+struct SnapshotPayload {
+  Time time = 0;
+  std::uint32_t generation = 0;
+  std::vector<std::uint8_t> state;
+};
+Result<SnapshotPayload> DecodeSnapshotPayload(const FrameHeader& header,
+                                              std::span<const std::uint64_t> message);
 
 // The file header's body (an uncompressed message): the fields of LogHeader besides its version.
 Result<Ok> DecodeHeaderBody(std::span<const std::uint64_t> message, LogHeader* header);

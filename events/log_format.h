@@ -23,6 +23,10 @@
 //                    payload[compressed_length]  one zstd frame; decompressed: a Cap'n Proto
 //                                              message, root EventFrame
 //
+//   snapshot      := (1.1) a frame with tag kFrameSnapshot, event_count 0, first_time = last_time
+//                    = the snapshot's time, whose payload decompresses to a message with root
+//                    Snapshot; it follows the events frame that the checkpoint at that time closed.
+//
 //   trailer_frame := a frame with tag kFrameTrailer, event_count 0, first/last time 0, whose
 //                    payload decompresses to a message with root Trailer. Nothing follows it.
 //
@@ -46,7 +50,7 @@ inline constexpr std::array<std::uint8_t, 8> kMagic = {0x8A, 'm', 'e', 'd', 'e',
 // A reader accepts any minor of its own major (newer minors only add fields, event kinds and
 // frame tags, which it skips) and refuses any other major.
 inline constexpr std::uint16_t kFormatMajor = 1;
-inline constexpr std::uint16_t kFormatMinor = 0;
+inline constexpr std::uint16_t kFormatMinor = 1;
 
 inline constexpr std::size_t kMagicSize = 8;
 inline constexpr std::size_t kFileHeaderFixedSize = 20;  // magic, major, minor, length, crc
@@ -60,6 +64,8 @@ inline constexpr std::size_t kFrameHeaderCrcOffset = 36;
 // Frame tags. Values are never reused.
 inline constexpr std::uint32_t kFrameEvents = 1;
 inline constexpr std::uint32_t kFrameTrailer = 2;
+// Since 1.1: the model state at a checkpoint, to resume or branch a run from (docs/log_format.md).
+inline constexpr std::uint32_t kFrameSnapshot = 3;
 
 // Reader limits: a frame header asking for more is refused as corrupt before anything is
 // allocated, so a damaged or hostile file costs at most ~130 MiB of buffers.

@@ -145,11 +145,16 @@ bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
   FrameHeader frame;
   // Loops only to step over frames of a tag this build does not know, in a newer-minor log:
   // checked, their length known, they are safe to step over.
+  // Snapshot frames are stepped over the same way: they hold no events.
+  const auto step_over = [](const FrameHeader& f) {
+    return !f.known_tag() || f.tag == kFrameSnapshot;
+  };
   do {
     if (status_.end != LogEnd::kNotYet) return false;
     if (!ReadFrameHeader(&frame) || !ReadPayload(frame)) return false;
-    if (!frame.known_tag()) pos_ += frame.frame_size();
-  } while (!frame.known_tag());
+    if (frame.tag == kFrameSnapshot) NoteSnapshot(frame);
+    if (step_over(frame)) pos_ += frame.frame_size();
+  } while (step_over(frame));
   if (frame.tag == kFrameTrailer) return ReadTrailer(frame);
 
   std::uint64_t skipped = 0;
@@ -171,6 +176,41 @@ bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
   status_.events += frame.event_count;
   status_.skipped_unknown += skipped;
   return true;
+}
+
+void LogReader::NoteSnapshot(const FrameHeader& frame) {
+  // Seek may revisit frames: note each snapshot once.
+  if (!snapshots_.empty() && snapshots_.back().offset >= pos_) return;
+  snapshots_.push_back(SnapshotInfo{.offset = pos_,
+                                    .size = frame.frame_size(),
+                                    .time = frame.first_time,
+                                    .frames_before = status_.frames,
+                                    .events_before = status_.events});
+}
+
+Result<SnapshotContents> LogReader::ReadSnapshot(const SnapshotInfo& snapshot) {
+  const auto fail = [&](const std::string& why) -> Result<SnapshotContents> {
+    return Error{fmt::format("{}: snapshot frame at offset {}: {}", path_, snapshot.offset, why)};
+  };
+  std::array<std::uint8_t, kFrameHeaderSize> bytes;
+  Result<std::size_t> got = ReadFully(*source_, snapshot.offset, bytes.data(), bytes.size());
+  if (!got.ok()) return fail("read error: " + got.error());
+  if (*got < bytes.size()) return fail("cut short");
+  Result<FrameHeader> frame = ParseFrameHeader(bytes, newer_minor());
+  if (!frame.ok()) return fail(frame.error());
+  if (frame->tag != kFrameSnapshot) return fail("not a snapshot frame");
+  std::vector<std::uint8_t> compressed(frame->compressed_length);
+  got = ReadFully(*source_, snapshot.offset + kFrameHeaderSize, compressed.data(),
+                  compressed.size());
+  if (!got.ok()) return fail("read error: " + got.error());
+  if (*got < compressed.size()) return fail("cut short");
+  if (Result<Ok> crc = CheckPayloadChecksum(*frame, compressed); !crc.ok()) return fail(crc.error());
+  std::vector<std::uint64_t> message;
+  Result<Ok> inflated = DecompressPayload(decompressor_->dctx, *frame, compressed, &message);
+  if (!inflated.ok()) return fail(inflated.error());
+  Result<SnapshotPayload> payload = DecodeSnapshotPayload(*frame, message);
+  if (!payload.ok()) return fail(payload.error());
+  return SnapshotContents{payload->time, payload->generation, std::move(payload->state)};
 }
 
 bool LogReader::ReadFrameHeader(FrameHeader* frame) {
@@ -286,6 +326,7 @@ Result<LogIndex> IndexLog(const std::string& path) {
   FrameInfo frame;
   while ((*reader)->SkipFrame(&frame)) index.frames.push_back(frame);
   index.status = (*reader)->status();
+  index.snapshots = (*reader)->snapshots();
   return index;
 }
 

@@ -60,6 +60,23 @@ struct FrameInfo {
   Time last_time = 0;
 };
 
+// Where a snapshot frame (since format 1.1) sits, from its checked frame header and payload
+// checksum; its content is read by LogReader::ReadSnapshot.
+struct SnapshotInfo {
+  std::uint64_t offset = 0;  // of the frame header; the log up to here holds the events before it
+  std::uint64_t size = 0;    // frame header + payload bytes
+  Time time = 0;
+  std::uint64_t frames_before = 0;  // events frames before it
+  std::uint64_t events_before = 0;  // events before it
+};
+
+// A snapshot's content: the engine's state after `generation` checkpoints, at `time`.
+struct SnapshotContents {
+  Time time = 0;
+  std::uint32_t generation = 0;
+  std::vector<std::uint8_t> state;
+};
+
 class LogReader {
  public:
   // Opens `path` and reads its header. Errors name the file and say what is wrong: "not a
@@ -90,6 +107,11 @@ class LogReader {
   // building an index fast. A payload that would not decode is found when it is read.
   bool SkipFrame(FrameInfo* info);
 
+  // The snapshot frames stepped over so far (by Next, ReadFrame or SkipFrame), in log order.
+  const std::vector<SnapshotInfo>& snapshots() const { return snapshots_; }
+  // Reads, checks and decodes one of them. An error says what is wrong with the frame.
+  Result<SnapshotContents> ReadSnapshot(const SnapshotInfo& snapshot);
+
   // Continues reading at a frame found earlier (by ReadFrame, SkipFrame or IndexLog on this
   // file); counts in status() continue from that frame. The frame is checked again when read.
   void Seek(const FrameInfo& frame);
@@ -107,6 +129,7 @@ class LogReader {
   bool ReadPayload(const FrameHeader& frame);  // into compressed_
   bool Decompress(const FrameHeader& frame);   // compressed_ into message_
   bool ReadTrailer(const FrameHeader& frame);  // always false: the log ends, complete or not
+  void NoteSnapshot(const FrameHeader& frame);
   bool newer_minor() const { return header_.format_minor > kFormatMinor; }
   bool ReadAt(std::uint64_t offset, void* data, std::size_t size);
   bool Truncated(std::string message);
@@ -124,6 +147,7 @@ class LogReader {
   std::vector<std::uint64_t> message_;  // 8-byte aligned, as Cap'n Proto requires
   std::vector<Event> current_;          // the frame Next() is returning
   std::size_t cursor_ = 0;
+  std::vector<SnapshotInfo> snapshots_;
 
   struct Decompressor;
   std::unique_ptr<Decompressor> decompressor_;
@@ -143,6 +167,7 @@ Result<LogContents> ReadLog(const std::string& path);
 struct LogIndex {
   LogHeader header;
   std::vector<FrameInfo> frames;
+  std::vector<SnapshotInfo> snapshots;
   LogStatus status;
 };
 Result<LogIndex> IndexLog(const std::string& path);

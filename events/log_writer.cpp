@@ -45,6 +45,42 @@ Result<std::unique_ptr<LogWriter>> LogWriter::Create(const std::string& path,
   return Start(std::move(*sink), path, options, *bytes);
 }
 
+Result<std::unique_ptr<LogWriter>> LogWriter::Continue(const std::string& path,
+                                                       std::uint64_t offset, std::uint64_t events,
+                                                       std::uint64_t frames,
+                                                       const LogWriterOptions& options) {
+  Result<std::unique_ptr<ByteSink>> sink = OpenFileSinkAt(path, offset);
+  if (!sink.ok()) return Error{fmt::format("{}: cannot continue log: {}", path, sink.error())};
+  Result<std::unique_ptr<LogWriter>> writer = Start(std::move(*sink), path, options, {});
+  if (!writer.ok()) return writer;
+  (*writer)->events_written_ = events;
+  (*writer)->events_recorded_ = events;
+  (*writer)->frames_written_ = frames;
+  (*writer)->bytes_written_ = offset;
+  return writer;
+}
+
+void LogWriter::WriteSnapshot(Time time, std::uint32_t generation,
+                              std::span<const std::uint8_t> state) {
+  MEDEA_CHECK(!finished_ && pending_.empty());
+  if (!ok()) return;
+  {
+    capnp::MallocMessageBuilder builder(state.size() / sizeof(capnp::word) + 16);
+    auto snapshot = builder.initRoot<schema::Snapshot>();
+    snapshot.setTime(time);
+    snapshot.setGeneration(generation);
+    snapshot.setState(kj::arrayPtr(state.data(), state.size()));
+    FlattenMessage(builder, &message_);
+  }
+  if (message_.size() > kMaxFramePayloadBytes) {
+    error_ = fmt::format("{}: a snapshot of {} bytes is more than a frame holds ({})", path_,
+                         message_.size(), kMaxFramePayloadBytes);
+    return;
+  }
+  WriteFrame(kFrameSnapshot, 0, time, time);
+  if (ok()) ++snapshots_written_;
+}
+
 Result<std::unique_ptr<LogWriter>> LogWriter::Create(std::unique_ptr<ByteSink> sink,
                                                      const std::string& name,
                                                      const LogHeader& header,

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ class LogWriter final : public EventSink {
   static Result<std::unique_ptr<LogWriter>> Create(const std::string& path,
                                                    const LogHeader& header,
                                                    const LogWriterOptions& options = {});
+  // Goes on writing the log at `path` after its first `offset` bytes (cut there), which hold
+  // the file header and whole frames with `events` events in `frames` events frames: a resumed
+  // run, whose log then ends exactly as if it had never stopped.
+  static Result<std::unique_ptr<LogWriter>> Continue(const std::string& path, std::uint64_t offset,
+                                                     std::uint64_t events, std::uint64_t frames,
+                                                     const LogWriterOptions& options = {});
   // The same over any sink (tests inject short writes and errors); `name` stands for the path.
   static Result<std::unique_ptr<LogWriter>> Create(std::unique_ptr<ByteSink> sink,
                                                    const std::string& name,
@@ -53,6 +60,12 @@ class LogWriter final : public EventSink {
   // REQUIRES: Finish() not called. After a write error, events are dropped (see error()).
   // A birth may carry at most kMaxWeightsPerBirth weights (checked: more is our bug).
   void Record(const Event& event) override;
+
+  // Writes a snapshot frame: the engine's state (Simulation::SaveState) at `time`, after
+  // `generation` checkpoints. REQUIRES: no event pending, that is right after a CheckpointEvent
+  // closed its frame, so that snapshots never change where frames end.
+  void WriteSnapshot(Time time, std::uint32_t generation, std::span<const std::uint8_t> state);
+  std::uint64_t snapshots_written() const { return snapshots_written_; }
 
   // Closes the pending frame, writes the trailer and closes the file. Reports the first write
   // error of the writer's life, if any. REQUIRES: called at most once.
@@ -107,6 +120,7 @@ class LogWriter final : public EventSink {
   std::uint64_t events_written_ = 0;
   std::uint64_t frames_written_ = 0;
   std::uint64_t bytes_written_ = 0;
+  std::uint64_t snapshots_written_ = 0;
 };
 
 }  // namespace medea

@@ -162,6 +162,14 @@ struct EventFrame {
   events @0 :List(Event);
 }
 
+# The payload of a snapshot frame (tag kFrameSnapshot, since 1.1): the engine's model state right
+# after the checkpoint at `time` (engine/state_codec.h), from which the run can go on.
+struct Snapshot {
+  time @0 :Int64;
+  generation @1 :UInt32;   # checkpoints of the run so far, this one included
+  state @2 :Data;
+}
+
 # The payload of the trailer frame (tag kFrameTrailer): the log is complete.
 struct Trailer {
   eventCount @0 :UInt64;   # events in the whole log

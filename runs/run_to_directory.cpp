@@ -1,25 +1,19 @@
 #include "runs/run_to_directory.h"
 
-#include <fmt/format.h>
-
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <vector>
 
-#include "engine/coverage_map.h"
 #include "engine/simulation.h"
 #include "engine/world.h"
 #include "events/event_sink.h"
 #include "events/log_writer.h"
 #include "runs/run_directory.h"
+#include "runs/run_session.h"
 #include "scenario/scenario_text.h"
 
 namespace medea {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // Holds the events a simulation emits while it is created (the initial births) until the
 // output files exist, then passes them and every later event on. So creating the simulation is
@@ -53,12 +47,6 @@ std::string ScenarioError(const RunDirectoryOptions& options, const std::string&
   return options.scenario_name.empty() ? error : options.scenario_name + ": " + error;
 }
 
-// The files a run writes as it goes: the log (if any), scenario.toml, indicators.csv.
-struct OpenOutputs {
-  std::unique_ptr<LogWriter> log;
-  std::ofstream indicators;
-};
-
 Result<OpenOutputs> OpenRunFiles(const Simulation& sim, std::uint64_t seed,
                                  const RunDirectoryOptions& options, const RunSummary& paths) {
   OpenOutputs outputs;
@@ -88,71 +76,6 @@ Result<OpenOutputs> OpenRunFiles(const Simulation& sim, std::uint64_t seed,
   return outputs;
 }
 
-// outcome.csv: one row saying whether the swarm survived, for sweeps to collect.
-Result<Ok> WriteOutcome(const RunSummary& summary) {
-  std::ofstream csv(summary.outcome_path, std::ios::binary);
-  csv << kOutcomeCsvHeader << "\n";
-  if (summary.extinction_time) {
-    csv << fmt::format("extinct,{},{},{},{}\n", *summary.extinction_time,
-                       *summary.extinction_generation, summary.robots_with_genome_at_end,
-                       summary.end_time);
-  } else {
-    csv << fmt::format("survived,,,{},{}\n", summary.robots_with_genome_at_end, summary.end_time);
-  }
-  csv.close();
-  if (!csv) return Error{"cannot write " + summary.outcome_path};
-  return Ok{};
-}
-
-void SummariseEnd(const Simulation& sim, RunSummary* summary) {
-  summary->end_time = sim.now();
-  summary->robots_with_genome_at_end = sim.ActiveCount();
-  if (const Time extinct = sim.extinction_time(); extinct >= 0) {
-    summary->extinction_time = extinct;
-    summary->extinction_generation = extinct == 0 ? 0 : (extinct - 1) / sim.world().lifetime_time();
-  }
-}
-
-// The summary's paths of the files in options.out_dir.
-RunSummary SummaryWithPaths(const RunDirectoryOptions& options) {
-  const std::filesystem::path dir(options.out_dir);
-  RunSummary summary;
-  summary.indicators_path = (dir / kRunIndicatorsName).string();
-  summary.scenario_path = (dir / kRunScenarioName).string();
-  summary.outcome_path = (dir / kRunOutcomeName).string();
-  if (options.write_log) summary.log_path = (dir / kRunLogName).string();
-  return summary;
-}
-
-// Runs the simulation to its end into the open files: the held events first, then each
-// indicators row as its generation completes.
-void Simulate(Simulation& sim, HeldSink& held, OpenOutputs& outputs,
-              const RunDirectoryOptions& options, RunSummary* summary) {
-  const Clock::time_point start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const std::uint32_t generations = sim.world().spec().generations;
-  // Rows are flushed as they complete, so a run that is stopped leaves every finished generation.
-  IndicatorTracker tracker(sim.world().lifetime_time(),
-                           CoverageCellCount(sim.world().width(), sim.world().height()),
-                           [&](const GenerationRow& row) {
-                             outputs.indicators << IndicatorCsvRow(row) << "\n";
-                             outputs.indicators.flush();
-                             ++summary->generations;
-                             summary->last_generation_active = row.active_robots;
-                             if (options.on_generation) {
-                               options.on_generation(RunProgress{row, generations, elapsed()});
-                             }
-                           });
-  FanOutSink sinks;
-  sinks.Add(&tracker);
-  if (outputs.log) sinks.Add(outputs.log.get());
-  held.Release(&sinks);
-  sim.Run();
-  tracker.Finish();
-  summary->seconds = elapsed();
-  SummariseEnd(sim, summary);
-}
-
 }  // namespace
 
 RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
@@ -175,19 +98,21 @@ RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
   }
   RunSummary summary = SummaryWithPaths(options);
   summary.robot_count = sim.world().spec().robot_count;
+  summary.seed = seed;
   Result<OpenOutputs> outputs = OpenRunFiles(sim, seed, options, summary);
   if (!outputs) return WriteFailed(outputs.error());
-  Simulate(sim, held, *outputs, options, &summary);
 
-  if (outputs->log) {
-    if (Result<Ok> finished = outputs->log->Finish(); !finished) return WriteFailed(finished.error());
-    summary.log_events = outputs->log->events_recorded();
-    summary.log_bytes = outputs->log->bytes_written();
-  }
-  outputs->indicators.close();
-  if (!outputs->indicators) return WriteFailed("error writing " + summary.indicators_path);
-  if (Result<Ok> written = WriteOutcome(summary); !written) return WriteFailed(written.error());
-  return summary;
+  const Clock::time_point start = Clock::now();
+  std::unique_ptr<IndicatorTracker> tracker = RowWriter(sim, *outputs, options, &summary, start);
+  FanOutSink sinks;
+  sinks.Add(tracker.get());
+  if (outputs->log) sinks.Add(outputs->log.get());
+  held.Release(&sinks);
+  const SimulateEnd end = Simulate(sim, *outputs, options, -1);
+  if (end.stopped) return StoppedRun(*outputs, end, sim, options);
+  tracker->Finish();
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return FinishRun(sim, *outputs, std::move(summary));
 }
 
 }  // namespace medea

@@ -8,6 +8,7 @@
 // sampling of poses.
 #pragma once
 
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -22,6 +23,7 @@ namespace medea {
 struct RunProgress {
   const GenerationRow& row;
   std::uint32_t generations = 0;  // the scenario's run.generations
+  std::uint32_t robot_count = 0;
   double elapsed_seconds = 0.0;   // since the simulation started
 };
 
@@ -31,11 +33,15 @@ struct RunDirectoryOptions {
   std::uint32_t pose_every = 0;  // record robot poses every K steps (0: off)
   bool write_log = true;         // run.mlog (without it, a run.mlog left there is removed)
   std::function<void(const RunProgress&)> on_generation;  // may be empty
+  // When set, read after every checkpoint: once it holds a signal number, the run writes a
+  // snapshot and stops (RunFailure::kStopped), to be resumed by ResumeInDirectory.
+  const volatile std::sig_atomic_t* stop_signal = nullptr;
 };
 
 struct RunSummary {
   std::uint32_t generations = 0;       // rows written to indicators.csv
   std::uint32_t robot_count = 0;
+  std::uint64_t seed = 0;
   Time end_time = 0;
   // Robots carrying a genome after the last selections (those that would run a next generation);
   // not the last indicators row's active_robots, the robots that lived through the last
@@ -56,11 +62,13 @@ struct RunSummary {
 
 // Why a run did not complete: its input (the scenario, the output directory; `medea run` exits
 // 2), or a file that could not be written while it ran (exit 1).
-enum class RunFailure { kBadInput, kWriteFailed };
+// Or a stop on a signal (options.stop_signal), after a snapshot: `medea run` exits 128 + signal.
+enum class RunFailure { kBadInput, kWriteFailed, kStopped };
 
 struct RunError {
   RunFailure failure = RunFailure::kBadInput;
   std::string message;  // a scenario error is prefixed with options.scenario_name
+  int signal = 0;       // kStopped: the signal
 };
 
 // The summary of a completed run, or why it did not complete.
@@ -80,5 +88,13 @@ class [[nodiscard]] RunResult {
 
 RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
                          const RunDirectoryOptions& options);
+
+// Goes on with the run in options.out_dir from the last good snapshot of its log: the log is cut
+// there, indicators.csv is written again from the log's events before it, and the run goes on
+// to its end, giving the files an uninterrupted run gives, byte for byte. options.scenario_name
+// and pose_every are ignored (the log's header has them). Refused (kBadInput): a complete run,
+// a log without a snapshot, a log of another engine version, a scenario.toml that is not the
+// log's. *note (if not null) says what was done, e.g. that a damaged snapshot was passed over.
+RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* note);
 
 }  // namespace medea

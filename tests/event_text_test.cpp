@@ -68,7 +68,7 @@ TEST_CASE("FormatHeader writes one key per line and indents the scenario", "[tex
   header.seed = 42;
   header.pose_every = 10;
   CHECK(FormatHeader(header) ==
-        "# format: 1.0\n"
+        "# format: 1.1\n"
         "# engine: 0.1.0\n"
         "# seed: 42\n"
         "# scenario_hash: 0x0000000000abcdef\n"

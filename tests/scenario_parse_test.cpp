@@ -605,7 +605,7 @@ TEST_CASE("food, energy and pressure errors") {
           "every, increment), got unknown key \"start\"");
     CHECK(ErrorOf(kEnergy + "[run]\nstop = true\n") ==
           "dir/test.toml:6: run.stop: expected a key of [run] (one of generations, "
-          "checkpoint_every, stop_at_extinction), got unknown key \"stop\"");
+          "checkpoint_every, snapshot_every, stop_at_extinction), got unknown key \"stop\"");
   }
   SECTION("values out of range") {
     CHECK(ErrorOf(kEnergy + "[food]\ncount = -1\n") ==
@@ -862,6 +862,7 @@ increment = 80
 [run]
 generations = 150
 checkpoint_every = 0
+snapshot_every = 50
 stop_at_extinction = false
 )";
 
@@ -956,6 +957,7 @@ ScenarioSpec RandomSpec(std::mt19937_64& rng) {
   s.sun_switch_every_generations = RandomCount(rng, 0);
   s.generations = RandomCount(rng, 1);
   s.checkpoint_every = RandomCount(rng, 0);
+  s.snapshot_every = RandomCount(rng, 0);
   s.stop_at_extinction = rng() % 2 == 0;
 
   // Food and energy, within the parser's cross-checks (docs/scenario_format.md).

@@ -573,9 +573,10 @@ void ReadPressure(const TableReader& pressure, ScenarioSpec& spec) {
 }
 
 void ReadRun(const TableReader& run, ScenarioSpec& spec) {
-  run.CheckKeys({"generations", "checkpoint_every", "stop_at_extinction"});
+  run.CheckKeys({"generations", "checkpoint_every", "snapshot_every", "stop_at_extinction"});
   spec.generations = run.Count("generations", spec.generations, 1);
   spec.checkpoint_every = run.Count("checkpoint_every", spec.checkpoint_every, 0);
+  spec.snapshot_every = run.Count("snapshot_every", spec.snapshot_every, 0);
   spec.stop_at_extinction = run.Flag("stop_at_extinction", spec.stop_at_extinction);
 }
 

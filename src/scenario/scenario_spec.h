@@ -146,6 +146,9 @@ struct ScenarioSpec {
   // [run]
   std::uint32_t generations = 150;
   std::uint32_t checkpoint_every = 0;  // steps between state digests; 0: one lifetime
+  // Generations between the log's snapshots of the model state (at the first checkpoint at or
+  // after each multiple); 0: none but the one a stopped run writes.
+  std::uint32_t snapshot_every = 50;
   // Ends the run when no robot is active and none can become active again (no restarts).
   bool stop_at_extinction = false;
 

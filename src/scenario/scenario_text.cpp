@@ -154,6 +154,7 @@ void AppendRun(std::string& out, const ScenarioSpec& spec) {
   AppendTableHeader(out, "[run]");
   AppendInteger(out, "generations", spec.generations);
   AppendInteger(out, "checkpoint_every", spec.checkpoint_every);
+  AppendInteger(out, "snapshot_every", spec.snapshot_every);
   AppendFlag(out, "stop_at_extinction", spec.stop_at_extinction);
 }
 

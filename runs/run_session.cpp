@@ -1,0 +1,149 @@
+#include "runs/run_session.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+
+#include "engine/coverage_map.h"
+#include "runs/run_directory.h"
+
+namespace medea {
+namespace {
+
+RunError WriteFailed(std::string message) {
+  return RunError{RunFailure::kWriteFailed, std::move(message)};
+}
+
+// outcome.csv: one row saying whether the swarm survived, for sweeps to collect.
+Result<Ok> WriteOutcome(const RunSummary& summary) {
+  std::ofstream csv(summary.outcome_path, std::ios::binary);
+  csv << kOutcomeCsvHeader << "\n";
+  if (summary.extinction_time) {
+    csv << fmt::format("extinct,{},{},{},{}\n", *summary.extinction_time,
+                       *summary.extinction_generation, summary.robots_with_genome_at_end,
+                       summary.end_time);
+  } else {
+    csv << fmt::format("survived,,,{},{}\n", summary.robots_with_genome_at_end, summary.end_time);
+  }
+  csv.close();
+  if (!csv) return Error{"cannot write " + summary.outcome_path};
+  return Ok{};
+}
+
+void SummariseEnd(const Simulation& sim, RunSummary* summary) {
+  summary->end_time = sim.now();
+  summary->robots_with_genome_at_end = sim.ActiveCount();
+  if (const Time extinct = sim.extinction_time(); extinct >= 0) {
+    summary->extinction_time = extinct;
+    summary->extinction_generation = extinct == 0 ? 0 : (extinct - 1) / sim.world().lifetime_time();
+  }
+}
+
+std::uint32_t GenerationAt(const World& world, Time t) {
+  return static_cast<std::uint32_t>(t / world.lifetime_time());
+}
+
+void WriteSnapshot(Simulation& sim, OpenOutputs& outputs, Time t) {
+  if (outputs.log) outputs.log->WriteSnapshot(t, GenerationAt(sim.world(), t), sim.SaveState());
+}
+
+}  // namespace
+
+RunSummary SummaryWithPaths(const RunDirectoryOptions& options) {
+  const std::filesystem::path dir(options.out_dir);
+  RunSummary summary;
+  summary.indicators_path = (dir / kRunIndicatorsName).string();
+  summary.scenario_path = (dir / kRunScenarioName).string();
+  summary.outcome_path = (dir / kRunOutcomeName).string();
+  if (options.write_log) summary.log_path = (dir / kRunLogName).string();
+  return summary;
+}
+
+std::unique_ptr<IndicatorTracker> RowWriter(const Simulation& sim, OpenOutputs& outputs,
+                                            const RunDirectoryOptions& options,
+                                            RunSummary* summary, Clock::time_point start) {
+  const std::uint32_t generations = sim.world().spec().generations;
+  const std::uint32_t robots = sim.world().spec().robot_count;
+  // Rows are flushed as they complete, so a run that is stopped leaves every finished generation.
+  return std::make_unique<IndicatorTracker>(
+      sim.world().lifetime_time(), CoverageCellCount(sim.world().width(), sim.world().height()),
+      [&outputs, &options, summary, start, generations, robots](const GenerationRow& row) {
+        outputs.indicators << IndicatorCsvRow(row) << "\n";
+        outputs.indicators.flush();
+        ++summary->generations;
+        summary->last_generation_active = row.active_robots;
+        if (options.on_generation) {
+          const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+          options.on_generation(RunProgress{row, generations, robots, elapsed});
+        }
+      });
+}
+
+bool IsSnapshotPoint(const World& world, Time t) {
+  const std::uint32_t every = world.spec().snapshot_every;
+  if (every == 0 || t <= 0) return false;
+  const Time interval = static_cast<Time>(every) * world.lifetime_time();
+  return t / interval > (t - world.checkpoint_period()) / interval;
+}
+
+SimulateEnd Simulate(Simulation& sim, OpenOutputs& outputs, const RunDirectoryOptions& options,
+                     Time resumed_at) {
+  const World& world = sim.world();
+  const Time period = world.checkpoint_period();
+  const auto stop = [&] { return options.stop_signal != nullptr ? *options.stop_signal : 0; };
+  Time t = resumed_at < 0 ? period : resumed_at;
+  bool at_checkpoint = resumed_at >= 0;
+  for (;;) {
+    if (at_checkpoint) {
+      const bool snapshot = IsSnapshotPoint(world, t);
+      if (snapshot) WriteSnapshot(sim, outputs, t);
+      if (const int signal = stop(); signal != 0) {
+        if (!snapshot) WriteSnapshot(sim, outputs, t);
+        return SimulateEnd{true, signal, t};
+      }
+      t += period;
+    }
+    if (!sim.RunThroughCheckpoint(t)) break;
+    at_checkpoint = true;
+  }
+  return SimulateEnd{};
+}
+
+RunResult FinishRun(const Simulation& sim, OpenOutputs& outputs, RunSummary summary) {
+  SummariseEnd(sim, &summary);
+  if (outputs.log) {
+    if (Result<Ok> finished = outputs.log->Finish(); !finished) return WriteFailed(finished.error());
+    summary.log_events = outputs.log->events_recorded();
+    summary.log_bytes = outputs.log->bytes_written();
+  }
+  outputs.indicators.close();
+  if (!outputs.indicators) return WriteFailed("error writing " + summary.indicators_path);
+  if (Result<Ok> written = WriteOutcome(summary); !written) return WriteFailed(written.error());
+  return summary;
+}
+
+RunResult StoppedRun(OpenOutputs& outputs, const SimulateEnd& end, const Simulation& sim,
+                     const RunDirectoryOptions& options) {
+  std::string where = fmt::format("generation {}", GenerationAt(sim.world(), end.time));
+  if (outputs.log) {
+    const bool ok = outputs.log->ok();
+    outputs.log.reset();  // closes the file without a trailer: the log reads as unfinished
+    outputs.indicators.close();
+    if (!ok) return WriteFailed("stopped, but the log could not be written");
+    return RunError{RunFailure::kStopped,
+                    fmt::format("stopped by {} at {}, after a snapshot; resume with: medea run "
+                                "--resume {}",
+                                strsignal(end.signal), where, options.out_dir),
+                    end.signal};
+  }
+  outputs.indicators.close();
+  return RunError{RunFailure::kStopped,
+                  fmt::format("stopped by {} at {}; the run writes no log, so it cannot be resumed",
+                              strsignal(end.signal), where),
+                  end.signal};
+}
+
+}  // namespace medea
