@@ -18,3 +18,8 @@ add_executable(bench_sensing bench_sensing.cpp)
 medea_target_defaults(bench_sensing)
 target_compile_definitions(bench_sensing PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_sensing PRIVATE medea_engine medea_scenario)
+
+add_executable(bench_snapshot bench_snapshot.cpp)
+medea_target_defaults(bench_snapshot)
+target_compile_definitions(bench_snapshot PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_snapshot PRIVATE medea_runs)

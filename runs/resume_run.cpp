@@ -118,8 +118,18 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
   Result<std::unique_ptr<LogReader>> reader = LogReader::Open(log_path);
   if (!reader.ok()) return BadInput(reader.error());
   FanOutSink sinks;
-  Result<Restored> restored = RestoreLatest(**reader, *index, *world, &sinks, note);
+  std::string passed_over;
+  Result<Restored> restored = RestoreLatest(**reader, *index, *world, &sinks, &passed_over);
   if (!restored.ok()) return BadInput(log_path + ": " + restored.error());
+  if (note != nullptr) {
+    // Reading stopped at a damaged frame: what follows it is lost, and cut with it.
+    if (index->status.end == LogEnd::kCorrupt) {
+      *note = fmt::format("{} is damaged at offset {} ({}): resuming from the last snapshot "
+                          "before it\n",
+                          log_path, index->status.offset, index->status.message);
+    }
+    *note += passed_over;
+  }
   Simulation& sim = *restored->sim;
   const SnapshotInfo& snapshot = restored->snapshot;
 

@@ -98,7 +98,8 @@ SimulateEnd Simulate(Simulation& sim, OpenOutputs& outputs, const RunDirectoryOp
   bool at_checkpoint = resumed_at >= 0;
   for (;;) {
     if (at_checkpoint) {
-      const bool snapshot = IsSnapshotPoint(world, t);
+      // Once the swarm is extinct the rest of the run changes nothing worth resuming for.
+      const bool snapshot = IsSnapshotPoint(world, t) && sim.extinction_time() < 0;
       if (snapshot) WriteSnapshot(sim, outputs, t);
       if (const int signal = stop(); signal != 0) {
         if (!snapshot) WriteSnapshot(sim, outputs, t);

@@ -33,7 +33,8 @@ std::unique_ptr<IndicatorTracker> RowWriter(const Simulation& sim, OpenOutputs& 
                                             RunSummary* summary, Clock::time_point start);
 
 // True if the checkpoint at t is one a snapshot follows (the scenario's run.snapshot_every): the
-// first checkpoint at or after each multiple of that many generations.
+// first checkpoint at or after each multiple of that many generations. (Simulate writes none
+// once the swarm is extinct.)
 bool IsSnapshotPoint(const World& world, Time t);
 
 // How Simulate ended.

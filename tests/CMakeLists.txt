@@ -73,7 +73,7 @@ medea_test(sweep_tests
 
 # A scenario run into a directory (runs/), without a process.
 medea_test(runs_tests
-  SOURCES runs_test.cpp
+  SOURCES runs_test.cpp resume_test.cpp
   LIBS medea_runs)
 
 # The replay page's data and medea frame's stills (replay/view*.h).
