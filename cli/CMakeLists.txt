@@ -3,6 +3,7 @@
 
 add_library(medea_commands STATIC
   battle_command.cpp
+  export_command.cpp
   genealogy_command.cpp
   replay_commands.cpp
   run_command.cpp
@@ -12,7 +13,7 @@ add_library(medea_commands STATIC
 medea_target_defaults(medea_commands)
 target_link_libraries(medea_commands
   PUBLIC medea_runs medea_sweep medea_view medea_engine medea_scenario medea_replay medea_replayer
-         medea_genealogy medea_log fmt::fmt)
+         medea_genealogy medea_export medea_log fmt::fmt)
 
 # The flags: one registration function per subcommand (cli/commands.h, main.cpp tells how to
 # add one). CLI11 is slow to compile: only these three files include it.

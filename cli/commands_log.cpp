@@ -1,4 +1,5 @@
-// The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle.
+// The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle,
+// view, frame, export and columns.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 
 #include "cli/battle_command.h"
 #include "cli/commands.h"
+#include "cli/export_command.h"
 #include "cli/flag_checks.h"
 #include "cli/genealogy_command.h"
 #include "cli/replay_commands.h"
@@ -190,6 +192,36 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
       ->capture_default_str();
   cmd->callback([frame, &chosen] {
     chosen = [frame] { return FrameCommand(*frame, std::cout, std::cerr); };
+  });
+}
+
+void AddExportCommand(CLI::App& app, CommandAction& chosen) {
+  auto options = std::make_shared<ExportCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "export", "A log's events as tables, one per event kind, with the run's header, its\n"
+                "indicators and the data dictionary (docs/columns.md), into a SQLite database\n"
+                "and/or a folder of CSV files, for pandas, R or sqlite3. Missing values are NULL\n"
+                "in SQLite and empty in CSV. Exit 0; 1 if an output cannot be written (nothing\n"
+                "is left under its name); 2 on bad input.");
+  cmd->add_option("log", options->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--out", options->out, "The SQLite database to write, e.g. out/run.sqlite");
+  cmd->add_option("--csv", options->csv_dir, "A folder to write the tables into as TABLE.csv");
+  cmd->callback([options, &chosen] {
+    chosen = [options] {
+      options->progress = isatty(STDERR_FILENO) != 0;
+      return ExportCommand(*options, std::cout, std::cerr);
+    };
+  });
+}
+
+void AddColumnsCommand(CLI::App& app, CommandAction& chosen) {
+  auto options = std::make_shared<ColumnsCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "columns", "Print the data dictionary of medea export: every table and column, its type,\n"
+                 "unit and meaning, as Markdown (docs/columns.md is this output). Exit 0.");
+  cmd->add_option("--out", options->out, "File to write (default: stdout)");
+  cmd->callback([options, &chosen] {
+    chosen = [options] { return ColumnsCommand(*options, std::cout, std::cerr); };
   });
 }
 

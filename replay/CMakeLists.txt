@@ -14,6 +14,7 @@ add_library(medea_replayer STATIC
   dump.cpp
   rerun.cpp
   verify.cpp
+  weight_names.cpp
 )
 medea_target_defaults(medea_replayer)
 target_link_libraries(medea_replayer
@@ -53,10 +54,23 @@ add_library(medea_view STATIC
   view_page.cpp
   view_palette.cpp
   view_recording.cpp
-  weight_names.cpp
   ${MEDEA_PAGE_TEMPLATE_CPP}
 )
 medea_target_defaults(medea_view)
 target_link_libraries(medea_view
   PUBLIC medea_replayer medea_genealogy medea_replay medea_engine fmt::fmt
   PRIVATE ZLIB::ZLIB)
+
+# medea export: a log's events as tidy tables in SQLite (Debian's libsqlite3) and CSV, with the
+# data dictionary they are described by (docs/columns.md).
+find_package(SQLite3 REQUIRED)
+add_library(medea_export STATIC
+  export_columns.cpp
+  export_csv.cpp
+  export_log.cpp
+  export_sqlite.cpp
+)
+medea_target_defaults(medea_export)
+target_link_libraries(medea_export
+  PUBLIC medea_genealogy medea_replayer medea_replay medea_engine fmt::fmt
+  PRIVATE SQLite::SQLite3)

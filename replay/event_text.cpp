@@ -6,14 +6,8 @@
 #include <type_traits>
 
 namespace medea {
-namespace {
 
-// Genome ids print in full, except the "no genome" sentinel, which would read as a real id.
-struct GenomeText {
-  GenomeId id;
-};
-
-std::string_view CauseName(BirthCause cause) {
+std::string_view BirthCauseName(BirthCause cause) {
   switch (cause) {
     case BirthCause::kInitial: return "initial";
     case BirthCause::kSelection: return "selection";
@@ -23,7 +17,7 @@ std::string_view CauseName(BirthCause cause) {
   return "unknown";
 }
 
-std::string_view MethodName(SelectionKind kind) {
+std::string_view SelectionKindName(SelectionKind kind) {
   switch (kind) {
     case SelectionKind::kRandom: return "random";
     case SelectionKind::kKinTournament: return "kin_tournament";
@@ -31,7 +25,7 @@ std::string_view MethodName(SelectionKind kind) {
   return "unknown";
 }
 
-std::string_view EnvironmentKindName(EnvironmentChangeKind kind) {
+std::string_view EnvironmentChangeKindName(EnvironmentChangeKind kind) {
   switch (kind) {
     case EnvironmentChangeKind::kSunMove: return "sun_move";
     case EnvironmentChangeKind::kSetupSwitch: return "setup_switch";
@@ -39,6 +33,13 @@ std::string_view EnvironmentKindName(EnvironmentChangeKind kind) {
   }
   return "unknown";
 }
+
+namespace {
+
+// Genome ids print in full, except the "no genome" sentinel, which would read as a real id.
+struct GenomeText {
+  GenomeId id;
+};
 
 }  // namespace
 }  // namespace medea
@@ -63,7 +64,7 @@ std::string FormatEvent(const Event& event) {
         using G = GenomeText;
         if constexpr (std::is_same_v<T, BirthEvent>) {
           fmt::format_to(it, " robot={} genome={} parent={} depth={} cause={} sigma={} weights=[",
-                         e.robot, G{e.genome}, G{e.parent}, e.depth, CauseName(e.cause), e.sigma);
+                         e.robot, G{e.genome}, G{e.parent}, e.depth, BirthCauseName(e.cause), e.sigma);
           for (std::size_t i = 0; i < e.weights.size(); ++i) {
             if (i > 0) *it++ = ',';
             fmt::format_to(it, "{}", e.weights[i]);
@@ -75,7 +76,7 @@ std::string FormatEvent(const Event& event) {
         } else if constexpr (std::is_same_v<T, SelectionEvent>) {
           fmt::format_to(it, " robot={} ended_genome={} candidates={} chosen={} method={}",
                          e.robot, G{e.ended_genome}, e.candidates, G{e.chosen},
-                         MethodName(e.method));
+                         SelectionKindName(e.method));
         } else if constexpr (std::is_same_v<T, InactiveEvent>) {
           fmt::format_to(it, " robot={} ended_genome={} inactive_generations={}", e.robot,
                          G{e.ended_genome}, e.inactive_generations);
@@ -90,7 +91,7 @@ std::string FormatEvent(const Event& event) {
           fmt::format_to(it, " robot={} item={} amount={} gained={} altruism_cost={} regrow_at={}",
                          e.robot, e.item, e.amount, e.gained, e.altruism_cost, e.regrow_at);
         } else if constexpr (std::is_same_v<T, EnvironmentChangeEvent>) {
-          fmt::format_to(it, " kind={} value={}", EnvironmentKindName(e.kind), e.value);
+          fmt::format_to(it, " kind={} value={}", EnvironmentChangeKindName(e.kind), e.value);
         } else if constexpr (std::is_same_v<T, CheckpointEvent>) {
           fmt::format_to(it, " digest=0x{:016x} active_robots={}", e.digest, e.active_robots);
         } else if constexpr (std::is_same_v<T, PoseEvent>) {

@@ -15,6 +15,9 @@ packages=(
   zlib1g-dev chromium
   # bench/bench_view.sh times commands with /usr/bin/time
   time
+  # medea export's SQLite databases (libsqlite3-dev); its test reads them with the real clients:
+  # sqlite3, pandas, and Biopython for the Newick trees
+  libsqlite3-dev sqlite3 python3-pandas python3-biopython
 )
 # node and npm: Debian's, unless a node is already installed (its own npm comes with it).
 command -v node > /dev/null || packages+=(nodejs npm)

@@ -1,0 +1,129 @@
+#include "replay/export_csv.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iterator>
+#include <system_error>
+
+namespace medea {
+namespace {
+
+constexpr std::size_t kFlushBytes = 1u << 20;
+
+void AppendText(std::string_view text, std::string* out) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out->append(text);
+    return;
+  }
+  out->push_back('"');
+  for (char c : text) {
+    if (c == '"') out->push_back('"');
+    out->push_back(c);
+  }
+  out->push_back('"');
+}
+
+void AppendCell(const Cell& cell, std::string* out) {
+  switch (cell.kind) {
+    case Cell::Kind::kNull: break;
+    case Cell::Kind::kInteger: fmt::format_to(std::back_inserter(*out), "{}", cell.integer); break;
+    case Cell::Kind::kReal: fmt::format_to(std::back_inserter(*out), "{}", cell.real); break;
+    case Cell::Kind::kText: AppendText(cell.text, out); break;
+  }
+}
+
+class CsvWriter final : public TableWriter {
+ public:
+  explicit CsvWriter(std::string directory) : directory_(std::move(directory)) {}
+  ~CsvWriter() override {
+    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+      if (files_[t] != nullptr) std::fclose(files_[t]);
+      if (!committed_) {
+        std::error_code ignored;
+        std::filesystem::remove(TempPath(t), ignored);
+      }
+    }
+  }
+
+  Result<Ok> Begin() override {
+    std::error_code error;
+    std::filesystem::create_directories(directory_, error);
+    if (error) return Error{fmt::format("{}: cannot create the folder: {}", directory_, error.message())};
+    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+      files_[t] = std::fopen(TempPath(t).c_str(), "wb");
+      if (files_[t] == nullptr) {
+        return Error{fmt::format("{}: cannot create: {}", TempPath(t), std::strerror(errno))};
+      }
+      const TableSpec& table = ExportTableSpecs()[t];
+      for (std::size_t c = 0; c < ColumnCount(table); ++c) {
+        if (c > 0) buffers_[t].push_back(',');
+        buffers_[t].append(ColumnAt(table, c).name);
+      }
+      buffers_[t].push_back('\n');
+    }
+    return Ok{};
+  }
+
+  void Row(ExportTable table, std::span<const Cell> cells) override {
+    const auto t = static_cast<std::size_t>(table);
+    std::string& buffer = buffers_[t];
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c > 0) buffer.push_back(',');
+      AppendCell(cells[c], &buffer);
+    }
+    buffer.push_back('\n');
+    if (buffer.size() >= kFlushBytes) Flush(t);
+  }
+
+  Result<Ok> Commit() override {
+    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+      Flush(t);
+      if (std::fclose(files_[t]) != 0 && error_.empty()) {
+        error_ = fmt::format("{}: cannot write: {}", TempPath(t), std::strerror(errno));
+      }
+      files_[t] = nullptr;
+    }
+    if (!error_.empty()) return Error{error_};
+    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+      std::error_code error;
+      std::filesystem::rename(TempPath(t), FinalPath(t), error);
+      if (error) return Error{fmt::format("{}: cannot rename: {}", TempPath(t), error.message())};
+    }
+    committed_ = true;
+    return Ok{};
+  }
+
+ private:
+  std::string FinalPath(std::size_t t) const {
+    return (std::filesystem::path(directory_) / ExportTableSpecs()[t].name).string() + ".csv";
+  }
+  std::string TempPath(std::size_t t) const { return FinalPath(t) + ".partial"; }
+
+  void Flush(std::size_t t) {
+    std::string& buffer = buffers_[t];
+    if (!buffer.empty() && std::fwrite(buffer.data(), 1, buffer.size(), files_[t]) != buffer.size() &&
+        error_.empty()) {
+      error_ = fmt::format("{}: cannot write: {}", TempPath(t), std::strerror(errno));
+    }
+    buffer.clear();
+  }
+
+  std::string directory_;
+  std::array<std::FILE*, kExportTableCount> files_{};
+  std::array<std::string, kExportTableCount> buffers_;
+  std::string error_;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<TableWriter> MakeCsvWriter(const std::string& directory) {
+  return std::make_unique<CsvWriter>(directory);
+}
+
+}  // namespace medea
