@@ -25,8 +25,12 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string Na(bool defined, double value) {
-  return defined ? fmt::format("{:.4f}", value) : "NA";
+// A missing value is an empty field, as pandas and R read it.
+std::string Field(bool defined, double value) {
+  return defined ? fmt::format("{:.4f}", value) : std::string();
+}
+std::string Field(bool defined, std::int64_t value) {
+  return defined ? fmt::format("{}", value) : std::string();
 }
 
 std::string MrcaCsv(const GenealogyTable& table, const std::vector<MrcaPoint>& series) {
@@ -37,11 +41,12 @@ std::string MrcaCsv(const GenealogyTable& table, const std::vector<MrcaPoint>& s
     const MrcaPoint& p = series[k];
     const bool found = p.mrca >= 0;
     fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{}\n", k, p.time, p.living,
-                   found ? table.id[p.mrca] : -1, found ? fmt::format("{}", table.depth[p.mrca]) : "NA",
-                   found ? fmt::format("{}", table.birth_time[p.mrca]) : "NA",
-                   p.living > 0 ? fmt::format("{}", p.depth_min) : "NA",
-                   p.living > 0 ? fmt::format("{}", p.depth_max) : "NA",
-                   Na(found, p.generations_back), Na(found, p.theoretical_back));
+                   Field(found, found ? table.id[p.mrca] : 0),
+                   Field(found, found ? std::int64_t{table.depth[p.mrca]} : 0),
+                   Field(found, found ? table.birth_time[p.mrca] : 0),
+                   Field(p.living > 0, std::int64_t{p.depth_min}),
+                   Field(p.living > 0, std::int64_t{p.depth_max}),
+                   Field(found, p.generations_back), Field(found, p.theoretical_back));
   }
   return csv;
 }
@@ -88,8 +93,9 @@ std::string LineageText(const GenealogyTable& table, GenomeRow row, Time lifetim
   std::string text = "genome,parent,depth,robot,birth_time,generation,end_time,children,sigma\n";
   for (GenomeRow r : Lineage(table, row)) {
     fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{},{},{}\n", table.id[r],
-                   table.parent[r], table.depth[r], table.robot[r], table.birth_time[r],
-                   table.birth_time[r] / lifetime, table.end_time[r], table.children[r],
+                   Field(table.parent[r] >= 0, table.parent[r]), table.depth[r], table.robot[r],
+                   table.birth_time[r], table.birth_time[r] / lifetime,
+                   Field(table.end_time[r] >= 0, table.end_time[r]), table.children[r],
                    table.sigma[r]);
   }
   return text;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <cmath>
 #include <ostream>
 
 #include "runs/run_to_directory.h"
@@ -16,8 +17,14 @@ void PrintGeneration(const RunProgress& progress, const RunCommandOptions& optio
   const GenerationRow& row = progress.row;
   if (options.progress) err << "\r\033[K";
   if (!options.quiet) {
-    fmt::print(out, "gen {:>5}  active {:>4}/{}  list {:>6.2f}  sigma {:.4f}\n", row.generation,
-               row.active_robots, robot_count, row.mean_list_size, row.mean_sigma);
+    // A mean over no robots is missing (NaN): printed as "-".
+    const auto mean = [](double v, int width, int decimals) {
+      return std::isnan(v) ? fmt::format("{:>{}}", "-", width)
+                           : fmt::format("{:>{}.{}f}", v, width, decimals);
+    };
+    fmt::print(out, "gen {:>5}  active {:>4}/{}  list {}  sigma {}\n", row.generation,
+               row.active_robots, robot_count, mean(row.mean_list_size, 6, 2),
+               mean(row.mean_sigma, 6, 4));
     out.flush();
   }
   if (options.progress) {

@@ -14,11 +14,17 @@ namespace medea {
 namespace {
 
 // No rollback journal and no syncs: the file is private until it is renamed, and a crash leaves
-// only the temporary name behind, which the next export overwrites. The page size and cache are
-// for the index builds, which sort whole tables.
+// only the temporary name behind, which the next export overwrites. Page and cache sizes: the
+// fastest measured (docs/performance.md, "medea export").
 constexpr const char* kPragmas =
-    "PRAGMA page_size = 65536; PRAGMA journal_mode = OFF; PRAGMA synchronous = OFF;"
-    "PRAGMA locking_mode = EXCLUSIVE; PRAGMA temp_store = MEMORY; PRAGMA cache_size = -262144;";
+    "PRAGMA page_size = 16384; PRAGMA journal_mode = OFF; PRAGMA synchronous = OFF;"
+    "PRAGMA locking_mode = EXCLUSIVE; PRAGMA temp_store = MEMORY; PRAGMA cache_size = -65536;";
+
+// When an index is built. Most are built after the rows, by one sort of the whole table. An index
+// on a robot column is built while the rows go in: with a hundred robots or so and rows in time
+// order, each insert appends at one of a hundred places that stay in the cache, which costs less
+// than sorting a million keys that nearly all tie on their first field.
+bool IndexedWhileInserting(const ColumnSpec& column) { return column.name == "robot"; }
 
 std::string CreateTableSql(const TableSpec& table) {
   std::string sql = fmt::format("CREATE TABLE {} (", table.name);
@@ -50,7 +56,9 @@ class SqliteWriter final : public TableWriter {
   Result<Ok> Begin() override {
     std::error_code ignored;
     std::filesystem::remove(temp_path_, ignored);
-    if (sqlite3_open_v2(temp_path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+    // One thread uses the connection: no mutexes.
+    if (sqlite3_open_v2(temp_path_.c_str(), &db_,
+                        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
                         nullptr) != SQLITE_OK) {
       return Failure("cannot create");
     }
@@ -59,6 +67,7 @@ class SqliteWriter final : public TableWriter {
     for (std::size_t t = 0; t < kExportTableCount; ++t) {
       const TableSpec& table = ExportTableSpecs()[t];
       if (Result<Ok> ok = Exec(CreateTableSql(table)); !ok) return ok;
+      if (Result<Ok> ok = CreateIndexes(table, true); !ok) return ok;
       if (sqlite3_prepare_v3(db_, InsertSql(table).c_str(), -1, SQLITE_PREPARE_PERSISTENT,
                              &inserts_[t], nullptr) != SQLITE_OK) {
         return Failure("cannot prepare the inserts of");
@@ -81,13 +90,7 @@ class SqliteWriter final : public TableWriter {
   Result<Ok> Commit() override {
     if (!error_.empty()) return Error{error_};
     for (const TableSpec& table : ExportTableSpecs()) {
-      for (std::size_t c = 0; c < ColumnCount(table); ++c) {
-        const ColumnSpec& column = ColumnAt(table, c);
-        if (!column.indexed) continue;
-        const std::string sql = fmt::format("CREATE INDEX {0}_{1} ON {0} ({1})", table.name,
-                                            column.name);
-        if (Result<Ok> ok = Exec(sql); !ok) return ok;
-      }
+      if (Result<Ok> ok = CreateIndexes(table, false); !ok) return ok;
     }
     if (Result<Ok> ok = Exec("COMMIT"); !ok) return ok;
     if (!Close()) return Error{fmt::format("{}: cannot close the database", path_)};
@@ -110,6 +113,18 @@ class SqliteWriter final : public TableWriter {
                           SQLITE_STATIC);
         break;
     }
+  }
+
+  // The table's indexes that are built while inserting, or those built after.
+  Result<Ok> CreateIndexes(const TableSpec& table, bool while_inserting) {
+    for (std::size_t c = 0; c < ColumnCount(table); ++c) {
+      const ColumnSpec& column = ColumnAt(table, c);
+      if (!column.indexed || IndexedWhileInserting(column) != while_inserting) continue;
+      const std::string sql =
+          fmt::format("CREATE INDEX {0}_{1} ON {0} ({1})", table.name, column.name);
+      if (Result<Ok> ok = Exec(sql); !ok) return ok;
+    }
+    return Ok{};
   }
 
   Result<Ok> Exec(const std::string& sql) {
@@ -148,6 +163,10 @@ class SqliteWriter final : public TableWriter {
 }  // namespace
 
 std::unique_ptr<TableWriter> MakeSqliteWriter(const std::string& path) {
+  // Without memory statistics every allocation skips a global mutex. Only possible before
+  // SQLite is first used in the process; later calls fail harmlessly and change nothing.
+  static const int configured = sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0);
+  (void)configured;
   return std::make_unique<SqliteWriter>(path);
 }
 

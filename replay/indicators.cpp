@@ -7,9 +7,15 @@
 #include <type_traits>
 
 namespace medea {
+namespace {
+
+// A missing value (NaN) is an empty field, as pandas and R read it.
+std::string Field(double value) { return std::isnan(value) ? std::string() : fmt::format("{}", value); }
+
+}  // namespace
 
 double Quantile(std::vector<double>& values, double q) {
-  if (values.empty()) return 0.0;
+  if (values.empty()) return kMissing;
   std::sort(values.begin(), values.end());
   const double position = q * static_cast<double>(values.size() - 1);
   const auto lower = static_cast<std::size_t>(std::floor(position));
@@ -37,11 +43,11 @@ GenerationRow IndicatorTracker::MakeRow(std::int64_t generation, Accumulator& ac
   row.generation = static_cast<std::uint32_t>(generation);
   row.end_time = (generation + 1) * generation_time_;
   row.active_robots = acc.active;
-  row.mean_list_size = acc.active == 0 ? 0.0 : static_cast<double>(acc.list_sum) / acc.active;
+  row.mean_list_size = acc.active == 0 ? kMissing : static_cast<double>(acc.list_sum) / acc.active;
   row.births = static_cast<std::uint32_t>(acc.sigmas.size());
   double sigma_sum = 0.0;
   for (double s : acc.sigmas) sigma_sum += s;
-  row.mean_sigma = acc.sigmas.empty() ? 0.0 : sigma_sum / static_cast<double>(acc.sigmas.size());
+  row.mean_sigma = acc.sigmas.empty() ? kMissing : sigma_sum / static_cast<double>(acc.sigmas.size());
   row.sigma_q1 = Quantile(acc.sigmas, 0.25);
   row.sigma_median = Quantile(acc.sigmas, 0.5);
   row.sigma_q3 = Quantile(acc.sigmas, 0.75);
@@ -56,9 +62,11 @@ GenerationRow IndicatorTracker::MakeRow(std::int64_t generation, Accumulator& ac
   row.energy_balance = acc.harvested - acc.consumed;
   double cost_sum = 0.0;
   for (double c : acc.costs) cost_sum += c;
-  row.altruism_cost_mean = acc.costs.empty() ? 0.0 : cost_sum / static_cast<double>(acc.costs.size());
+  row.altruism_cost_mean =
+      acc.costs.empty() ? kMissing : cost_sum / static_cast<double>(acc.costs.size());
   row.altruism_cost_median = Quantile(acc.costs, 0.5);
-  row.area_covered = acc.covered_lifetimes == 0 ? 0.0 : acc.covered_sum / acc.covered_lifetimes;
+  row.area_covered =
+      acc.covered_lifetimes == 0 ? kMissing : acc.covered_sum / acc.covered_lifetimes;
   row.energy_from_harvests = acc.harvest_gains;
   row.energy_from_revivals = acc.revival_gains;
   return row;
@@ -146,11 +154,12 @@ std::string IndicatorCsvHeader() {
 
 std::string IndicatorCsvRow(const GenerationRow& row) {
   return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                     row.generation, row.end_time, row.active_robots, row.mean_list_size,
-                     row.mean_sigma, row.sigma_q1, row.sigma_median, row.sigma_q3, row.births,
-                     row.restarts, row.inactive, row.deaths, row.revivals, row.receptions,
-                     row.harvests, row.energy_harvested, row.energy_consumed, row.energy_balance,
-                     row.altruism_cost_mean, row.altruism_cost_median, row.area_covered,
+                     row.generation, row.end_time, row.active_robots, Field(row.mean_list_size),
+                     Field(row.mean_sigma), Field(row.sigma_q1), Field(row.sigma_median),
+                     Field(row.sigma_q3), row.births, row.restarts, row.inactive, row.deaths,
+                     row.revivals, row.receptions, row.harvests, row.energy_harvested,
+                     row.energy_consumed, row.energy_balance, Field(row.altruism_cost_mean),
+                     Field(row.altruism_cost_median), Field(row.area_covered),
                      row.energy_from_harvests, row.energy_from_revivals);
 }
 

@@ -7,10 +7,15 @@
 //  - births, receptions, harvests, deaths and revivals at times in [kG, (k+1)G), and the energy
 //    those harvests and revivals gave (the energy budget of the window, by the time it came in).
 // A row is complete at the checkpoint at (k+1)G or at the first event after it.
+//
+// A mean or quantile over nothing (no active robot, no birth, no harvest) is missing: NaN here,
+// an empty field in indicators.csv, NULL in `medea export`'s database; never 0, which would
+// drag every average of a run that died out down with it.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,12 +23,14 @@
 
 namespace medea {
 
+inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
 struct GenerationRow {
   std::uint32_t generation = 0;
   Time end_time = 0;
   std::uint32_t active_robots = 0;    // lifetimes that ended carrying a genome (at a generation end)
-  double mean_list_size = 0.0;        // imported genomes per active robot
-  double mean_sigma = 0.0;            // over the genomes born in this window
+  double mean_list_size = 0.0;        // imported genomes per active robot (missing: none)
+  double mean_sigma = 0.0;            // over the genomes born in this window (missing: none)
   double sigma_q1 = 0.0;              // quartiles of the same (linear interpolation)
   double sigma_median = 0.0;
   double sigma_q3 = 0.0;
@@ -37,9 +44,10 @@ struct GenerationRow {
   double energy_harvested = 0.0;      // gained from food by the lifetimes that ended
   double energy_consumed = 0.0;
   double energy_balance = 0.0;        // harvested - consumed
-  double altruism_cost_mean = 0.0;    // over this window's harvests (0 if none)
+  double altruism_cost_mean = 0.0;    // over this window's harvests (missing if none)
   double altruism_cost_median = 0.0;
   double area_covered = 0.0;          // mean over active lifetimes of visited cells / all cells
+                                      // (missing without active lifetimes)
   double energy_from_harvests = 0.0;  // gained by this window's harvests
   double energy_from_revivals = 0.0;  // given by this window's revivals (their revival level)
 };
@@ -92,7 +100,7 @@ std::string IndicatorCsvHeader();
 std::string IndicatorCsvRow(const GenerationRow& row);
 
 // Quantile q in [0, 1] of values by linear interpolation between order statistics (R type 7,
-// numpy's default); 0 for an empty set. Sorts `values`.
+// numpy's default); missing (NaN) for an empty set. Sorts `values`.
 double Quantile(std::vector<double>& values, double q);
 
 }  // namespace medea

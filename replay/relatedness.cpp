@@ -102,9 +102,9 @@ std::string RelatednessTracker::CsvHeader() {
 
 std::string RelatednessTracker::CsvRow(const RelatednessRow& row) {
   return fmt::format("{},{},{},{},{},{},{}", row.generation, row.time, row.receptions,
-                     row.receptions > 0 ? fmt::format("{:.6f}", row.in_range_mean) : "NA",
+                     row.receptions > 0 ? fmt::format("{:.6f}", row.in_range_mean) : "",
                      row.living, row.random_pairs,
-                     row.random_pairs > 0 ? fmt::format("{:.6f}", row.random_mean) : "NA");
+                     row.random_pairs > 0 ? fmt::format("{:.6f}", row.random_mean) : "");
 }
 
 }  // namespace medea

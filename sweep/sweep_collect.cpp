@@ -120,7 +120,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     for (std::size_t i = first; i < run->lines.size(); ++i) {
       const std::vector<std::string> fields = SplitCsvLine(run->lines[i]);
       for (std::size_t c = 2; c < columns.size() && c < fields.size(); ++c) {
-        last[c].push_back(std::strtod(fields[c].c_str(), nullptr));
+        if (!fields[c].empty()) last[c].push_back(std::strtod(fields[c].c_str(), nullptr));
       }
     }
     for (std::size_t c = 2; c < columns.size(); ++c) {

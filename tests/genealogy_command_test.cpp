@@ -72,7 +72,7 @@ TEST_CASE("genealogy --mrca writes the series and prints the median") {
   CHECK(ReadFile(options.mrca_out) ==
         "generation,time,living,mrca,mrca_depth,mrca_time,depth_min,depth_max,generations_back,"
         "theoretical_generations_back\n"
-        "0,0,2,-1,NA,NA,0,0,NA,NA\n"
+        "0,0,2,,,,0,0,,\n"
         "1,100000,2,0,0,0,1,1,1.0000,1.0000\n"
         "2,200000,2,2,1,100000,2,2,1.0000,1.0000\n"
         "3,300000,2,2,1,100000,2,2,1.0000,2.0000\n");
@@ -90,9 +90,9 @@ TEST_CASE("genealogy --at and --lineage") {
                  "mrca: genome 0 (depth 0, born at time 0 in robot 0)\n"
                  "generations back: 1.00 (depth), 1.50 (time / lifetime)\n") != std::string::npos);
   CHECK(out.find("genome,parent,depth,robot,birth_time,generation,end_time,children,sigma\n"
-                 "5,2,2,1,200000,2,-1,0,0.1\n"
+                 "5,2,2,1,200000,2,,0,0.1\n"
                  "2,0,1,0,100000,1,200000,2,0.1\n"
-                 "0,-1,0,0,0,0,100000,2,0.1\n") != std::string::npos);
+                 "0,,0,0,0,0,100000,2,0.1\n") != std::string::npos);
 }
 
 TEST_CASE("genealogy --relatedness: in-range distances from receptions, random pairs per boundary") {
@@ -109,9 +109,9 @@ TEST_CASE("genealogy --relatedness: in-range distances from receptions, random p
   CHECK(ReadFile(options.relatedness_out) ==
         RelatednessTracker::CsvHeader() + "\n" +
         "0,0,1," + d + ",2,10," + d + "\n" +
-        "1,100000,0,NA,2,10," + d + "\n" +
-        "2,200000,0,NA,2,10," + d + "\n" +
-        "3,300000,0,NA,2,10," + d + "\n");
+        "1,100000,0,,2,10," + d + "\n" +
+        "2,200000,0,,2,10," + d + "\n" +
+        "3,300000,0,,2,10," + d + "\n");
 }
 
 TEST_CASE("genealogy errors: unknown genome, time out of range, not a log") {
