@@ -71,6 +71,12 @@ check "sqlite3: every column has a meaning" \
 check "sqlite3: json_each reads a birth's weights, one per weight name" \
   test "$(sql "SELECT count(*) FROM json_each((SELECT weights FROM births LIMIT 1))")" = \
        "$(sql "SELECT count(*) FROM weight_names")"
+check "sqlite3: the extinct commons run has generations without active robots" \
+  test "$(sql "SELECT count(*) FROM indicators WHERE active_robots = 0")" -gt 0
+check "sqlite3: a mean over no robots is NULL, not 0" \
+  test "$(sql "SELECT count(*) FROM indicators WHERE active_robots = 0 AND mean_list_size IS NOT NULL")" = 0
+check "indicators.csv: a mean over no robots is an empty field" \
+  test "$(awk -F, '$3 == 0 && $4 != "" { n++ } END { print n + 0 }' "$tmp/commons/indicators.csv")" = 0
 check "sqlite3: an initial genome's parent is NULL" \
   test "$(sql "SELECT count(*) FROM births WHERE cause = 'initial' AND parent IS NOT NULL")" = 0
 
