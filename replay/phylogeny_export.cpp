@@ -54,17 +54,21 @@ struct ExtantTree {
 void WriteNode(const GenealogyTable& table, const ExtantTree& tree, GenomeRow r, GenomeRow above,
                std::string* out) {
   const std::vector<GenomeRow>& kids = tree.children[r];
-  if (!kids.empty()) {
+  if (kids.empty()) {
+    fmt::format_to(std::back_inserter(*out), "{}", table.id[r]);
+  } else {
     *out += '(';
     for (std::size_t i = 0; i < kids.size(); ++i) {
       if (i > 0) *out += ',';
       WriteNode(table, tree, kids[i], r, out);
     }
-    *out += ')';
+    // A living genome with living descendants is a leaf too, at distance 0 from its node, so
+    // that the leaves are the final population.
+    if (table.alive_at_end(r)) fmt::format_to(std::back_inserter(*out), ",{}:0", table.id[r]);
+    // The genome at the split names the inner node, behind a letter: a bare number there reads
+    // as a support value in Biopython (and in ape and dendropy by option).
+    fmt::format_to(std::back_inserter(*out), "){}{}", kInnerLabelPrefix, table.id[r]);
   }
-  // Every node is labelled with its genome id, branching ancestors included, so that a tool can
-  // name the genome at any split.
-  fmt::format_to(std::back_inserter(*out), "{}", table.id[r]);
   if (above >= 0) fmt::format_to(std::back_inserter(*out), ":{}", table.depth[r] - table.depth[above]);
 }
 

@@ -11,12 +11,13 @@
 // the end, as the standard asks. `extant` keeps only genomes alive at the end and their
 // ancestors.
 //
-// Newick of the extant tree: the nodes are the genomes alive at the end and their ancestors where
-// lineages branch (ancestors with one extant lineage below them are elided, their branch lengths
-// added up); every node, internal ones included, is labelled with its genome id (a genome alive
-// at the end may have living children, so extant genomes can be internal nodes); branch lengths
-// are generations (depth differences); roots have no branch length. A forest gives one tree per root, one per line, each ended by
-// ';'. Empty text if nobody is alive at the end.
+// Newick of the extant tree: the leaves are exactly the genomes alive at the end, labelled with
+// their genome ids; the inner nodes are the ancestors where lineages branch (ancestors with one
+// extant lineage below them are elided, their branch lengths added up), labelled "g" and their
+// genome id. A genome alive at the end with living descendants is an inner node and also a
+// zero-length leaf beside its children: "(7:2,9:1,4:0)g4". Branch lengths are generations (depth
+// differences); roots have no branch length. A forest gives one tree per root, one per line, each
+// ended by ';'. Empty text if nobody is alive at the end.
 #pragma once
 
 #include <iosfwd>
@@ -31,6 +32,7 @@ void WriteAlifeCsv(const GenealogyTable& table, bool extant, std::ostream& out);
 // Rows that are alive at the end or ancestors of one, as a flag per row.
 std::vector<char> ExtantMask(const GenealogyTable& table);
 
+inline constexpr char kInnerLabelPrefix = 'g';
 std::string ExtantNewick(const GenealogyTable& table);
 
 }  // namespace medea

@@ -127,28 +127,48 @@ NewickForest ParseNewick(const std::string& text) {
   return f;
 }
 
+// The genome a Newick label names: "42" for a leaf, "g42" for an inner node.
+std::int64_t NewickGenome(const NewickNode& n) {
+  const bool inner = !n.children.empty();
+  REQUIRE(n.label.size() > (inner ? 1u : 0u));
+  if (inner) REQUIRE(n.label[0] == kInnerLabelPrefix);
+  return std::stoll(n.label.substr(inner ? 1 : 0));
+}
+
 // Checks a Newick forest against the table it was written from: every node is a genome; a
-// child's parent is its ancestor, at the given depth difference; every extant genome appears once;
-// nodes that are not extant branch (two or more children); leaves are extant.
+// child's parent is its ancestor, at the given depth difference; the leaves are the extant
+// genomes, each once; an inner node that is not extant branches (two or more children), one that
+// is has itself as a zero-length leaf among its children.
 void CheckNewickMatches(const GenealogyTable& t, const std::string& text) {
   const NewickForest f = ParseNewick(text);
-  std::set<std::int64_t> seen;
+  std::set<std::int64_t> leaves, inner;
   for (const NewickNode& n : f.nodes) {
-    const GenomeRow r = t.RowOf(std::stoll(n.label));
+    const GenomeRow r = t.RowOf(NewickGenome(n));
     REQUIRE(r >= 0);
-    REQUIRE(seen.insert(t.id[r]).second);
-    if (!t.alive_at_end(r)) REQUIRE(n.children.size() >= 2);
-    if (n.parent >= 0) {
-      const GenomeRow p = t.RowOf(std::stoll(f.nodes[n.parent].label));
-      GenomeRow a = t.parent_row[r];
-      while (a >= 0 && a != p) a = t.parent_row[a];
-      REQUIRE(a == p);
-      REQUIRE(n.length == t.depth[r] - t.depth[p]);
+    if (n.children.empty()) {
+      REQUIRE(t.alive_at_end(r));
+      REQUIRE(leaves.insert(t.id[r]).second);
     } else {
-      REQUIRE(n.length == -1);
+      REQUIRE(inner.insert(t.id[r]).second);
+      if (!t.alive_at_end(r)) REQUIRE(n.children.size() >= 2);
     }
+    if (n.parent < 0) {
+      REQUIRE(n.length == -1);
+      continue;
+    }
+    const GenomeRow p = t.RowOf(NewickGenome(f.nodes[n.parent]));
+    if (p == r) {  // the zero-length leaf of a living genome with living descendants
+      REQUIRE(n.length == 0);
+      continue;
+    }
+    GenomeRow a = t.parent_row[r];
+    while (a >= 0 && a != p) a = t.parent_row[a];
+    REQUIRE(a == p);
+    REQUIRE(n.length == t.depth[r] - t.depth[p]);
   }
-  for (GenomeRow r : t.FinalPopulation()) REQUIRE(seen.count(t.id[r]) == 1);
+  std::set<std::int64_t> final_population;
+  for (GenomeRow r : t.FinalPopulation()) final_population.insert(t.id[r]);
+  REQUIRE(leaves == final_population);
 }
 
 struct AlifeRow {
@@ -232,13 +252,14 @@ TEST_CASE("a population with no common ancestor has no MRCA") {
   CheckAlifeStandard(csv.str());
 }
 
-TEST_CASE("a genome alive with its descendants is its own MRCA and an internal Newick node") {
+TEST_CASE("a genome alive with its descendants is its own MRCA, an inner node and a leaf") {
   const GenealogyTable t = TreeTable(kOverlapping, kL, 3);
   const GenealogySummary s = Summarise(t, kL);
   REQUIRE(s.final_mrca.mrca >= 0);
   CHECK(t.id[s.final_mrca.mrca] == 0);
   CHECK(s.final_mrca.generations_back == 1.0);  // depths 0, 1, 2 against 0
-  CHECK(ExtantNewick(t) == "(1:1,3:2)0;\n");
+  CHECK(ExtantNewick(t) == "(1:1,3:2,0:0)g0;\n");
+  CheckNewickMatches(t, ExtantNewick(t));
 }
 
 TEST_CASE("exports of a hand-drawn genealogy") {
@@ -261,7 +282,7 @@ TEST_CASE("exports of a hand-drawn genealogy") {
         "2,[0],400000,800000,0,1,0.1\n"
         "4,[2],800000,inf,0,2,0.1\n"
         "5,[2],800000,inf,1,2,0.1\n");
-  CHECK(ExtantNewick(t) == "(4:1,5:1)2;\n");
+  CHECK(ExtantNewick(t) == "(4:1,5:1)g2;\n");
   CheckNewickMatches(t, ExtantNewick(t));
 }
 

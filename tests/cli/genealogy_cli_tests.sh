@@ -40,6 +40,13 @@ check "the ALife CSV has one row per genome" \
   test "$(($(wc -l < "$tmp/alife.csv") - 1))" = "$(sed -n 's/^genomes: //p' "$tmp/stdout")"
 check "ALife roots are [none]" grep -q '^0,\[none\],0,' "$tmp/alife.csv"
 check "the Newick ends with ;" grep -q ';$' "$tmp/tree.nwk"
+final=$(sed -n 's/^final population: //p' "$tmp/stdout")
+check "Biopython reads the Newick with one leaf per extant genome" \
+  /usr/bin/python3 tests/cli/newick_check.py "$tmp/tree.nwk" "$final"
+run genealogy golden/two_suns_async_20x10.mlog --newick "$tmp/async.nwk"
+check "Biopython: a living genome with living descendants is a leaf too (asynchronous run)" \
+  /usr/bin/python3 tests/cli/newick_check.py "$tmp/async.nwk" \
+  "$(sed -n 's/^final population: //p' "$tmp/stdout")" --needs-inner-leaf
 check "relatedness has a row per generation" test "$(wc -l < "$tmp/rel.csv")" -ge 13
 
 run genealogy "$log" --alife "$tmp/extant.csv" --extant
