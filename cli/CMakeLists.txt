@@ -3,6 +3,7 @@
 
 add_library(medea_commands STATIC
   battle_command.cpp
+  collect_sqlite_command.cpp
   export_command.cpp
   genealogy_command.cpp
   replay_commands.cpp

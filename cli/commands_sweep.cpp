@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/collect_sqlite_command.h"
 #include "cli/commands.h"
 #include "cli/sweep_command.h"
 #include "sweep/sweep_collect.h"
@@ -53,10 +54,16 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--out", collect->table_path, "The per-generation table (default DIR/table.csv)");
   cmd->add_option("--summary", collect->summary_path, "The per-run summary (default DIR/summary.csv)");
   cmd->add_flag("--no-mrca", *no_mrca, "Leave out the MRCA columns (they read every run.mlog)");
-  cmd->callback([collect, no_mrca, &chosen] {
-    chosen = [collect, no_mrca] {
+  auto sqlite = std::make_shared<std::string>();
+  cmd->add_option("--sqlite", *sqlite,
+                  "Also write the tables into one SQLite database: runs (run_id, point_id, seed,\n"
+                  "every axis), generations and summary keyed by run_id, and columns");
+  cmd->callback([collect, no_mrca, sqlite, &chosen] {
+    chosen = [collect, no_mrca, sqlite] {
       collect->mrca = !*no_mrca;
-      return CollectCommand(*collect, std::cout, std::cerr);
+      const int code = CollectCommand(*collect, std::cout, std::cerr);
+      if (code != 0 || sqlite->empty()) return code;
+      return CollectSqliteCommand(*collect, *sqlite, std::cout, std::cerr);
     };
   });
 }

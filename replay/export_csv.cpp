@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <array>
+#include <vector>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -39,9 +39,13 @@ void AppendCell(const Cell& cell, std::string* out) {
 
 class CsvWriter final : public TableWriter {
  public:
-  explicit CsvWriter(std::string directory) : directory_(std::move(directory)) {}
+  CsvWriter(std::string directory, std::span<const TableSpec> tables)
+      : directory_(std::move(directory)),
+        tables_(tables),
+        files_(tables.size(), nullptr),
+        buffers_(tables.size()) {}
   ~CsvWriter() override {
-    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
       if (files_[t] != nullptr) std::fclose(files_[t]);
       if (!committed_) {
         std::error_code ignored;
@@ -54,12 +58,12 @@ class CsvWriter final : public TableWriter {
     std::error_code error;
     std::filesystem::create_directories(directory_, error);
     if (error) return Error{fmt::format("{}: cannot create the folder: {}", directory_, error.message())};
-    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
       files_[t] = std::fopen(TempPath(t).c_str(), "wb");
       if (files_[t] == nullptr) {
         return Error{fmt::format("{}: cannot create: {}", TempPath(t), std::strerror(errno))};
       }
-      const TableSpec& table = ExportTableSpecs()[t];
+      const TableSpec& table = tables_[t];
       for (std::size_t c = 0; c < ColumnCount(table); ++c) {
         if (c > 0) buffers_[t].push_back(',');
         buffers_[t].append(ColumnAt(table, c).name);
@@ -69,8 +73,7 @@ class CsvWriter final : public TableWriter {
     return Ok{};
   }
 
-  void Row(ExportTable table, std::span<const Cell> cells) override {
-    const auto t = static_cast<std::size_t>(table);
+  void Row(std::size_t t, std::span<const Cell> cells) override {
     std::string& buffer = buffers_[t];
     for (std::size_t c = 0; c < cells.size(); ++c) {
       if (c > 0) buffer.push_back(',');
@@ -81,7 +84,7 @@ class CsvWriter final : public TableWriter {
   }
 
   Result<Ok> Commit() override {
-    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
       Flush(t);
       if (std::fclose(files_[t]) != 0 && error_.empty()) {
         error_ = fmt::format("{}: cannot write: {}", TempPath(t), std::strerror(errno));
@@ -89,7 +92,7 @@ class CsvWriter final : public TableWriter {
       files_[t] = nullptr;
     }
     if (!error_.empty()) return Error{error_};
-    for (std::size_t t = 0; t < kExportTableCount; ++t) {
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
       std::error_code error;
       std::filesystem::rename(TempPath(t), FinalPath(t), error);
       if (error) return Error{fmt::format("{}: cannot rename: {}", TempPath(t), error.message())};
@@ -100,7 +103,7 @@ class CsvWriter final : public TableWriter {
 
  private:
   std::string FinalPath(std::size_t t) const {
-    return (std::filesystem::path(directory_) / ExportTableSpecs()[t].name).string() + ".csv";
+    return (std::filesystem::path(directory_) / tables_[t].name).string() + ".csv";
   }
   std::string TempPath(std::size_t t) const { return FinalPath(t) + ".partial"; }
 
@@ -114,16 +117,18 @@ class CsvWriter final : public TableWriter {
   }
 
   std::string directory_;
-  std::array<std::FILE*, kExportTableCount> files_{};
-  std::array<std::string, kExportTableCount> buffers_;
+  std::span<const TableSpec> tables_;
+  std::vector<std::FILE*> files_;
+  std::vector<std::string> buffers_;
   std::string error_;
   bool committed_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<TableWriter> MakeCsvWriter(const std::string& directory) {
-  return std::make_unique<CsvWriter>(directory);
+std::unique_ptr<TableWriter> MakeCsvWriter(const std::string& directory,
+                                           std::span<const TableSpec> tables) {
+  return std::make_unique<CsvWriter>(directory, tables);
 }
 
 }  // namespace medea

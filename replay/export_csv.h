@@ -11,6 +11,8 @@
 
 namespace medea {
 
-std::unique_ptr<TableWriter> MakeCsvWriter(const std::string& directory);
+// REQUIRES: `tables` (and the names they point to) outlive the writer.
+std::unique_ptr<TableWriter> MakeCsvWriter(const std::string& directory,
+                                           std::span<const TableSpec> tables);
 
 }  // namespace medea

@@ -36,7 +36,7 @@ class Tables {
   }
   void Row(ExportTable table, std::span<const Cell> cells) {
     MEDEA_CHECK(cells.size() == ColumnCount(ExportTableSpec(table)));
-    for (auto& writer : writers_) writer->Row(table, cells);
+    for (auto& writer : writers_) writer->Row(static_cast<std::size_t>(table), cells);
     ++rows_[static_cast<std::size_t>(table)];
   }
   Result<Ok> Commit() {
@@ -183,16 +183,9 @@ void WriteWeightNames(const ScenarioSpec& spec, Tables* tables) {
 }
 
 void WriteDictionary(Tables* tables) {
-  for (const TableSpec& table : ExportTableSpecs()) {
-    for (std::size_t c = 0; c < ColumnCount(table); ++c) {
-      const ColumnSpec& column = ColumnAt(table, c);
-      const Cell cells[] = {Cell::Text(table.name), Cell::Text(column.name),
-                            Cell::Text(SqlTypeName(column.type)),
-                            column.unit.empty() ? Cell::Null() : Cell::Text(column.unit),
-                            Cell::Text(column.meaning)};
-      tables->Row(ExportTable::kColumns, cells);
-    }
-  }
+  ForEachDictionaryRow(ExportTableSpecs(), [&](std::span<const Cell> cells) {
+    tables->Row(ExportTable::kColumns, cells);
+  });
 }
 
 // The events, in one pass, into their tables and the indicators.
@@ -226,8 +219,10 @@ Result<ExportSummary> ExportLog(const ExportOptions& options) {
   if (!log) return Error{log.error()};
   ExportSummary summary;
   Tables tables;
-  if (!options.sqlite_path.empty()) tables.Add(MakeSqliteWriter(options.sqlite_path));
-  if (!options.csv_dir.empty()) tables.Add(MakeCsvWriter(options.csv_dir));
+  if (!options.sqlite_path.empty()) {
+    tables.Add(MakeSqliteWriter(options.sqlite_path, ExportTableSpecs()));
+  }
+  if (!options.csv_dir.empty()) tables.Add(MakeCsvWriter(options.csv_dir, ExportTableSpecs()));
   if (Result<Ok> ok = tables.Begin(); !ok) {
     summary.write_error = ok.error();
     return summary;

@@ -4,7 +4,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
-#include <array>
+#include <vector>
 #include <filesystem>
 #include <system_error>
 
@@ -26,25 +26,31 @@ constexpr const char* kPragmas =
 // than sorting a million keys that nearly all tie on their first field.
 bool IndexedWhileInserting(const ColumnSpec& column) { return column.name == "robot"; }
 
+// Names are quoted: a sweep's axes are scenario keys such as robots.count.
+std::string Quoted(std::string_view name) { return fmt::format("\"{}\"", name); }
+
 std::string CreateTableSql(const TableSpec& table) {
-  std::string sql = fmt::format("CREATE TABLE {} (", table.name);
+  std::string sql = fmt::format("CREATE TABLE {} (", Quoted(table.name));
   for (std::size_t c = 0; c < ColumnCount(table); ++c) {
     const ColumnSpec& column = ColumnAt(table, c);
-    sql += fmt::format("{}{} {}", c == 0 ? "" : ", ", column.name, SqlTypeName(column.type));
+    sql += fmt::format("{}{} {}", c == 0 ? "" : ", ", Quoted(column.name), SqlTypeName(column.type));
   }
   return sql + ")";
 }
 
 std::string InsertSql(const TableSpec& table) {
-  std::string sql = fmt::format("INSERT INTO {} VALUES (", table.name);
+  std::string sql = fmt::format("INSERT INTO {} VALUES (", Quoted(table.name));
   for (std::size_t c = 0; c < ColumnCount(table); ++c) sql += c == 0 ? "?" : ", ?";
   return sql + ")";
 }
 
 class SqliteWriter final : public TableWriter {
  public:
-  explicit SqliteWriter(std::string path)
-      : path_(std::move(path)), temp_path_(fmt::format("{}.partial-{}", path_, getpid())) {}
+  SqliteWriter(std::string path, std::span<const TableSpec> tables)
+      : path_(std::move(path)),
+        temp_path_(fmt::format("{}.partial-{}", path_, getpid())),
+        tables_(tables),
+        inserts_(tables.size(), nullptr) {}
   ~SqliteWriter() override {
     Close();
     if (!committed_) {
@@ -64,8 +70,8 @@ class SqliteWriter final : public TableWriter {
     }
     if (Result<Ok> ok = Exec(kPragmas); !ok) return ok;
     if (Result<Ok> ok = Exec("BEGIN"); !ok) return ok;
-    for (std::size_t t = 0; t < kExportTableCount; ++t) {
-      const TableSpec& table = ExportTableSpecs()[t];
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
+      const TableSpec& table = tables_[t];
       if (Result<Ok> ok = Exec(CreateTableSql(table)); !ok) return ok;
       if (Result<Ok> ok = CreateIndexes(table, true); !ok) return ok;
       if (sqlite3_prepare_v3(db_, InsertSql(table).c_str(), -1, SQLITE_PREPARE_PERSISTENT,
@@ -76,9 +82,9 @@ class SqliteWriter final : public TableWriter {
     return Ok{};
   }
 
-  void Row(ExportTable table, std::span<const Cell> cells) override {
+  void Row(std::size_t table, std::span<const Cell> cells) override {
     if (!error_.empty()) return;
-    sqlite3_stmt* insert = inserts_[static_cast<std::size_t>(table)];
+    sqlite3_stmt* insert = inserts_[table];
     MEDEA_CHECK(static_cast<int>(cells.size()) == sqlite3_bind_parameter_count(insert));
     for (std::size_t c = 0; c < cells.size(); ++c) Bind(insert, static_cast<int>(c) + 1, cells[c]);
     if (sqlite3_step(insert) != SQLITE_DONE) {
@@ -89,7 +95,7 @@ class SqliteWriter final : public TableWriter {
 
   Result<Ok> Commit() override {
     if (!error_.empty()) return Error{error_};
-    for (const TableSpec& table : ExportTableSpecs()) {
+    for (const TableSpec& table : tables_) {
       if (Result<Ok> ok = CreateIndexes(table, false); !ok) return ok;
     }
     if (Result<Ok> ok = Exec("COMMIT"); !ok) return ok;
@@ -120,8 +126,9 @@ class SqliteWriter final : public TableWriter {
     for (std::size_t c = 0; c < ColumnCount(table); ++c) {
       const ColumnSpec& column = ColumnAt(table, c);
       if (!column.indexed || IndexedWhileInserting(column) != while_inserting) continue;
-      const std::string sql =
-          fmt::format("CREATE INDEX {0}_{1} ON {0} ({1})", table.name, column.name);
+      const std::string sql = fmt::format("CREATE INDEX {} ON {} ({})",
+                                          Quoted(fmt::format("{}_{}", table.name, column.name)),
+                                          Quoted(table.name), Quoted(column.name));
       if (Result<Ok> ok = Exec(sql); !ok) return ok;
     }
     return Ok{};
@@ -155,19 +162,21 @@ class SqliteWriter final : public TableWriter {
   std::string path_;
   std::string temp_path_;
   sqlite3* db_ = nullptr;
-  std::array<sqlite3_stmt*, kExportTableCount> inserts_{};
+  std::span<const TableSpec> tables_;
+  std::vector<sqlite3_stmt*> inserts_;
   std::string error_;
   bool committed_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<TableWriter> MakeSqliteWriter(const std::string& path) {
+std::unique_ptr<TableWriter> MakeSqliteWriter(const std::string& path,
+                                              std::span<const TableSpec> tables) {
   // Without memory statistics every allocation skips a global mutex. Only possible before
   // SQLite is first used in the process; later calls fail harmlessly and change nothing.
   static const int configured = sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0);
   (void)configured;
-  return std::make_unique<SqliteWriter>(path);
+  return std::make_unique<SqliteWriter>(path, tables);
 }
 
 }  // namespace medea

@@ -11,6 +11,8 @@
 
 namespace medea {
 
-std::unique_ptr<TableWriter> MakeSqliteWriter(const std::string& path);
+// REQUIRES: `tables` (and the names they point to) outlive the writer.
+std::unique_ptr<TableWriter> MakeSqliteWriter(const std::string& path,
+                                              std::span<const TableSpec> tables);
 
 }  // namespace medea

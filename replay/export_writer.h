@@ -1,8 +1,8 @@
 // Where `medea export` puts its tables: a SQLite database (replay/export_sqlite.h) or a folder of
 // CSV files (replay/export_csv.h), behind one interface so that one pass over a log feeds both.
 //
-// A writer is given every table's spec (replay/export_columns.h) up front, then rows, then
-// Commit. Nothing it writes looks complete before Commit succeeds: it writes under a temporary
+// A writer is given every table's spec (replay/export_columns.h) when it is made, then rows by
+// table index, then Commit. Nothing it writes looks complete before Commit succeeds: it writes under a temporary
 // name and renames at the end; a writer destroyed without a successful Commit removes what it
 // wrote.
 #pragma once
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "common/result.h"
 #include "replay/export_columns.h"
@@ -35,13 +36,29 @@ struct Cell {
 class TableWriter {
  public:
   virtual ~TableWriter() = default;
-  // REQUIRES: called once, before Row. Creates every table of ExportTableSpecs().
+  // REQUIRES: called once, before Row. Creates every table the writer was made with.
   virtual Result<Ok> Begin() = 0;
-  // REQUIRES: cells.size() == ColumnCount of the table. Errors (a full disk) are remembered and
-  // returned by Commit; rows after one are dropped.
-  virtual void Row(ExportTable table, std::span<const Cell> cells) = 0;
+  // REQUIRES: cells.size() == ColumnCount of table number `table`. Errors (a full disk) are
+  // remembered and returned by Commit; rows after one are dropped.
+  virtual void Row(std::size_t table, std::span<const Cell> cells) = 0;
   // Finishes the tables (indexes), then gives the output its final name.
   virtual Result<Ok> Commit() = 0;
 };
+
+// Calls `row` with the cells of the `columns` table (table_name, column_name, type, unit,
+// meaning) for every column of `tables`: the data dictionary of a database.
+template <typename RowFunction>
+void ForEachDictionaryRow(std::span<const TableSpec> tables, RowFunction row) {
+  for (const TableSpec& table : tables) {
+    for (std::size_t c = 0; c < ColumnCount(table); ++c) {
+      const ColumnSpec& column = ColumnAt(table, c);
+      const Cell cells[] = {Cell::Text(table.name), Cell::Text(column.name),
+                            Cell::Text(SqlTypeName(column.type)),
+                            column.unit.empty() ? Cell::Null() : Cell::Text(column.unit),
+                            Cell::Text(column.meaning)};
+      row(std::span<const Cell>(cells));
+    }
+  }
+}
 
 }  // namespace medea

@@ -2,6 +2,7 @@
 # SLURM runners (each run a `medea run` process), status, collect and plot.
 add_library(medea_sweep STATIC
   child_process.cpp
+  collect_sqlite.cpp
   sweep_collect.cpp
   sweep_file.cpp
   sweep_layout.cpp
@@ -12,4 +13,4 @@ add_library(medea_sweep STATIC
 )
 medea_target_defaults(medea_sweep)
 target_link_libraries(medea_sweep
-  PUBLIC medea_runs medea_genealogy medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)
+  PUBLIC medea_runs medea_export medea_genealogy medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)

@@ -76,7 +76,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     err << "medea collect: cannot write " << (!table ? table_path : summary_path) << "\n";
     return 1;
   }
-  std::string prefix_header;
+  std::string prefix_header = "run_id,point_id,";
   for (const std::string& p : points->parameters) prefix_header += CsvField(p) + ",";
   prefix_header += "seed";
 
@@ -107,7 +107,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
           << ": its header differs from the other runs' (runs of different medea versions?)\n";
       return 1;
     }
-    std::string prefix;
+    std::string prefix = fmt::format("{},{},", row.run, row.point);
     for (const std::string& v : row.values) prefix += CsvField(v) + ",";
     prefix += fmt::format("{}", row.seed);
     for (const std::string& line : run->lines) table << prefix << "," << line << "\n";

@@ -1,8 +1,9 @@
 // `medea collect DIR`: the runs of a sweep merged into two tidy tables (docs/sweeps.md).
 //
-//   table.csv    one row per run and generation: the sweep's parameters, seed, then every
-//                column of the run's indicators.csv, as the run wrote it;
-//   summary.csv  one row per run: parameters, seed, outcome (survived or extinct),
+//   table.csv    one row per run and generation: run_id and point_id (the run's and its point's
+//                numbers in points.csv), the sweep's parameters, seed, then every column of the
+//                run's indicators.csv, as the run wrote it;
+//   summary.csv  one row per run: run_id, point_id, parameters, seed, outcome (survived or extinct),
 //                extinction_generation, robots_with_genome_at_end, the median over the last 10
 //                generations of each indicator (under the indicator's own name), and the
 //                generations back to the MRCA of the final population (mrca_generations, and

@@ -224,18 +224,19 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
   std::vector<std::string> lines;
   for (std::string line; std::getline(table, line);) lines.push_back(line);
   REQUIRE(lines.size() == 1 + 3 * 3);
-  CHECK(lines[0].rfind("robots.count,seed,generation,end_time,active_robots,", 0) == 0);
-  // Seeds sorted within a point although the file lists 2 before 1.
-  CHECK(lines[1].rfind("20,1,0,", 0) == 0);
-  CHECK(lines[4].rfind("20,2,0,", 0) == 0);
-  CHECK(lines[7].rfind("30,2,0,", 0) == 0);  // 30 with seed 1 (run 3) is the cut one
+  CHECK(lines[0].rfind("run_id,point_id,robots.count,seed,generation,end_time,active_robots,", 0) == 0);
+  // Seeds sorted within a point although the file lists 2 before 1 (runs 0 and 1 of point 0).
+  CHECK(lines[1].rfind("1,0,20,1,0,", 0) == 0);
+  CHECK(lines[4].rfind("0,0,20,2,0,", 0) == 0);
+  CHECK(lines[7].rfind("2,1,30,2,0,", 0) == 0);  // 30 with seed 1 (run 3) is the cut one
   std::istringstream summary(ReadAll(spec->out_dir + "/summary.csv"));
   std::vector<std::string> rows;
   for (std::string line; std::getline(summary, line);) rows.push_back(line);
   REQUIRE(rows.size() == 4);
-  CHECK(rows[0].rfind("robots.count,seed,outcome,extinction_generation,robots_with_genome_at_end,active_robots,", 0) == 0);
+  CHECK(rows[0].rfind("run_id,point_id,robots.count,seed,outcome,extinction_generation,"
+                      "robots_with_genome_at_end,active_robots,", 0) == 0);
   CHECK(rows[0].find(",mrca_generations,mrca_theoretical_generations") != std::string::npos);
-  CHECK(rows[1].rfind("20,1,survived,,", 0) == 0);
+  CHECK(rows[1].rfind("1,0,20,1,survived,,", 0) == 0);
   CHECK(SplitCsvLine(rows[1]).size() == SplitCsvLine(rows[0]).size());
 }
 

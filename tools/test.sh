@@ -35,6 +35,7 @@ tests/cli/view_cli_tests.sh build/cli/medea
 node tests/viewer/browser_test.mjs build/cli/medea
 echo "== sweeps"
 tests/sweep/run_sweep_tests.sh build/cli/medea
+tests/sweep/collect_sqlite_tests.sh build/cli/medea
 echo "== sweep through SLURM (single node on localhost)"
 tests/slurm/run_slurm_test.sh build/cli/medea
 
@@ -48,6 +49,7 @@ tests/cli/export_cli_tests.sh build-asan/cli/medea
 tests/golden/run_golden.sh build-asan/cli/medea
 tests/cli/view_cli_tests.sh build-asan/cli/medea
 tests/sweep/run_sweep_tests.sh build-asan/cli/medea
+tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea
 
 echo "== determinism across builds (gcc -O0, clang -O3 -march=native)"
 tools/cross_build_check.sh build-cross
