@@ -3,7 +3,7 @@
 #  1. a normal build (Release, gcc) and every Catch2 test through ctest;
 #  2. the same under AddressSanitizer and UndefinedBehaviorSanitizer;
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
-#     genealogy and battle; export, read by sqlite3 and pandas) and the
+#     genealogy and battle; export, read by sqlite3 and pandas; docs/tutorial.md, run) and the
 #     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
 #     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
@@ -27,6 +27,7 @@ echo "== CLI checks"
 tests/cli/run_cli_tests.sh build/cli/medea
 tests/cli/genealogy_cli_tests.sh build/cli/medea
 tests/cli/export_cli_tests.sh build/cli/medea
+tests/cli/tutorial_tests.sh build/cli/medea
 echo "== golden files"
 tests/golden/run_golden.sh build/cli/medea
 echo "== the replay page: medea view and frame, the page's unit tests, the page in Chromium"
