@@ -80,6 +80,12 @@ medea_test(view_tests
   SOURCES view_test.cpp
   LIBS medea_view medea_log ZLIB::ZLIB)
 
+# medea export: the data dictionary, missing values, the CSV writer, failures (tests/cli holds
+# the checks with pandas and sqlite3).
+medea_test(export_tests
+  SOURCES export_test.cpp
+  LIBS medea_export medea_runs)
+
 # The layering (tests/layering/check_layering.sh states it): which folder may include which, and
 # that the event vocabulary's target links nothing of the engine. The second test shows that the
 # check fails on forbidden includes.
