@@ -83,7 +83,7 @@ class CsvWriter final : public TableWriter {
     if (buffer.size() >= kFlushBytes) Flush(t);
   }
 
-  Result<Ok> Commit() override {
+  Result<Ok> Finish() override {
     for (std::size_t t = 0; t < tables_.size(); ++t) {
       Flush(t);
       if (std::fclose(files_[t]) != 0 && error_.empty()) {
@@ -92,6 +92,10 @@ class CsvWriter final : public TableWriter {
       files_[t] = nullptr;
     }
     if (!error_.empty()) return Error{error_};
+    return Ok{};
+  }
+
+  Result<Ok> Publish() override {
     for (std::size_t t = 0; t < tables_.size(); ++t) {
       std::error_code error;
       std::filesystem::rename(TempPath(t), FinalPath(t), error);

@@ -41,7 +41,10 @@ class Tables {
   }
   Result<Ok> Commit() {
     for (auto& writer : writers_) {
-      if (Result<Ok> ok = writer->Commit(); !ok) return ok;
+      if (Result<Ok> ok = writer->Finish(); !ok) return ok;
+    }
+    for (auto& writer : writers_) {
+      if (Result<Ok> ok = writer->Publish(); !ok) return ok;
     }
     return Ok{};
   }

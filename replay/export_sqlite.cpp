@@ -93,13 +93,17 @@ class SqliteWriter final : public TableWriter {
     sqlite3_reset(insert);
   }
 
-  Result<Ok> Commit() override {
+  Result<Ok> Finish() override {
     if (!error_.empty()) return Error{error_};
     for (const TableSpec& table : tables_) {
       if (Result<Ok> ok = CreateIndexes(table, false); !ok) return ok;
     }
     if (Result<Ok> ok = Exec("COMMIT"); !ok) return ok;
     if (!Close()) return Error{fmt::format("{}: cannot close the database", path_)};
+    return Ok{};
+  }
+
+  Result<Ok> Publish() override {
     std::error_code error;
     std::filesystem::rename(temp_path_, path_, error);
     if (error) return Error{fmt::format("{}: cannot rename {} to it: {}", path_, temp_path_,

@@ -2,9 +2,10 @@
 // CSV files (replay/export_csv.h), behind one interface so that one pass over a log feeds both.
 //
 // A writer is given every table's spec (replay/export_columns.h) when it is made, then rows by
-// table index, then Commit. Nothing it writes looks complete before Commit succeeds: it writes under a temporary
-// name and renames at the end; a writer destroyed without a successful Commit removes what it
-// wrote.
+// table index, then Finish and Publish. Nothing it writes looks complete before Publish: it
+// writes under a temporary name, which Publish renames; a writer destroyed unpublished removes
+// what it wrote. Two writers fed by one pass are both finished before either is published, so
+// that one failing leaves neither.
 #pragma once
 
 #include <cmath>
@@ -39,10 +40,12 @@ class TableWriter {
   // REQUIRES: called once, before Row. Creates every table the writer was made with.
   virtual Result<Ok> Begin() = 0;
   // REQUIRES: cells.size() == ColumnCount of table number `table`. Errors (a full disk) are
-  // remembered and returned by Commit; rows after one are dropped.
+  // remembered and returned by Finish; rows after one are dropped.
   virtual void Row(std::size_t table, std::span<const Cell> cells) = 0;
-  // Finishes the tables (indexes), then gives the output its final name.
-  virtual Result<Ok> Commit() = 0;
+  // Finishes the tables (indexes, the last writes), still under the temporary name.
+  virtual Result<Ok> Finish() = 0;
+  // REQUIRES: Finish succeeded. Gives the output its final name.
+  virtual Result<Ok> Publish() = 0;
 };
 
 // Calls `row` with the cells of the `columns` table (table_name, column_name, type, unit,

@@ -200,7 +200,8 @@ Result<CollectSqliteSummary> CollectSqlite(const CollectSqliteOptions& options) 
   if (Result<Ok> ok = writer->Begin(); !ok) return Error{ok.error()};
   for (std::size_t t = 0; t < tables.size(); ++t) WriteRows(*tables[t], t, *writer);
   ForEachDictionaryRow(specs, [&](std::span<const Cell> cells) { writer->Row(tables.size(), cells); });
-  if (Result<Ok> ok = writer->Commit(); !ok) return Error{ok.error()};
+  if (Result<Ok> ok = writer->Finish(); !ok) return Error{ok.error()};
+  if (Result<Ok> ok = writer->Publish(); !ok) return Error{ok.error()};
   return CollectSqliteSummary{runs.rows.size(), generations->rows.size(), summary->rows.size()};
 }
 
