@@ -3,7 +3,8 @@
 #  1. a normal build (Release, gcc) and every Catch2 test through ctest;
 #  2. the same under AddressSanitizer and UndefinedBehaviorSanitizer;
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
-#     genealogy and battle; runs killed and resumed to the same bytes) and the
+#     genealogy and battle; runs killed and resumed to the same bytes; export, read by sqlite3
+#     and pandas; docs/tutorial.md, run) and the
 #     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
 #     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
@@ -26,6 +27,8 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 echo "== CLI checks"
 tests/cli/run_cli_tests.sh build/cli/medea
 tests/cli/genealogy_cli_tests.sh build/cli/medea
+tests/cli/export_cli_tests.sh build/cli/medea
+tests/cli/tutorial_tests.sh build/cli/medea
 echo "== stop and resume: runs killed at random moments, resumed to the same bytes"
 tests/cli/resume_tests.sh build/cli/medea
 echo "== golden files"
@@ -36,6 +39,7 @@ tests/cli/view_cli_tests.sh build/cli/medea
 node tests/viewer/browser_test.mjs build/cli/medea
 echo "== sweeps"
 tests/sweep/run_sweep_tests.sh build/cli/medea
+tests/sweep/collect_sqlite_tests.sh build/cli/medea
 echo "== sweep through SLURM (single node on localhost)"
 tests/slurm/run_slurm_test.sh build/cli/medea
 
@@ -45,9 +49,11 @@ echo "== tests under sanitizers"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
 tests/cli/run_cli_tests.sh build-asan/cli/medea
 tests/cli/genealogy_cli_tests.sh build-asan/cli/medea
+tests/cli/export_cli_tests.sh build-asan/cli/medea
 tests/golden/run_golden.sh build-asan/cli/medea
 tests/cli/view_cli_tests.sh build-asan/cli/medea
 tests/sweep/run_sweep_tests.sh build-asan/cli/medea
+tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea
 
 echo "== determinism across builds (gcc -O0, clang -O3 -march=native)"
 tools/cross_build_check.sh build-cross
