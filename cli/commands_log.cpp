@@ -93,6 +93,15 @@ void AddVerifyCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("log", verify->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_option("--set", verify->overrides,
                   "Perturb the re-run: override a key of the logged scenario (what-if)");
+  cmd->add_option("--jobs,-j", verify->jobs,
+                  "Check the stretches between the log's snapshots on N threads at once\n"
+                  "(the same verdict and first divergent event as one thread)")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  cmd->add_option("--from", verify->from_generation,
+                  "Check from the last snapshot at or before generation G (needs snapshots)");
+  cmd->add_option("--to", verify->to_generation,
+                  "Check up to the end of generation G (needs snapshots)");
   cmd->callback([verify, &chosen] {
     chosen = [verify] { return VerifyCommand(*verify, std::cout, std::cerr); };
   });

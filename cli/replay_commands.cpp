@@ -8,6 +8,7 @@
 #include "replay/diff.h"
 #include "replay/dump.h"
 #include "replay/verify.h"
+#include "replay/verify_stretches.h"
 
 namespace medea {
 
@@ -42,9 +43,30 @@ int DumpCommand(const DumpCommandOptions& options, std::ostream& out, std::ostre
 }
 
 int VerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  VerifyOptions verify;
-  verify.overrides = options.overrides;
-  Result<VerifyReport> report = VerifyLog(options.log_path, verify);
+  const bool stretches = options.jobs > 1 || options.from_generation || options.to_generation;
+  if (stretches && !options.overrides.empty()) {
+    err << "medea verify: --set re-runs another scenario, which has no snapshots in this log: it "
+           "cannot be combined with --jobs, --from or --to\n";
+    return 2;
+  }
+  if (options.from_generation && options.to_generation &&
+      *options.from_generation > *options.to_generation) {
+    err << "medea verify: --from " << *options.from_generation << " is after --to "
+        << *options.to_generation << "\n";
+    return 2;
+  }
+  Result<VerifyReport> report = Error{""};
+  if (stretches) {
+    ParallelVerifyOptions parallel;
+    parallel.jobs = options.jobs;
+    if (options.from_generation) parallel.from_generation = *options.from_generation;
+    if (options.to_generation) parallel.to_generation = *options.to_generation;
+    report = VerifyLogInStretches(options.log_path, parallel);
+  } else {
+    VerifyOptions verify;
+    verify.overrides = options.overrides;
+    report = VerifyLog(options.log_path, verify);
+  }
   if (!report) {
     err << "medea verify: " << report.error() << "\n";
     return 2;

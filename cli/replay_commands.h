@@ -25,6 +25,9 @@ int DumpCommand(const DumpCommandOptions& options, std::ostream& out, std::ostre
 struct VerifyCommandOptions {
   std::string log_path;
   std::vector<std::string> overrides;  // --set key=value
+  unsigned jobs = 1;                   // --jobs N
+  std::optional<std::uint32_t> from_generation;  // --from G
+  std::optional<std::uint32_t> to_generation;    // --to G
 };
 int VerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err);
 

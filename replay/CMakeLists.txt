@@ -14,6 +14,7 @@ add_library(medea_replayer STATIC
   dump.cpp
   rerun.cpp
   verify.cpp
+  verify_stretches.cpp
 )
 medea_target_defaults(medea_replayer)
 target_link_libraries(medea_replayer

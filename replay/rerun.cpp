@@ -3,50 +3,11 @@
 #include <fmt/format.h>
 
 #include "common/check.h"
+#include "replay/log_comparer.h"
 #include "scenario/scenario_parse.h"
 #include "scenario/scenario_text.h"
 
 namespace medea {
-
-// Compares the re-run's events, as the engine emits them, with the log's next events, and
-// passes the matching ones on to the observer.
-class LogRerun::Comparer final : public EventSink {
- public:
-  Comparer(LogReader* log, EventSink* observer) : log_(log), observer_(observer) {}
-
-  void Record(const Event& event) override {
-    if (stopped_) return;
-    Event logged;
-    if (log_->Next(&logged)) {
-      if (!finder_.Match(&logged, &event)) {
-        stopped_ = true;
-      } else if (observer_ != nullptr) {
-        observer_->Record(event);
-      }
-      return;
-    }
-    // The log ended before the re-run. A complete log that ends early is a divergence; a cut or
-    // damaged one just ends what can be checked.
-    stopped_ = true;
-    if (log_->status().end == LogEnd::kComplete) finder_.Match(nullptr, &event);
-  }
-
-  void FinishRun() {
-    if (stopped_) return;
-    stopped_ = true;
-    Event logged;
-    if (log_->Next(&logged)) finder_.Match(&logged, nullptr);
-  }
-
-  bool stopped() const { return stopped_; }
-  const DivergenceFinder& finder() const { return finder_; }
-
- private:
-  LogReader* log_;
-  EventSink* observer_;
-  DivergenceFinder finder_;
-  bool stopped_ = false;
-};
 
 LogRerun::~LogRerun() = default;
 
@@ -80,7 +41,7 @@ Result<std::unique_ptr<LogRerun>> LogRerun::Open(const std::string& log_path,
 
 Result<Ok> LogRerun::Start(EventSink* observer) {
   MEDEA_CHECK(simulation_ == nullptr);
-  comparer_ = std::make_unique<Comparer>(reader_.get(), observer);
+  comparer_ = std::make_unique<LogComparer>(reader_.get(), observer);
   RunOptions run_options;
   run_options.seed = header_.seed;
   run_options.pose_every = header_.pose_every;

@@ -20,6 +20,7 @@
 #include "events/log_format.h"
 #include "events/log_reader.h"
 #include "replay/divergence.h"
+#include "replay/log_comparer.h"
 
 namespace medea {
 
@@ -54,14 +55,13 @@ class LogRerun {
   bool engine_version_differs() const { return header_.engine_version != kEngineVersion; }
 
  private:
-  class Comparer;
   LogRerun() = default;
 
   LogHeader header_;
   std::string scenario_name_;  // how errors name the header's scenario
   std::optional<World> world_;
   std::unique_ptr<LogReader> reader_;
-  std::unique_ptr<Comparer> comparer_;
+  std::unique_ptr<LogComparer> comparer_;
   std::unique_ptr<Simulation> simulation_;
 };
 

@@ -45,6 +45,14 @@ std::string FormatVerifyReport(const std::string& log_path, const VerifyReport& 
     out += FormatDivergence(*report.divergence, "log", "re-run");
     return out;
   }
+  if (report.window && status.end == LogEnd::kNotYet) {
+    fmt::format_to(it,
+                   "verify: {}: identical from step {} to step {}: {} events and {} checkpoint "
+                   "digests match (the rest of the log was not checked)\n",
+                   log_path, report.window->first / kStep, report.window->second / kStep,
+                   report.events_matched, report.checkpoints_matched);
+    return out;
+  }
   switch (status.end) {
     case LogEnd::kComplete:
       fmt::format_to(it, "verify: {}: identical: {} events and {} checkpoint digests match\n",
@@ -71,6 +79,7 @@ std::string FormatVerifyReport(const std::string& log_path, const VerifyReport& 
 
 int VerifyExitCode(const VerifyReport& report) {
   if (report.divergence) return 1;
+  if (report.window && report.log_status.end == LogEnd::kNotYet) return 0;
   switch (report.log_status.end) {
     case LogEnd::kComplete:
     case LogEnd::kTruncated: return 0;

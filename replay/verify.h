@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct VerifyReport {
   // matched the re-run (which was stopped at the end of that prefix).
   LogStatus log_status;
   bool engine_version_differs = false;  // the log was written by another engine version
+  // Set when only a window of the log was checked (verify --from/--to): its first and last
+  // times; the counts are the window's.
+  std::optional<std::pair<Time, Time>> window;
 
   bool Identical() const { return !divergence && log_status.end == LogEnd::kComplete; }
 };

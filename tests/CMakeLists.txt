@@ -52,7 +52,8 @@ medea_test(log_tests
 
 # The replayer: dump, verify, diff (and a run killed mid-way), in-process.
 medea_test(replay_tests
-  SOURCES replay_verify_test.cpp replay_diff_test.cpp replay_dump_test.cpp replay_kill_test.cpp
+  SOURCES replay_verify_test.cpp replay_verify_stretches_test.cpp replay_diff_test.cpp
+    replay_dump_test.cpp replay_kill_test.cpp
   LIBS medea_replayer medea_runs)
 
 # The frozen log of each released format version keeps loading.
