@@ -52,6 +52,138 @@ Result<RunTables> ReadRun(const std::filesystem::path& dir) {
 
 std::string Number(double value) { return fmt::format("{}", value); }
 
+// The two tables being written, and what goes before each row: the sweep's parameters and seed.
+class Collector {
+ public:
+  Collector(const CollectOptions& options, const PointsTable& points, std::ostream& err)
+      : options_(options), err_(err), root_(options.dir) {
+    table_path_ = options.table_path.empty() ? (root_ / "table.csv").string() : options.table_path;
+    summary_path_ =
+        options.summary_path.empty() ? (root_ / "summary.csv").string() : options.summary_path;
+    for (const std::string& p : points.parameters) prefix_header_ += CsvField(p) + ",";
+    prefix_header_ += "seed";
+  }
+
+  bool Open();
+  // Adds one run's rows to both tables; false (after saying why on err) if the run cannot be
+  // merged and collect must stop.
+  bool Add(const PointsRow& row);
+  bool Close();
+  const std::string& table_path() const { return table_path_; }
+  const std::string& summary_path() const { return summary_path_; }
+
+ private:
+  bool WriteHeaders(const RunTables& run, const std::filesystem::path& dir);
+  void WriteSummaryRow(const std::string& prefix, const RunTables& run);
+  bool WriteMrca(const std::filesystem::path& dir);
+
+  const CollectOptions& options_;
+  std::ostream& err_;
+  const std::filesystem::path root_;
+  std::string table_path_;
+  std::string summary_path_;
+  std::string prefix_header_;
+  std::string indicator_header_;  // the first run's; every run must have the same
+  std::vector<std::string> columns_;
+  std::ofstream table_;
+  std::ofstream summary_;
+};
+
+bool Collector::Open() {
+  table_.open(table_path_, std::ios::binary);
+  summary_.open(summary_path_, std::ios::binary);
+  if (table_ && summary_) return true;
+  err_ << "medea collect: cannot write " << (!table_ ? table_path_ : summary_path_) << "\n";
+  return false;
+}
+
+bool Collector::Close() {
+  table_.close();
+  summary_.close();
+  if (table_ && summary_) return true;
+  err_ << "medea collect: error writing " << (!table_ ? table_path_ : summary_path_) << "\n";
+  return false;
+}
+
+// The first run's header starts both tables; a later run with another header cannot be merged.
+bool Collector::WriteHeaders(const RunTables& run, const std::filesystem::path& dir) {
+  if (!indicator_header_.empty()) {
+    if (run.header == indicator_header_) return true;
+    err_ << "medea collect: " << (dir / kRunIndicatorsName).string()
+         << ": its header differs from the other runs' (runs of different medea versions?)\n";
+    return false;
+  }
+  indicator_header_ = run.header;
+  columns_ = SplitCsvLine(run.header);
+  table_ << prefix_header_ << "," << indicator_header_ << "\n";
+  summary_ << prefix_header_ << ",outcome,extinction_generation,robots_with_genome_at_end";
+  for (std::size_t c = 2; c < columns_.size(); ++c) summary_ << "," << columns_[c];
+  if (options_.mrca) summary_ << ",mrca_generations,mrca_theoretical_generations";
+  summary_ << "\n";
+  return true;
+}
+
+// The outcome, then the median of each indicator over the run's last generations.
+void Collector::WriteSummaryRow(const std::string& prefix, const RunTables& run) {
+  summary_ << prefix << "," << run.outcome[0] << "," << run.outcome[2] << "," << run.outcome[3];
+  const std::size_t first = run.lines.size() > kSummaryLastGenerations
+                                ? run.lines.size() - kSummaryLastGenerations : 0;
+  std::vector<std::vector<double>> last(columns_.size());
+  for (std::size_t i = first; i < run.lines.size(); ++i) {
+    const std::vector<std::string> fields = SplitCsvLine(run.lines[i]);
+    for (std::size_t c = 2; c < columns_.size() && c < fields.size(); ++c) {
+      last[c].push_back(std::strtod(fields[c].c_str(), nullptr));
+    }
+  }
+  for (std::size_t c = 2; c < columns_.size(); ++c) {
+    summary_ << "," << (last[c].empty() ? std::string() : Number(Quantile(last[c], 0.5)));
+  }
+}
+
+bool Collector::WriteMrca(const std::filesystem::path& dir) {
+  Result<GenealogyLoad> load = LoadGenealogy((dir / kRunLogName).string());
+  if (!load) {
+    err_ << "medea collect: " << load.error() << "\n";
+    return false;
+  }
+  const GenealogySummary g = Summarise(load->table, load->lifetime);
+  if (g.final_mrca.mrca >= 0) {
+    summary_ << "," << Number(g.final_mrca.generations_back) << ","
+             << Number(g.final_mrca.theoretical_back);
+  } else {
+    summary_ << ",,";
+  }
+  return true;
+}
+
+bool Collector::Add(const PointsRow& row) {
+  const std::filesystem::path dir = root_ / row.dir;
+  Result<RunTables> run = ReadRun(dir);
+  if (!run) {
+    err_ << "medea collect: " << run.error() << "\n";
+    return false;
+  }
+  if (!WriteHeaders(*run, dir)) return false;
+  std::string prefix;
+  for (const std::string& v : row.values) prefix += CsvField(v) + ",";
+  prefix += fmt::format("{}", row.seed);
+  for (const std::string& line : run->lines) table_ << prefix << "," << line << "\n";
+  WriteSummaryRow(prefix, *run);
+  if (options_.mrca && !WriteMrca(dir)) return false;
+  summary_ << "\n";
+  return true;
+}
+
+void ReportIncomplete(const std::vector<std::string>& incomplete, std::size_t runs,
+                      const std::string& dir, std::ostream& err) {
+  if (incomplete.empty()) return;
+  std::string names;
+  for (std::size_t i = 0; i < incomplete.size() && i < kNamedIncomplete; ++i) names += "\n  " + incomplete[i];
+  if (incomplete.size() > kNamedIncomplete) names += fmt::format("\n  ... and {} more", incomplete.size() - kNamedIncomplete);
+  fmt::print(err, "medea collect: {} of {} runs are not complete and were left out (medea sweep "
+                  "status {}):{}\n", incomplete.size(), runs, dir, names);
+}
+
 }  // namespace
 
 int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostream& err) {
@@ -60,106 +192,30 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     err << "medea collect: " << points.error() << "\n";
     return 2;
   }
-  const std::filesystem::path root(options.dir);
-  const std::string table_path = options.table_path.empty() ? (root / "table.csv").string() : options.table_path;
-  const std::string summary_path =
-      options.summary_path.empty() ? (root / "summary.csv").string() : options.summary_path;
-
   std::vector<PointsRow> rows = points->rows;
   std::stable_sort(rows.begin(), rows.end(), [](const PointsRow& a, const PointsRow& b) {
     return a.point != b.point ? a.point < b.point : a.seed < b.seed;
   });
-
-  std::ofstream table(table_path, std::ios::binary);
-  std::ofstream summary(summary_path, std::ios::binary);
-  if (!table || !summary) {
-    err << "medea collect: cannot write " << (!table ? table_path : summary_path) << "\n";
-    return 1;
-  }
-  std::string prefix_header;
-  for (const std::string& p : points->parameters) prefix_header += CsvField(p) + ",";
-  prefix_header += "seed";
-
-  std::string indicator_header;
+  Collector collector(options, *points, err);
+  if (!collector.Open()) return 1;
   std::vector<std::string> incomplete;
   std::uint64_t collected = 0;
   for (const PointsRow& row : rows) {
-    const std::filesystem::path dir = root / row.dir;
-    if (!RunIsComplete(dir.string())) {
+    if (!RunIsComplete((std::filesystem::path(options.dir) / row.dir).string())) {
       incomplete.push_back(row.dir);
       continue;
     }
-    Result<RunTables> run = ReadRun(dir);
-    if (!run) {
-      err << "medea collect: " << run.error() << "\n";
-      return 1;
-    }
-    const std::vector<std::string> columns = SplitCsvLine(run->header);
-    if (indicator_header.empty()) {
-      indicator_header = run->header;
-      table << prefix_header << "," << indicator_header << "\n";
-      summary << prefix_header << ",outcome,extinction_generation,robots_with_genome_at_end";
-      for (std::size_t c = 2; c < columns.size(); ++c) summary << "," << columns[c];
-      if (options.mrca) summary << ",mrca_generations,mrca_theoretical_generations";
-      summary << "\n";
-    } else if (run->header != indicator_header) {
-      err << "medea collect: " << (dir / kRunIndicatorsName).string()
-          << ": its header differs from the other runs' (runs of different medea versions?)\n";
-      return 1;
-    }
-    std::string prefix;
-    for (const std::string& v : row.values) prefix += CsvField(v) + ",";
-    prefix += fmt::format("{}", row.seed);
-    for (const std::string& line : run->lines) table << prefix << "," << line << "\n";
-
-    // The summary row.
-    summary << prefix << "," << run->outcome[0] << "," << run->outcome[2] << "," << run->outcome[3];
-    const std::size_t first = run->lines.size() > kSummaryLastGenerations
-                                  ? run->lines.size() - kSummaryLastGenerations : 0;
-    std::vector<std::vector<double>> last(columns.size());
-    for (std::size_t i = first; i < run->lines.size(); ++i) {
-      const std::vector<std::string> fields = SplitCsvLine(run->lines[i]);
-      for (std::size_t c = 2; c < columns.size() && c < fields.size(); ++c) {
-        last[c].push_back(std::strtod(fields[c].c_str(), nullptr));
-      }
-    }
-    for (std::size_t c = 2; c < columns.size(); ++c) {
-      summary << "," << (last[c].empty() ? std::string() : Number(Quantile(last[c], 0.5)));
-    }
-    if (options.mrca) {
-      Result<GenealogyLoad> load = LoadGenealogy((dir / kRunLogName).string());
-      if (!load) {
-        err << "medea collect: " << load.error() << "\n";
-        return 1;
-      }
-      const GenealogySummary g = Summarise(load->table, load->lifetime);
-      if (g.final_mrca.mrca >= 0) {
-        summary << "," << Number(g.final_mrca.generations_back) << "," << Number(g.final_mrca.theoretical_back);
-      } else {
-        summary << ",,";
-      }
-    }
-    summary << "\n";
+    if (!collector.Add(row)) return 1;
     ++collected;
   }
-  table.close();
-  summary.close();
-  if (!table || !summary) {
-    err << "medea collect: error writing " << (!table ? table_path : summary_path) << "\n";
-    return 1;
-  }
-  if (!incomplete.empty()) {
-    std::string names;
-    for (std::size_t i = 0; i < incomplete.size() && i < kNamedIncomplete; ++i) names += "\n  " + incomplete[i];
-    if (incomplete.size() > kNamedIncomplete) names += fmt::format("\n  ... and {} more", incomplete.size() - kNamedIncomplete);
-    fmt::print(err, "medea collect: {} of {} runs are not complete and were left out (medea sweep "
-                    "status {}):{}\n", incomplete.size(), rows.size(), options.dir, names);
-  }
+  if (!collector.Close()) return 1;
+  ReportIncomplete(incomplete, rows.size(), options.dir, err);
   if (collected == 0) {
     err << "medea collect: no complete run in " << options.dir << "\n";
     return 1;
   }
-  fmt::print(out, "collected {} runs: {} and {}\n", collected, table_path, summary_path);
+  fmt::print(out, "collected {} runs: {} and {}\n", collected, collector.table_path(),
+             collector.summary_path());
   return 0;
 }
 

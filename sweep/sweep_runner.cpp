@@ -110,6 +110,211 @@ struct Running {
   Clock::time_point start;
 };
 
+// One local sweep while it runs: the runs to do, the children running, the counts, and the
+// status line. Run() starts runs up to the job limit, reaps the ones that end and reports now
+// and then, until every run has ended or a stop signal came.
+class LocalSweep {
+ public:
+  LocalSweep(const SweepSpec& spec, const SweepRunnerOptions& options, std::ostream& out,
+             std::ostream& err)
+      : spec_(spec), options_(options), out_(out), err_(err), root_(spec.out_dir) {}
+
+  // Picks this slice's runs, skipping those complete already.
+  void Select(const std::vector<SweepRun>& runs);
+  void Run();
+  // After a stop signal: ends the running children (SIGTERM, then SIGKILL after a grace).
+  void StopRunning();
+  void PrintTotals() const;
+  SweepRunnerResult& result() { return result_; }
+
+ private:
+  void StartRuns();
+  void Start(const SweepRun& run);
+  void Reap(pid_t pid, int status);
+  void ReportFailure(const SweepRun& run, int status, const std::filesystem::path& dir);
+  void Report();
+  void ClearStatus();
+  std::string StatusLine() const;
+
+  const SweepSpec& spec_;
+  const SweepRunnerOptions& options_;
+  std::ostream& out_;
+  std::ostream& err_;
+  const std::filesystem::path root_;
+  SweepRunnerResult result_;
+  std::vector<const SweepRun*> todo_;
+  std::size_t next_ = 0;
+  std::map<pid_t, Running> running_;
+  Clock::time_point start_;  // when Run() began
+  Clock::time_point last_report_;
+  double finished_seconds_ = 0;  // total duration of the runs that ended
+  std::uint64_t finished_ = 0;
+  bool status_shown_ = false;
+};
+
+void LocalSweep::Select(const std::vector<SweepRun>& runs) {
+  for (const SweepRun& run : runs) {
+    if (run.index % options_.tasks != options_.task) continue;
+    ++result_.selected;
+    const std::string dir = (root_ / run.dir).string();
+    if (RunIsComplete(dir) && RunMatches(spec_, run, dir)) {
+      ++result_.skipped;
+      continue;
+    }
+    if (RunIsComplete(dir)) {
+      fmt::print(err_, "sweep: {}: complete but made by another medea or scenario: running it again\n",
+                 run.dir);
+    }
+    todo_.push_back(&run);
+  }
+  fmt::print(out_, "sweep: {} runs{}: {} complete already, {} to run on {} job{}\n", result_.selected,
+             options_.tasks > 1 ? fmt::format(" in task {} of {}", options_.task, options_.tasks) : "",
+             result_.skipped, todo_.size(), options_.jobs, options_.jobs == 1 ? "" : "s");
+  out_.flush();
+}
+
+void LocalSweep::Run() {
+  start_ = last_report_ = Clock::now();
+  while ((next_ < todo_.size() || !running_.empty()) && g_stop_signal == 0) {
+    StartRuns();
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running_.count(pid) != 0) {
+      Reap(pid, status);
+      continue;
+    }
+    std::this_thread::sleep_for(kPollInterval);
+    Report();
+  }
+  ClearStatus();
+}
+
+void LocalSweep::StartRuns() {
+  while (next_ < todo_.size() && running_.size() < options_.jobs && g_stop_signal == 0) {
+    Start(*todo_[next_++]);
+  }
+}
+
+void LocalSweep::Start(const SweepRun& run) {
+  const std::filesystem::path dir = root_ / run.dir;
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);  // an incomplete run starts from scratch
+  std::filesystem::create_directories(dir, ec);
+  const pid_t pid = ec ? -1 : Spawn(options_.program, RunArguments(spec_, run, dir.string()), dir);
+  if (pid < 0) {
+    ClearStatus();
+    fmt::print(err_, "medea sweep: run {} (point {}: {}, seed {}) could not start: {}\n", run.index,
+               run.point, PointLabel(spec_, run), run.seed, ec ? ec.message() : std::strerror(errno));
+    ++result_.failed;
+    ++finished_;
+    return;
+  }
+  WriteMarker(dir / kRunStartedName, fmt::format("{} {}", HostName(), pid));
+  running_[pid] = Running{&run, Clock::now()};
+}
+
+void LocalSweep::Reap(pid_t pid, int status) {
+  const Running r = running_[pid];
+  running_.erase(pid);
+  const std::filesystem::path dir = root_ / r.run->dir;
+  if (g_stop_signal != 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+    // Ctrl-C reaches the children too: one that died of it was interrupted, not failed.
+    WriteMarker(dir / kRunExitName, "interrupted");
+    return;
+  }
+  WriteMarker(dir / kRunExitName, StatusText(status));
+  finished_seconds_ += std::chrono::duration<double>(Clock::now() - r.start).count();
+  ++finished_;
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && RunIsComplete(dir.string());
+  if (ok) {
+    ++result_.done;
+  } else {
+    ++result_.failed;
+    ReportFailure(*r.run, status, dir);
+  }
+}
+
+void LocalSweep::ReportFailure(const SweepRun& run, int status, const std::filesystem::path& dir) {
+  ClearStatus();
+  const std::string stderr_path = (dir / kRunStderrName).string();
+  std::string last = LastLine(stderr_path);
+  if (last.empty()) last = "(nothing on stderr)";
+  fmt::print(err_, "medea sweep: run {} failed (point {}: {}, seed {}): {}: {}\n  stderr: {}\n",
+             run.index, run.point, PointLabel(spec_, run), run.seed, StatusText(status), last,
+             stderr_path);
+  err_.flush();
+}
+
+// A status line redrawn in place on a terminal, else a plain line every report_every_seconds.
+void LocalSweep::Report() {
+  const Clock::time_point now = Clock::now();
+  if (options_.terminal && now - last_report_ >= kTerminalRedraw) {
+    err_ << "\r\033[K" << StatusLine();
+    err_.flush();
+    status_shown_ = true;
+    last_report_ = now;
+  } else if (!options_.terminal &&
+             std::chrono::duration<double>(now - last_report_).count() >= options_.report_every_seconds) {
+    fmt::print(err_, "{}\n", StatusLine());
+    err_.flush();
+    last_report_ = now;
+  }
+}
+
+void LocalSweep::ClearStatus() {
+  if (status_shown_) err_ << "\r\033[K";
+  status_shown_ = false;
+}
+
+std::string LocalSweep::StatusLine() const {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  const std::uint64_t left = todo_.size() - finished_;
+  std::string eta = "time left unknown";
+  if (finished_ > 0 && left > 0) {
+    const double per_run = finished_seconds_ / static_cast<double>(finished_);
+    const double slots = static_cast<double>(std::min<std::uint64_t>(options_.jobs, left));
+    eta = "about " + Duration(per_run * static_cast<double>(left) / slots) + " left";
+  } else if (left == 0) {
+    eta = "finishing";
+  }
+  return fmt::format("sweep: {}/{} done, {} running, {} failed; {} elapsed, {}",
+                     result_.skipped + result_.done, result_.selected, running_.size(),
+                     result_.failed, Duration(elapsed), eta);
+}
+
+void LocalSweep::StopRunning() {
+  result_.interrupted = true;
+  fmt::print(err_, "medea sweep: stopping ({}): ending {} running run{}\n", strsignal(g_stop_signal),
+             running_.size(), running_.size() == 1 ? "" : "s");
+  for (const auto& [pid, r] : running_) kill(pid, SIGTERM);
+  const Clock::time_point deadline = Clock::now() + kStopGrace;
+  while (!running_.empty()) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      if (auto it = running_.find(pid); it != running_.end()) {
+        WriteMarker(root_ / it->second.run->dir / kRunExitName, "interrupted");
+        running_.erase(it);
+      }
+      continue;
+    }
+    if (pid < 0 && errno == ECHILD) break;
+    if (Clock::now() > deadline) {
+      for (const auto& [p, r] : running_) kill(p, SIGKILL);
+    }
+    std::this_thread::sleep_for(kPollInterval);
+  }
+}
+
+void LocalSweep::PrintTotals() const {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  const std::uint64_t not_run = result_.selected - result_.skipped - result_.done - result_.failed;
+  fmt::print(out_, "sweep: {} runs: {} complete already, {} done, {} failed{} in {}\n",
+             result_.selected, result_.skipped, result_.done, result_.failed,
+             result_.interrupted ? fmt::format(", {} not run (interrupted)", not_run) : "",
+             Duration(elapsed));
+}
+
 }  // namespace
 
 std::string SelfExecutable() {
@@ -121,153 +326,13 @@ std::string SelfExecutable() {
 SweepRunnerResult RunSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>& runs,
                                   const SweepRunnerOptions& options, std::ostream& out,
                                   std::ostream& err) {
-  SweepRunnerResult result;
-  const std::filesystem::path root(spec.out_dir);
-  std::vector<const SweepRun*> todo;
-  for (const SweepRun& run : runs) {
-    if (run.index % options.tasks != options.task) continue;
-    ++result.selected;
-    const std::string dir = (root / run.dir).string();
-    if (RunIsComplete(dir) && RunMatches(spec, run, dir)) {
-      ++result.skipped;
-    } else {
-      if (RunIsComplete(dir)) {
-        fmt::print(err, "sweep: {}: complete but made by another medea or scenario: running it again\n",
-                   run.dir);
-      }
-      todo.push_back(&run);
-    }
-  }
-  fmt::print(out, "sweep: {} runs{}: {} complete already, {} to run on {} job{}\n", result.selected,
-             options.tasks > 1 ? fmt::format(" in task {} of {}", options.task, options.tasks) : "",
-             result.skipped, todo.size(), options.jobs, options.jobs == 1 ? "" : "s");
-  out.flush();
-
+  LocalSweep sweep(spec, options, out, err);
+  sweep.Select(runs);
   StopSignals signals;
-  const Clock::time_point start = Clock::now();
-  Clock::time_point last_report = start;
-  double finished_seconds = 0;  // total duration of the runs that ended
-  std::uint64_t finished = 0;
-  std::map<pid_t, Running> running;
-  std::size_t next = 0;
-  bool status_shown = false;
-
-  auto clear_status = [&] {
-    if (status_shown) err << "\r\033[K";
-    status_shown = false;
-  };
-  auto status_line = [&] {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const std::uint64_t left = todo.size() - finished;
-    std::string eta = "time left unknown";
-    if (finished > 0 && left > 0) {
-      const double per_run = finished_seconds / static_cast<double>(finished);
-      const double slots = static_cast<double>(std::min<std::uint64_t>(options.jobs, left));
-      eta = "about " + Duration(per_run * static_cast<double>(left) / slots) + " left";
-    } else if (left == 0) {
-      eta = "finishing";
-    }
-    return fmt::format("sweep: {}/{} done, {} running, {} failed; {} elapsed, {}",
-                       result.skipped + result.done, result.selected, running.size(), result.failed,
-                       Duration(elapsed), eta);
-  };
-
-  while ((next < todo.size() || !running.empty()) && g_stop_signal == 0) {
-    while (next < todo.size() && running.size() < options.jobs && g_stop_signal == 0) {
-      const SweepRun& run = *todo[next++];
-      const std::filesystem::path dir = root / run.dir;
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);  // an incomplete run starts from scratch
-      std::filesystem::create_directories(dir, ec);
-      const pid_t pid = ec ? -1 : Spawn(options.program, RunArguments(spec, run, dir.string()), dir);
-      if (pid < 0) {
-        clear_status();
-        fmt::print(err, "medea sweep: run {} (point {}: {}, seed {}) could not start: {}\n", run.index,
-                   run.point, PointLabel(spec, run), run.seed, ec ? ec.message() : std::strerror(errno));
-        ++result.failed;
-        ++finished;
-        continue;
-      }
-      WriteMarker(dir / kRunStartedName, fmt::format("{} {}", HostName(), pid));
-      running[pid] = Running{&run, Clock::now()};
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid) != 0) {
-      const Running r = running[pid];
-      running.erase(pid);
-      const std::filesystem::path dir = root / r.run->dir;
-      if (g_stop_signal != 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
-        // Ctrl-C reaches the children too: one that died of it was interrupted, not failed.
-        WriteMarker(dir / kRunExitName, "interrupted");
-        continue;
-      }
-      WriteMarker(dir / kRunExitName, StatusText(status));
-      finished_seconds += std::chrono::duration<double>(Clock::now() - r.start).count();
-      ++finished;
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && RunIsComplete(dir.string());
-      if (ok) {
-        ++result.done;
-      } else {
-        ++result.failed;
-        clear_status();
-        const std::string stderr_path = (dir / kRunStderrName).string();
-        std::string last = LastLine(stderr_path);
-        if (last.empty()) last = "(nothing on stderr)";
-        fmt::print(err, "medea sweep: run {} failed (point {}: {}, seed {}): {}: {}\n  stderr: {}\n",
-                   r.run->index, r.run->point, PointLabel(spec, *r.run), r.run->seed,
-                   StatusText(status), last, stderr_path);
-        err.flush();
-      }
-      continue;
-    }
-    std::this_thread::sleep_for(kPollInterval);
-    const Clock::time_point now = Clock::now();
-    if (options.terminal && now - last_report >= kTerminalRedraw) {
-      err << "\r\033[K" << status_line();
-      err.flush();
-      status_shown = true;
-      last_report = now;
-    } else if (!options.terminal &&
-               std::chrono::duration<double>(now - last_report).count() >= options.report_every_seconds) {
-      fmt::print(err, "{}\n", status_line());
-      err.flush();
-      last_report = now;
-    }
-  }
-  clear_status();
-
-  if (g_stop_signal != 0) {
-    result.interrupted = true;
-    fmt::print(err, "medea sweep: stopping ({}): ending {} running run{}\n", strsignal(g_stop_signal),
-               running.size(), running.size() == 1 ? "" : "s");
-    for (const auto& [pid, r] : running) kill(pid, SIGTERM);
-    const Clock::time_point deadline = Clock::now() + kStopGrace;
-    while (!running.empty()) {
-      int status = 0;
-      const pid_t pid = waitpid(-1, &status, WNOHANG);
-      if (pid > 0) {
-        if (auto it = running.find(pid); it != running.end()) {
-          WriteMarker(root / it->second.run->dir / kRunExitName, "interrupted");
-          running.erase(it);
-        }
-        continue;
-      }
-      if (pid < 0 && errno == ECHILD) break;
-      if (Clock::now() > deadline) {
-        for (const auto& [p, r] : running) kill(p, SIGKILL);
-      }
-      std::this_thread::sleep_for(kPollInterval);
-    }
-  }
-  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  fmt::print(out, "sweep: {} runs: {} complete already, {} done, {} failed{} in {}\n", result.selected,
-             result.skipped, result.done, result.failed,
-             result.interrupted ? fmt::format(", {} not run (interrupted)",
-                                              result.selected - result.skipped - result.done - result.failed)
-                                : "",
-             Duration(elapsed));
-  return result;
+  sweep.Run();
+  if (g_stop_signal != 0) sweep.StopRunning();
+  sweep.PrintTotals();
+  return sweep.result();
 }
 
 }  // namespace medea
