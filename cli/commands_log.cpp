@@ -27,14 +27,16 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("scenario", run->scenario_path, "Scenario file (TOML), e.g. scenarios/two_suns.toml")
       ->required();
   cmd->add_option("--seed", run->seed, "Random seed (an integer from 0 to 2^64 - 1)")
-      ->check(UnsignedInteger())
+      ->check(IntegerOf<std::uint64_t>())
       ->capture_default_str();
   cmd->add_option("--out", run->out_dir, "Output directory (created if needed)")->capture_default_str();
   cmd->add_option("--set", run->overrides,
                   "Override a scenario key, e.g. --set robots.count=80 --set medea.radio_radius=64;\n"
                   "repeatable; values use TOML syntax, bare words are strings");
-  cmd->add_option("--generations", run->generations, "Number of generations (overrides run.generations)");
+  cmd->add_option("--generations", run->generations, "Number of generations (overrides run.generations)")
+      ->check(IntegerOf<std::uint32_t>());
   cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
+      ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", run->quiet, "Do not print a line per generation");
   cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
@@ -59,8 +61,10 @@ void AddDumpCommand(CLI::App& app, CommandAction& chosen) {
     kind_names += std::string(k == 0 ? "" : ", ") + std::string(EventKindName(k));
   }
   cmd->add_option("--kinds", dump->kinds, "Only these kinds, comma-separated: " + kind_names);
-  cmd->add_option("--from", dump->from, "Only events at time >= T (time units; a step is 1000)");
-  cmd->add_option("--to", dump->to, "Only events at time <= T");
+  cmd->add_option("--from", dump->from, "Only events at time >= T (time units; a step is 1000)")
+      ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--to", dump->to, "Only events at time <= T")
+      ->check(IntegerOf<std::int64_t>());
   cmd->add_flag("--header", dump->header, "Print the header first, as '#' lines");
   cmd->callback([dump, &chosen] {
     chosen = [dump] { return DumpCommand(*dump, std::cout, std::cerr); };
@@ -108,8 +112,10 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
                 "MRCA of the living genomes at every generation boundary, as CSV, and\n"
                 "the median generations back over the last 10 generations");
   cmd->add_option("--out", genealogy->mrca_out, "File for the --mrca CSV (default: stdout)");
-  cmd->add_option("--at", genealogy->at, "MRCA of the genomes living at time T (a step is 1000)");
-  cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root");
+  cmd->add_option("--at", genealogy->at, "MRCA of the genomes living at time T (a step is 1000)")
+      ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root")
+      ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--alife", genealogy->alife_out, "Write the ALife data standard phylogeny CSV");
   cmd->add_flag("--extant", genealogy->extant,
                 "With --alife: only genomes alive at the end and their ancestors");
@@ -117,8 +123,10 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--relatedness", genealogy->relatedness_out,
                   "Write genotypic distances per generation (in range, random pairs) as CSV");
   cmd->add_option("--pairs", genealogy->pairs, "Random pairs per generation for --relatedness")
+      ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
-  cmd->add_option("--seed", genealogy->seed, "Seed of the random pairs (default: the log's seed)");
+  cmd->add_option("--seed", genealogy->seed, "Seed of the random pairs (default: the log's seed)")
+      ->check(IntegerOf<std::uint64_t>());
   cmd->add_flag("--timing", genealogy->timing, "Print how long each phase took on stderr");
   cmd->callback([genealogy, &chosen] {
     chosen = [genealogy] { return GenealogyCommand(*genealogy, std::cout, std::cerr); };
@@ -135,12 +143,16 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("log", battle->log_path, "Log file of a finished run")->required();
   cmd->add_option("--generations", battle->battle.generations,
                   "Source generations, comma-separated (default: 10 evenly spaced)")
-      ->delimiter(',');
-  cmd->add_option("--battles", battle->battle.battles, "Number of battles")->capture_default_str();
+      ->delimiter(',')
+      ->check(IntegerOf<std::uint32_t>());
+  cmd->add_option("--battles", battle->battle.battles, "Number of battles")
+      ->check(IntegerOf<std::uint32_t>())
+      ->capture_default_str();
   cmd->add_option("--length", battle->battle.length, "Generations each battle runs")
+      ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
   cmd->add_option("--seed", battle->battle.seed, "Seed of the battles")
-      ->check(UnsignedInteger())
+      ->check(IntegerOf<std::uint64_t>())
       ->capture_default_str();
   cmd->add_option("--jobs,-j", battle->battle.jobs, "Threads (results do not depend on it)")
       ->capture_default_str()
@@ -164,12 +176,15 @@ void AddViewCommand(CLI::App& app, CommandAction& chosen) {
               "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
   cmd->add_option("log", view->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_option("--out", view->out, "The page (default: view.html beside the log)");
-  cmd->add_option("--from", view->from_generation, "First generation shown (default 0)");
+  cmd->add_option("--from", view->from_generation, "First generation shown (default 0)")
+      ->check(IntegerOf<std::uint32_t>());
   cmd->add_option("--to", view->to_generation,
-                  "Show up to the end of this generation (default: the last)");
+                  "Show up to the end of this generation (default: the last)")
+      ->check(IntegerOf<std::uint32_t>());
   cmd->add_option("--every", view->every,
                   "Steps between frames (default: 1 if the page fits 20 MB, else the smallest\n"
-                  "that does)");
+                  "that does)")
+      ->check(IntegerOf<std::uint32_t>());
   cmd->callback([view, &chosen] {
     chosen = [view] {
       view->progress = isatty(STDERR_FILENO) != 0;
@@ -184,7 +199,9 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
       "frame", "The arena at one step of a logged run, as SVG in the replay page's colours.\n"
                "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
   cmd->add_option("log", frame->log_path, "Log file, e.g. out/run.mlog")->required();
-  cmd->add_option("--at", frame->at_step, "The step shown (0 to the run's last)")->required();
+  cmd->add_option("--at", frame->at_step, "The step shown (0 to the run's last)")
+      ->required()
+      ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--out", frame->out, "The SVG file to write")->required();
   cmd->add_option("--colour", frame->colour, "Robots coloured by state, lineage, sigma or energy")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/sweep_command.h"
 #include "sweep/sweep_collect.h"
 #include "sweep/sweep_plot.h"
@@ -20,17 +21,21 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
                "array (--slurm); or `medea sweep status DIR`: done, running, failed, missing.\n"
                "Exit 0 all complete, 1 if a run failed or it was interrupted, 2 on bad input.");
   cmd->add_option("sweep", sweep->args, "SWEEP (a sweep file), or: status DIR")->required()->expected(1, 2);
-  cmd->add_option("--jobs,-j", sweep->jobs, "Runs at a time (default: every core)");
+  cmd->add_option("--jobs,-j", sweep->jobs, "Runs at a time (default: every core)")
+      ->check(IntegerOf<unsigned>());
   cmd->add_option("--out", sweep->out_dir, "Output directory (default: the sweep file's out)");
-  cmd->add_option("--task", sweep->task, "Run only the runs with index % --tasks == TASK (what a SLURM array task runs)");
-  cmd->add_option("--tasks", sweep->tasks, "Number of slices (with --task), or of SLURM array tasks (default: runs, at most 1000)");
+  cmd->add_option("--task", sweep->task, "Run only the runs with index % --tasks == TASK (what a SLURM array task runs)")
+      ->check(IntegerOf<std::uint64_t>());
+  cmd->add_option("--tasks", sweep->tasks, "Number of slices (with --task), or of SLURM array tasks (default: runs, at most 1000)")
+      ->check(IntegerOf<std::uint64_t>());
   cmd->add_flag("--slurm", sweep->slurm, "Write OUT/slurm/sweep.sbatch, a SLURM job array, and submit it with sbatch");
   SlurmOptions& slurm = sweep->slurm_options;
   cmd->add_option("--partition", slurm.partition, "SLURM partition (--slurm)");
   cmd->add_option("--time", slurm.time, "SLURM time limit per array task, e.g. 02:00:00 (--slurm)");
   cmd->add_option("--cpus", slurm.cpus, "CPUs per array task; each runs that many runs at a time (--slurm)")
       ->capture_default_str()->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--max-running", slurm.max_running, "At most this many array tasks at once (--slurm)");
+  cmd->add_option("--max-running", slurm.max_running, "At most this many array tasks at once (--slurm)")
+      ->check(IntegerOf<std::uint64_t>());
   cmd->add_option("--setup", slurm.setup,
                   "A shell line the batch script runs first, e.g. --setup 'module load gcc/12' (repeatable)");
   cmd->add_flag("--dry-run", sweep->dry_run, "With --slurm: write the batch script but do not submit it");

@@ -42,6 +42,20 @@ check "ALife roots are [none]" grep -q '^0,\[none\],0,' "$tmp/alife.csv"
 check "the Newick ends with ;" grep -q ';$' "$tmp/tree.nwk"
 check "relatedness has a row per generation" test "$(wc -l < "$tmp/rel.csv")" -ge 13
 
+# Integers past their type's range are refused, not clamped (CLI11 would clamp them).
+run genealogy "$log" --relatedness "$tmp/rel64.csv" --seed 18446744073709551616
+check "genealogy --seed 2^64 exits 2" code_is 2
+check "genealogy --seed 2^64 is named" stderr_has "--seed: expected an integer from 0 to 18446744073709551615"
+check "genealogy --seed 2^64 writes nothing" test ! -e "$tmp/rel64.csv"
+run genealogy "$log" --at 9223372036854775808
+check "genealogy --at 2^63 exits 2" code_is 2
+check "genealogy --at 2^63 is named" stderr_has "--at: expected an integer from -9223372036854775808 to 9223372036854775807"
+run battle "$log" --seed 18446744073709551616
+check "battle --seed 2^64 exits 2" code_is 2
+run dump "$log" --from 9223372036854775808
+check "dump --from 2^63 exits 2" code_is 2
+check "dump --from 2^63 is named" stderr_has "--from: expected an integer from"
+
 run genealogy "$log" --alife "$tmp/extant.csv" --extant
 check "--extant keeps fewer rows" test "$(wc -l < "$tmp/extant.csv")" -lt "$(wc -l < "$tmp/alife.csv")"
 
