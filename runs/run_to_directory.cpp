@@ -62,6 +62,9 @@ struct OpenOutputs {
 Result<OpenOutputs> OpenRunFiles(const Simulation& sim, std::uint64_t seed,
                                  const RunDirectoryOptions& options, const RunSummary& paths) {
   OpenOutputs outputs;
+  // An outcome.csv left by an earlier run here would make this one look complete if it failed.
+  std::error_code removed;
+  std::filesystem::remove(paths.outcome_path, removed);
   const std::string canonical = CanonicalScenarioText(sim.world().spec());
   // The log is created first: if it cannot be, nothing else is written.
   if (options.write_log) {
@@ -88,9 +91,11 @@ Result<OpenOutputs> OpenRunFiles(const Simulation& sim, std::uint64_t seed,
   return outputs;
 }
 
-// outcome.csv: one row saying whether the swarm survived, for sweeps to collect.
+// outcome.csv: one row saying whether the swarm survived, for sweeps to collect. It marks the run
+// complete, so it is written under a temporary name and renamed: it exists whole or not at all.
 Result<Ok> WriteOutcome(const RunSummary& summary) {
-  std::ofstream csv(summary.outcome_path, std::ios::binary);
+  const std::string temp = summary.outcome_path + ".tmp";
+  std::ofstream csv(temp, std::ios::binary);
   csv << kOutcomeCsvHeader << "\n";
   if (summary.extinction_time) {
     csv << fmt::format("extinct,{},{},{},{}\n", *summary.extinction_time,
@@ -100,7 +105,12 @@ Result<Ok> WriteOutcome(const RunSummary& summary) {
     csv << fmt::format("survived,,,{},{}\n", summary.robots_with_genome_at_end, summary.end_time);
   }
   csv.close();
-  if (!csv) return Error{"cannot write " + summary.outcome_path};
+  std::error_code ec;
+  if (csv) std::filesystem::rename(temp, summary.outcome_path, ec);
+  if (!csv || ec) {
+    std::filesystem::remove(temp, ec);
+    return Error{"cannot write " + summary.outcome_path};
+  }
   return Ok{};
 }
 
@@ -186,6 +196,9 @@ RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
   }
   outputs->indicators.close();
   if (!outputs->indicators) return WriteFailed("error writing " + summary.indicators_path);
+  // The simulation and its world go before outcome.csv is written, so that a run which fails
+  // even while they are destroyed does not leave a directory that looks complete.
+  created.value().reset();
   if (Result<Ok> written = WriteOutcome(summary); !written) return WriteFailed(written.error());
   return summary;
 }

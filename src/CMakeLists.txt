@@ -22,6 +22,7 @@ target_link_libraries(medea_geometry PUBLIC medea_common)
 
 # Scenario text <-> ScenarioSpec. Parses text handed to it; the caller reads files.
 add_library(medea_scenario STATIC
+  scenario/scenario_keys.cpp
   scenario/scenario_parse.cpp
   scenario/scenario_text.cpp
   scenario/toml_describe.cpp

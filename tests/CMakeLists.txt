@@ -70,6 +70,12 @@ medea_test(sweep_tests
   SOURCES sweep_test.cpp
   LIBS medea_sweep)
 
+# Every numeric scenario key at its documented bounds, and seeded random scenarios within them
+# (MEDEA_SOAK_SCENARIOS: how many), each run briefly: no value the parser accepts may crash.
+medea_test(scenario_extremes_tests
+  SOURCES scenario_extremes_test.cpp
+  LIBS medea_runs medea_engine medea_replay)
+
 # A scenario run into a directory (runs/), without a process.
 medea_test(runs_tests
   SOURCES runs_test.cpp

@@ -144,3 +144,26 @@ TEST_CASE("an output directory that cannot be created is bad input, an unwritabl
 }
 
 }  // namespace medea
+
+namespace medea {
+
+// A run that fails part-way (here its progress callback throws, as a bad_alloc would) leaves no
+// outcome.csv, even in a directory that held a complete run before: outcome.csv marks a run
+// complete, and the earlier run's would describe another run.
+TEST_CASE("a run that fails part-way never leaves a directory that looks complete") {
+  const ScenarioSpec spec = testing::SmallTwoSuns(20, 3);
+  RunDirectoryOptions options;
+  options.out_dir = TempDir("failed_over_complete");
+  REQUIRE(RunToDirectory(spec, 5, options).ok());
+  REQUIRE(RunIsComplete(options.out_dir));
+
+  options.on_generation = [](const RunProgress& progress) {
+    if (progress.row.generation == 1) throw std::runtime_error("stopped part-way");
+  };
+  CHECK_THROWS_AS(RunToDirectory(spec, 6, options), std::runtime_error);
+  CHECK_FALSE(std::filesystem::exists(std::filesystem::path(options.out_dir) / kRunOutcomeName));
+  CHECK_FALSE(RunIsComplete(options.out_dir));
+  CHECK(Lines(options.out_dir + "/" + kRunIndicatorsName).size() == 3);  // header, 0 and 1
+}
+
+}  // namespace medea

@@ -385,7 +385,7 @@ TEST_CASE("errors name file, line, key and expectation") {
   }
   SECTION("wrong type") {
     CHECK(ErrorOf(kSun + "[robots]\nradius = \"big\"\n") ==
-          "dir/test.toml:4: robots.radius: expected a number > 0, got \"big\"");
+          "dir/test.toml:4: robots.radius: expected a number in (0, 1000000], got \"big\"");
   }
   SECTION("a double where an integer is expected") {
     CHECK(ErrorOf(kSun + "[robots]\ncount = 10.0\n") ==
@@ -397,7 +397,7 @@ TEST_CASE("errors name file, line, key and expectation") {
   }
   SECTION("out of range") {
     CHECK(ErrorOf(kSun + "[medea]\nradio_radius = -3\n") ==
-          "dir/test.toml:4: medea.radio_radius: expected a number >= 0, got -3");
+          "dir/test.toml:4: medea.radio_radius: expected a number in [0, 2000000], got -3");
     CHECK(ErrorOf(kSun + "[robots]\nw_max_deg = 181\n") ==
           "dir/test.toml:4: robots.w_max_deg: expected a number in (0, 180], got 181");
     CHECK(ErrorOf(kSun + "[medea]\nalpha = 1.0\n") ==
@@ -418,7 +418,7 @@ TEST_CASE("errors name file, line, key and expectation") {
           "dir/test.toml:4: medea.sigma_max: expected a number >= medea.sigma_initial (0.1), "
           "got 0.05");
     CHECK(ErrorOf(kSun + "[medea]\nsigma_min = 0\n") ==
-          "dir/test.toml:4: medea.sigma_min: expected a number > 0, got 0");
+          "dir/test.toml:4: medea.sigma_min: expected a number in (0, 1000000000], got 0");
   }
   SECTION("bad enum string") {
     CHECK(ErrorOf(kSun + "[medea]\nselection = \"tournament\"\n") ==
@@ -506,7 +506,7 @@ TEST_CASE("map file errors name the map file") {
   SECTION("bad value in a map file") {
     fs.files["maps/m.toml"] = "[[obstacle]]\na = [1, 2]\nb = [3, 4]\nthickness = 0\n";
     CHECK(ErrorOf(text, {}, fs.Loader()) ==
-          "dir/maps/m.toml:4: obstacle[0].thickness: expected a number > 0, got 0");
+          "dir/maps/m.toml:4: obstacle[0].thickness: expected a number in (0, 1000000], got 0");
   }
   SECTION("syntax error in a map file") {
     fs.files["maps/m.toml"] = "[[obstacle]\n";
@@ -611,27 +611,27 @@ TEST_CASE("food, energy and pressure errors") {
     CHECK(ErrorOf(kEnergy + "[food]\ncount = -1\n") ==
           "dir/test.toml:6: food.count: expected an integer >= 0, got -1");
     CHECK(ErrorOf(kEnergy + "[food]\nradius = 0\n") ==
-          "dir/test.toml:6: food.radius: expected a number > 0, got 0");
+          "dir/test.toml:6: food.radius: expected a number in (0, 1000000], got 0");
     CHECK(ErrorOf(kEnergy + "[food]\nvalue = -5.0\n") ==
-          "dir/test.toml:6: food.value: expected a number > 0, got -5.0");
+          "dir/test.toml:6: food.value: expected a number in (0, 1000000000], got -5.0");
     CHECK(ErrorOf(kEnergy + "[food]\nregrow_delay = 0\n") ==
           "dir/test.toml:6: food.regrow_delay: expected an integer >= 1, got 0");
     CHECK(ErrorOf(kEnergy + "[food]\nregrow_slope = nan\n") ==
-          "dir/test.toml:6: food.regrow_slope: expected a number, got nan");
+          "dir/test.toml:6: food.regrow_slope: expected a number in [-1000000000, 1000000000], got nan");
     CHECK(ErrorOf(kEnergy + "[food]\nlag_max = 0\n") ==
           "dir/test.toml:6: food.lag_max: expected an integer >= 1, got 0");
     CHECK(ErrorOf(kEnergy + "max = 0\n") ==
-          "dir/test.toml:5: energy.max: expected a number > 0, got 0");
+          "dir/test.toml:5: energy.max: expected a number in (0, 1000000000], got 0");
     CHECK(ErrorOf(kEnergy + "initial = 0\n") ==
-          "dir/test.toml:5: energy.initial: expected a number > 0, got 0");
+          "dir/test.toml:5: energy.initial: expected a number in (0, 1000000000], got 0");
     CHECK(ErrorOf(kEnergy + "initial = 401\n") ==
           "dir/test.toml:5: energy.initial: expected a number <= energy.max (400.0), got 401");
     CHECK(ErrorOf(kEnergy + "max = 100\n") ==
           "dir/test.toml:5: energy.max: expected a number >= energy.initial (400.0), got 100");
     CHECK(ErrorOf(kEnergy + "per_step = -1\n") ==
-          "dir/test.toml:5: energy.per_step: expected a number >= 0, got -1");
+          "dir/test.toml:5: energy.per_step: expected a number in [0, 1000000000], got -1");
     CHECK(ErrorOf(kEnergy + "revival = 0\n") ==
-          "dir/test.toml:5: energy.revival: expected a number > 0, got 0");
+          "dir/test.toml:5: energy.revival: expected a number in (0, 1000000000], got 0");
     CHECK(ErrorOf(kEnergy + "maturity_steps = -1\n") ==
           "dir/test.toml:5: energy.maturity_steps: expected an integer >= 0, got -1");
     CHECK(ErrorOf(kEnergy + "maturity_steps = 4294967296\n") ==
@@ -757,9 +757,9 @@ TEST_CASE("overrides") {
   }
   SECTION("are validated like file values") {
     CHECK(ErrorOf(kSun, {"medea.radio_radius=-3"}) ==
-          "--set: medea.radio_radius: expected a number >= 0, got -3");
+          "--set: medea.radio_radius: expected a number in [0, 2000000], got -3");
     CHECK(ErrorOf(kSun + "[medea]\nradio_radius = 32\n", {"medea.radio_radius=-3"}) ==
-          "--set: medea.radio_radius: expected a number >= 0, got -3");
+          "--set: medea.radio_radius: expected a number in [0, 2000000], got -3");
     CHECK(ErrorOf(kSun, {"robots.count=many"}) ==
           "--set: robots.count: expected an integer >= 1, got \"many\"");
     CHECK(ErrorOf(kSun, {"clock.period_drift=0.2"}) ==
@@ -984,7 +984,7 @@ ScenarioSpec RandomSpec(std::mt19937_64& rng) {
   if (s.harvest == HarvestMode::kFixedCost) s.fixed_cost = RandomIn(rng, 0.0, 100.0);
   s.regrow = static_cast<RegrowRule>(rng() % (s.harvest == HarvestMode::kWhole ? 2 : 3));
   if (s.regrow == RegrowRule::kHarvestFraction && rng() % 2 == 0) {
-    s.pressure_start_step = rng() % 2 == 0 ? 1 + rng() % 1000000 : 0x7fffffffffffffffULL;
+    s.pressure_start_step = rng() % 2 == 0 ? 1 + rng() % 1000000 : 1000000000000000ULL;
   }
   s.pressure_every = RandomCount(rng, 1);
   s.pressure_increment = RandomCount(rng, 0);

@@ -8,7 +8,8 @@ namespace medea {
 void CoverageMap::Configure(double width, double height, std::uint32_t robot_count) {
   nx_ = std::max(1, static_cast<int>(std::ceil(width / kCoverageCell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(height / kCoverageCell)));
-  words_per_robot_ = (static_cast<std::size_t>(nx_ * ny_) + 63) / 64;
+  // In 64 bits: the product of two ints overflows on arenas World::Compile accepts.
+  words_per_robot_ = (static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 63) / 64;
   bits_.assign(words_per_robot_ * robot_count, 0);
   visited_.assign(robot_count, 0);
   last_cell_.assign(robot_count, kNoCell);

@@ -16,11 +16,18 @@ namespace medea {
 
 inline constexpr double kCoverageCell = 4.0;
 
-// Cells of the coverage grid of an arena: the denominator of "area covered".
+// Cells of the coverage grid of an arena, counted in 64 bits: World::Compile refuses an arena
+// with more than kMaxCoverageCells, so that a cell's index fits the map's 32-bit cells.
+inline std::uint64_t CoverageCells(double width, double height) {
+  const auto nx = static_cast<std::uint64_t>(std::ceil(width / kCoverageCell));
+  const auto ny = static_cast<std::uint64_t>(std::ceil(height / kCoverageCell));
+  return std::max<std::uint64_t>(1, nx) * std::max<std::uint64_t>(1, ny);
+}
+inline constexpr std::uint64_t kMaxCoverageCells = 0xFFFFFFFFu;
+
+// The denominator of "area covered". REQUIRES: the arena passed World::Compile.
 inline std::uint32_t CoverageCellCount(double width, double height) {
-  const auto nx = static_cast<std::uint32_t>(std::ceil(width / kCoverageCell));
-  const auto ny = static_cast<std::uint32_t>(std::ceil(height / kCoverageCell));
-  return std::max(1u, nx) * std::max(1u, ny);
+  return static_cast<std::uint32_t>(CoverageCells(width, height));
 }
 
 class CoverageMap {
@@ -34,7 +41,8 @@ class CoverageMap {
   void Visit(RobotId r, Vec2 p) {
     const int cx = ClampedCell(p.x / kCoverageCell, nx_);
     const int cy = ClampedCell(p.y / kCoverageCell, ny_);
-    const auto cell = static_cast<std::uint32_t>(cy * nx_ + cx);
+    const std::uint32_t cell = static_cast<std::uint32_t>(cy) * static_cast<std::uint32_t>(nx_) +
+                               static_cast<std::uint32_t>(cx);
     if (cell == last_cell_[r]) return;
     last_cell_[r] = cell;
     std::uint64_t& word = bits_[words_per_robot_ * r + cell / 64];
@@ -47,7 +55,9 @@ class CoverageMap {
   std::uint32_t visited(RobotId r) const { return visited_[r]; }
   void Clear(RobotId r);  // a new lifetime starts
 
-  std::uint32_t total_cells() const { return static_cast<std::uint32_t>(nx_ * ny_); }
+  std::uint32_t total_cells() const {
+    return static_cast<std::uint32_t>(nx_) * static_cast<std::uint32_t>(ny_);
+  }
 
   // The bitmap of robot r's visited cells, as words (for the state digest).
   std::span<const std::uint64_t> bits(RobotId r) const {

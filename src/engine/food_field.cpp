@@ -66,7 +66,11 @@ FoodId FoodField::NearestAvailable(Vec2 p, double range) const {
   };
   // Ring k holds the cells at Chebyshev distance k from p's cell; every point of ring k is at
   // least (k - 1) cells away from p. Stop when that bound exceeds the best distance found.
-  const int max_ring = static_cast<int>(std::ceil(range * layout_.inv_cell)) + 1;
+  // Rings past the grid's larger side hold no cell: a sensor range beyond the arena must not
+  // cost a scan of empty rings (their count grows as the range squared).
+  const double rings = std::min(std::ceil(range * layout_.inv_cell) + 1,
+                                static_cast<double>(std::max(layout_.nx, layout_.ny)));
+  const int max_ring = static_cast<int>(rings);
   for (int k = 0; k <= max_ring; ++k) {
     const double bound = (k - 1) * layout_.cell;
     if (k > 1 && bound * bound > best_d2) break;
@@ -76,7 +80,7 @@ FoodId FoodField::NearestAvailable(Vec2 p, double range) const {
     }
     row_run(cy - k, cx - k, cx + k);
     row_run(cy + k, cx - k, cx + k);
-    for (int y = cy - k + 1; y <= cy + k - 1; ++y) {
+    for (int y = std::max(cy - k + 1, 0); y <= std::min(cy + k - 1, layout_.ny - 1); ++y) {
       row_run(y, cx - k, cx - k);
       row_run(y, cx + k, cx + k);
     }

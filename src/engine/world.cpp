@@ -15,6 +15,24 @@ namespace {
 
 Error Invalid(const std::string& what) { return Error{"invalid scenario: " + what}; }
 
+// Times are int64 time units (1000 per step): the run's length, and the sun's period, in steps
+// must stay far enough below 2^63 / 1000 that adding a delay to a time cannot overflow.
+constexpr double kMaxRunSteps = 1e15;
+
+Result<Ok> CheckRunLength(const ScenarioSpec& spec) {
+  const double lifetime = spec.lifetime;
+  if (lifetime * spec.generations > kMaxRunSteps) {
+    return Invalid(fmt::format("medea.lifetime x run.generations = {} x {} steps: at most {:.0e}",
+                               spec.lifetime, spec.generations, kMaxRunSteps));
+  }
+  if (lifetime * spec.sun_switch_every_generations > kMaxRunSteps) {
+    return Invalid(fmt::format("medea.lifetime x sun.switch_every_generations = {} x {} steps: at "
+                               "most {:.0e}", spec.lifetime, spec.sun_switch_every_generations,
+                               kMaxRunSteps));
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 double MinGridCell(double width, double height) { return std::sqrt(width * height / 4e6); }
@@ -34,13 +52,19 @@ Result<World> World::Compile(const ScenarioSpec& spec) {
                                spec.robot_count, spec.robot_radius, spec.width, spec.height));
   }
   // Each robot keeps a bitmap of the 4 x 4 px cells it visits in its lifetime (area covered).
-  const double coverage_bytes =
-      static_cast<double>(spec.robot_count) * CoverageCellCount(spec.width, spec.height) / 8;
+  const std::uint64_t cells = CoverageCells(spec.width, spec.height);
+  if (cells > kMaxCoverageCells) {
+    return Invalid(fmt::format("the {} x {} arena has {} cells of 4 x 4 px for the area covered "
+                               "(at most {}): use a smaller arena",
+                               spec.width, spec.height, cells, kMaxCoverageCells));
+  }
+  const double coverage_bytes = static_cast<double>(spec.robot_count) * static_cast<double>(cells) / 8;
   if (coverage_bytes > 4.0 * (1u << 30)) {
     return Invalid(fmt::format("robots.count x the arena's 4 x 4 px cells need {:.0f} GiB of coverage "
                                "maps (at most 4): use a smaller arena or fewer robots",
                                coverage_bytes / (1u << 30)));
   }
+  if (Result<Ok> length = CheckRunLength(spec); !length) return Error{length.error()};
   for (const Vec2& sun : spec.sun_positions) {
     if (sun.x < 0 || sun.x > spec.width || sun.y < 0 || sun.y > spec.height) {
       return Invalid("a sun position lies outside the arena");

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "scenario/scenario_keys.h"
 #include "scenario/scenario_text.h"
 #include "scenario/toml_describe.h"
 
@@ -32,7 +33,6 @@ namespace {
 
 constexpr std::string_view kOverrideSource = "--set";
 constexpr std::string_view kUnnamedSource = "<scenario>";
-constexpr std::int64_t kMaxCount = std::numeric_limits<std::uint32_t>::max();
 constexpr std::string_view kPointExpected = "an [x, y] pair of numbers";
 
 class ScenarioError : public std::runtime_error {
@@ -151,42 +151,6 @@ void ApplyOverride(toml::table& root, std::string_view assignment) {
 
 // ---- Conversion -----------------------------------------------------------------------------
 
-// The accepted values of a double, and how an error states them ("a number in (0, 180]").
-struct NumberRange {
-  double min = -std::numeric_limits<double>::infinity();
-  bool min_inclusive = true;
-  double max = std::numeric_limits<double>::infinity();
-  bool max_inclusive = true;
-
-  bool Contains(double x) const {
-    if (!std::isfinite(x)) return false;
-    const bool above = min_inclusive ? x >= min : x > min;
-    const bool below = max_inclusive ? x <= max : x < max;
-    return above && below;
-  }
-  std::string Expected() const {
-    const bool has_min = std::isfinite(min);
-    const bool has_max = std::isfinite(max);
-    if (has_min && has_max) {
-      return fmt::format("a number in {}{}, {}{}", min_inclusive ? "[" : "(", min, max,
-                         max_inclusive ? "]" : ")");
-    }
-    if (has_min) return fmt::format("a number {} {}", min_inclusive ? ">=" : ">", min);
-    if (has_max) return fmt::format("a number {} {}", max_inclusive ? "<=" : "<", max);
-    return "a number";
-  }
-};
-
-constexpr NumberRange kPositive{0.0, false};
-// Sizes beyond these would make the engine's tables unreasonably large (or overflow a grid's
-// cell count): a scenario asking for them is a mistake, better refused here than as a crash.
-constexpr NumberRange kArenaSide{0.0, false, 1e6, true};
-constexpr std::uint32_t kMaxRobots = 100000;
-constexpr std::uint32_t kMaxFood = 10000000;
-constexpr std::uint32_t kMaxHidden = 10000;
-constexpr NumberRange kNonNegative{0.0, true};
-constexpr NumberRange kAnyFinite{};
-
 // One table of the document (null when the document lacks it), with its dotted path for errors.
 // `fallback_name` names the document in errors about keys that are absent.
 class TableReader {
@@ -236,34 +200,39 @@ class TableReader {
     return TableReader(table, KeyPath(key), fmt::format("[{}]", KeyPath(key)), fallback_name_);
   }
 
-  double Number(std::string_view key, double fallback, NumberRange range) const {
+  // A number in the range that the table of numeric keys gives `range` (scenario_keys.h).
+  double Number(std::string_view key, double fallback, const NumericKey& range) const {
     const toml::node* node = Get(key);
     if (node == nullptr) return fallback;
     const std::optional<double> value = NumberOf(*node);
     if (!value || !range.Contains(*value)) Fail(node, key, range.Expected());
     return *value;
   }
+  double Number(std::string_view key, double fallback) const {
+    return Number(key, fallback, NumericKeyOf(KeyPath(key)));
+  }
 
-  std::uint32_t Count(std::string_view key, std::uint32_t fallback, std::uint32_t min,
-                      std::uint32_t max = kMaxCount) const {
+  std::uint32_t Count(std::string_view key, std::uint32_t fallback) const {
+    return static_cast<std::uint32_t>(Integer(key, fallback, NumericKeyOf(KeyPath(key))));
+  }
+
+  // An integer >= 0 stored as uint64 (a step number); TOML integers stop at 2^63 - 1.
+  std::uint64_t Step(std::string_view key, std::uint64_t fallback) const {
+    return Integer(key, fallback, NumericKeyOf(KeyPath(key)));
+  }
+
+  // An integer in the key's range, its bounds stated one at a time ("an integer >= 1").
+  std::uint64_t Integer(std::string_view key, std::uint64_t fallback, const NumericKey& range) const {
     const toml::node* node = Get(key);
     if (node == nullptr) return fallback;
+    const auto min = static_cast<std::int64_t>(range.min);
+    const auto max = static_cast<std::int64_t>(range.max);
     const std::string expected = fmt::format("an integer >= {}", min);
     if (!node->is_integer()) Fail(node, key, expected);
     const std::int64_t value = node->as_integer()->get();
     if (value < min) Fail(node, key, expected);
     if (value > max) Fail(node, key, fmt::format("an integer <= {}", max));
-    return static_cast<std::uint32_t>(value);
-  }
-
-  // An integer >= 0 stored as uint64 (a step number); TOML integers stop at 2^63 - 1.
-  std::uint64_t Step(std::string_view key, std::uint64_t fallback) const {
-    const toml::node* node = Get(key);
-    if (node == nullptr) return fallback;
-    if (!node->is_integer() || node->as_integer()->get() < 0) {
-      Fail(node, key, "an integer >= 0");
-    }
-    return static_cast<std::uint64_t>(node->as_integer()->get());
+    return static_cast<std::uint64_t>(value);
   }
 
   bool Flag(std::string_view key, bool fallback) const {
@@ -361,7 +330,8 @@ void ReadObstacles(const TableReader& parent, std::string_view key,
     ObstacleSegment segment;
     segment.a = obstacle.RequiredPoint("a", element);
     segment.b = obstacle.RequiredPoint("b", element);
-    segment.thickness = obstacle.Number("thickness", segment.thickness, kPositive);
+    segment.thickness = obstacle.Number("thickness", segment.thickness,
+                                       NumericKeyOf("world.obstacle.thickness"));
     obstacles.push_back(segment);
   }
 }
@@ -397,19 +367,19 @@ void ReadMap(const TableReader& world, const ScenarioSource& source, std::string
 void ReadWorld(const TableReader& world, const ScenarioSource& source, std::string_view name,
                ScenarioSpec& spec) {
   world.CheckKeys({"width", "height", "map", "obstacle"});
-  spec.width = world.Number("width", spec.width, kArenaSide);
-  spec.height = world.Number("height", spec.height, kArenaSide);
+  spec.width = world.Number("width", spec.width);
+  spec.height = world.Number("height", spec.height);
   ReadObstacles(world, "obstacle", spec.obstacles);
   ReadMap(world, source, name, spec.obstacles);
 }
 
 void ReadRobots(const TableReader& robots, ScenarioSpec& spec) {
   robots.CheckKeys({"count", "radius", "sensor_range", "v_max", "w_max_deg"});
-  spec.robot_count = robots.Count("count", spec.robot_count, 1, kMaxRobots);
-  spec.robot_radius = robots.Number("radius", spec.robot_radius, kPositive);
-  spec.sensor_range = robots.Number("sensor_range", spec.sensor_range, kPositive);
-  spec.v_max = robots.Number("v_max", spec.v_max, kPositive);
-  spec.w_max_deg = robots.Number("w_max_deg", spec.w_max_deg, NumberRange{0.0, false, 180.0, true});
+  spec.robot_count = robots.Count("count", spec.robot_count);
+  spec.robot_radius = robots.Number("radius", spec.robot_radius);
+  spec.sensor_range = robots.Number("sensor_range", spec.sensor_range);
+  spec.v_max = robots.Number("v_max", spec.v_max);
+  spec.w_max_deg = robots.Number("w_max_deg", spec.w_max_deg);
 }
 
 void ReadInputs(const TableReader& controller, ScenarioSpec& spec) {
@@ -442,7 +412,7 @@ void ReadInputs(const TableReader& controller, ScenarioSpec& spec) {
 
 void ReadController(const TableReader& controller, ScenarioSpec& spec) {
   controller.CheckKeys({"hidden", "inputs"});
-  spec.hidden = controller.Count("hidden", spec.hidden, 0, kMaxHidden);
+  spec.hidden = controller.Count("hidden", spec.hidden);
   ReadInputs(controller, spec);
 }
 
@@ -463,23 +433,23 @@ void ReadMedea(const TableReader& medea, ScenarioSpec& spec) {
   medea.CheckKeys({"lifetime", "radio_radius", "sigma_initial", "sigma_min", "sigma_max", "alpha",
                    "selection", "tournament_size", "max_list_size", "weight_bounds",
                    "restart_after_inactive_generations"});
-  spec.lifetime = medea.Count("lifetime", spec.lifetime, 1);
-  spec.radio_radius = medea.Number("radio_radius", spec.radio_radius, kNonNegative);
-  spec.sigma_initial = medea.Number("sigma_initial", spec.sigma_initial, kPositive);
-  spec.sigma_min = medea.Number("sigma_min", spec.sigma_min, kPositive);
-  spec.sigma_max = medea.Number("sigma_max", spec.sigma_max, kPositive);
+  spec.lifetime = medea.Count("lifetime", spec.lifetime);
+  spec.radio_radius = medea.Number("radio_radius", spec.radio_radius);
+  spec.sigma_initial = medea.Number("sigma_initial", spec.sigma_initial);
+  spec.sigma_min = medea.Number("sigma_min", spec.sigma_min);
+  spec.sigma_max = medea.Number("sigma_max", spec.sigma_max);
   CheckOrder(medea, "sigma_min", spec.sigma_min, "sigma_max", spec.sigma_max);
   CheckOrder(medea, "sigma_min", spec.sigma_min, "sigma_initial", spec.sigma_initial);
   CheckOrder(medea, "sigma_initial", spec.sigma_initial, "sigma_max", spec.sigma_max);
-  spec.alpha = medea.Number("alpha", spec.alpha, NumberRange{0.0, true, 1.0, false});
+  spec.alpha = medea.Number("alpha", spec.alpha);
   spec.selection = medea.Choice("selection", spec.selection,
                                 {SelectionMethod::kRandom, SelectionMethod::kKinTournament},
                                 SelectionMethodName);
-  spec.tournament_size = medea.Count("tournament_size", spec.tournament_size, 1);
-  spec.max_list_size = medea.Count("max_list_size", spec.max_list_size, 0);
+  spec.tournament_size = medea.Count("tournament_size", spec.tournament_size);
+  spec.max_list_size = medea.Count("max_list_size", spec.max_list_size);
   spec.weight_bounds = medea.Flag("weight_bounds", spec.weight_bounds);
   spec.restart_after_inactive_generations = medea.Count(
-      "restart_after_inactive_generations", spec.restart_after_inactive_generations, 0);
+      "restart_after_inactive_generations", spec.restart_after_inactive_generations);
 }
 
 void ReadClock(const TableReader& clock, ScenarioSpec& spec) {
@@ -487,8 +457,7 @@ void ReadClock(const TableReader& clock, ScenarioSpec& spec) {
   spec.generation_mode = clock.Choice(
       "mode", spec.generation_mode, {GenerationMode::kSynchronous, GenerationMode::kAsynchronous},
       GenerationModeName);
-  spec.period_drift = clock.Number("period_drift", spec.period_drift,
-                                   NumberRange{0.0, true, 0.5, false});
+  spec.period_drift = clock.Number("period_drift", spec.period_drift);
   // Drift is a property of per-robot clocks; on the common grid it would be silently ignored.
   if (spec.period_drift > 0.0 && spec.generation_mode == GenerationMode::kSynchronous) {
     clock.Fail(clock.Get("period_drift"), "period_drift",
@@ -514,7 +483,7 @@ void ReadSun(const TableReader& sun, ScenarioSpec& spec) {
     }
   }
   spec.sun_switch_every_generations =
-      sun.Count("switch_every_generations", spec.sun_switch_every_generations, 0);
+      sun.Count("switch_every_generations", spec.sun_switch_every_generations);
 }
 
 void CheckSunInput(const TableReader& sun, const ScenarioSpec& spec) {
@@ -529,53 +498,53 @@ void CheckSunInput(const TableReader& sun, const ScenarioSpec& spec) {
 void ReadFood(const TableReader& food, ScenarioSpec& spec) {
   food.CheckKeys({"count", "radius", "value", "regrow", "regrow_delay", "regrow_threshold",
                   "regrow_slope", "regrow_offset", "lag_max"});
-  spec.food_count = food.Count("count", spec.food_count, 0, kMaxFood);
-  spec.food_radius = food.Number("radius", spec.food_radius, kPositive);
-  spec.food_value = food.Number("value", spec.food_value, kPositive);
+  spec.food_count = food.Count("count", spec.food_count);
+  spec.food_radius = food.Number("radius", spec.food_radius);
+  spec.food_value = food.Number("value", spec.food_value);
   spec.regrow = food.Choice(
       "regrow", spec.regrow,
       {RegrowRule::kFixedDelay, RegrowRule::kActiveRobots, RegrowRule::kHarvestFraction},
       RegrowRuleName);
-  spec.regrow_delay = food.Count("regrow_delay", spec.regrow_delay, 1);
-  spec.regrow_threshold = food.Count("regrow_threshold", spec.regrow_threshold, 0);
-  spec.regrow_slope = food.Number("regrow_slope", spec.regrow_slope, kAnyFinite);
-  spec.regrow_offset = food.Number("regrow_offset", spec.regrow_offset, kAnyFinite);
-  spec.lag_max = food.Count("lag_max", spec.lag_max, 1);
+  spec.regrow_delay = food.Count("regrow_delay", spec.regrow_delay);
+  spec.regrow_threshold = food.Count("regrow_threshold", spec.regrow_threshold);
+  spec.regrow_slope = food.Number("regrow_slope", spec.regrow_slope);
+  spec.regrow_offset = food.Number("regrow_offset", spec.regrow_offset);
+  spec.lag_max = food.Count("lag_max", spec.lag_max);
 }
 
 void ReadEnergy(const TableReader& energy, ScenarioSpec& spec) {
   energy.CheckKeys({"enabled", "from_generation", "max", "initial", "per_step", "revival",
                     "harvest", "fixed_cost", "death", "refill", "maturity_steps"});
   spec.energy_enabled = energy.Flag("enabled", spec.energy_enabled);
-  spec.energy_from_generation = energy.Count("from_generation", spec.energy_from_generation, 0);
-  spec.energy_max = energy.Number("max", spec.energy_max, kPositive);
-  spec.energy_initial = energy.Number("initial", spec.energy_initial, kPositive);
+  spec.energy_from_generation = energy.Count("from_generation", spec.energy_from_generation);
+  spec.energy_max = energy.Number("max", spec.energy_max);
+  spec.energy_initial = energy.Number("initial", spec.energy_initial);
   CheckOrder(energy, "initial", spec.energy_initial, "max", spec.energy_max);
-  spec.energy_per_step = energy.Number("per_step", spec.energy_per_step, kNonNegative);
-  spec.energy_revival = energy.Number("revival", spec.energy_revival, kPositive);
+  spec.energy_per_step = energy.Number("per_step", spec.energy_per_step);
+  spec.energy_revival = energy.Number("revival", spec.energy_revival);
   spec.harvest = energy.Choice("harvest", spec.harvest,
                                {HarvestMode::kWhole, HarvestMode::kFraction, HarvestMode::kFixedCost},
                                HarvestModeName);
-  spec.fixed_cost = energy.Number("fixed_cost", spec.fixed_cost, kNonNegative);
+  spec.fixed_cost = energy.Number("fixed_cost", spec.fixed_cost);
   spec.death = energy.Choice("death", spec.death,
                              {DeathRule::kWaitForGenome, DeathRule::kDeafThenListen},
                              DeathRuleName);
   spec.refill = energy.Choice("refill", spec.refill, {RefillRule::kOnRevival, RefillRule::kAtDeath},
                               RefillRuleName);
-  spec.energy_maturity_steps = energy.Count("maturity_steps", spec.energy_maturity_steps, 0);
+  spec.energy_maturity_steps = energy.Count("maturity_steps", spec.energy_maturity_steps);
 }
 
 void ReadPressure(const TableReader& pressure, ScenarioSpec& spec) {
   pressure.CheckKeys({"start_step", "every", "increment"});
   spec.pressure_start_step = pressure.Step("start_step", spec.pressure_start_step);
-  spec.pressure_every = pressure.Count("every", spec.pressure_every, 1);
-  spec.pressure_increment = pressure.Count("increment", spec.pressure_increment, 0);
+  spec.pressure_every = pressure.Count("every", spec.pressure_every);
+  spec.pressure_increment = pressure.Count("increment", spec.pressure_increment);
 }
 
 void ReadRun(const TableReader& run, ScenarioSpec& spec) {
   run.CheckKeys({"generations", "checkpoint_every", "stop_at_extinction"});
-  spec.generations = run.Count("generations", spec.generations, 1);
-  spec.checkpoint_every = run.Count("checkpoint_every", spec.checkpoint_every, 0);
+  spec.generations = run.Count("generations", spec.generations);
+  spec.checkpoint_every = run.Count("checkpoint_every", spec.checkpoint_every);
   spec.stop_at_extinction = run.Flag("stop_at_extinction", spec.stop_at_extinction);
 }
 

@@ -96,7 +96,7 @@ TOML
 check "a sweep with a failing point exits 1" test $? = 1
 check "the failing point is reported with its parameters" \
   grep -q "failed (point 1: robots.count=20,medea.radio_radius=-1.0, seed 1)" "$tmp/bad.err"
-check "the report gives the run's error" grep -q "medea.radio_radius: expected a number >= 0, got -1" "$tmp/bad.err"
+check "the report gives the run's error" grep -q "medea.radio_radius: expected a number in \[0, 2000000\], got -1" "$tmp/bad.err"
 check "the report gives the stderr file" grep -q "stderr: .*seed-2/stderr.log" "$tmp/bad.err"
 check "the other point completed" \
   test "$(find "$tmp/bad/runs" -path '*radio_radius=32.0*' -name outcome.csv | wc -l)" = 2

@@ -1,0 +1,119 @@
+#include "scenario/scenario_keys.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace medea {
+namespace {
+
+constexpr double kMaxCount = std::numeric_limits<std::uint32_t>::max();
+// Lengths in px: the arena's side bounds everything that lies in it.
+constexpr double kMaxLength = 1e6;
+// The radio may reach across the largest arena's diagonal (a "global" radio).
+constexpr double kMaxRadio = 2e6;
+// Energies, sigmas and regrow terms have no natural limit; beyond this they mean nothing.
+constexpr double kMaxMagnitude = 1e9;
+// A step number: 1e15 steps is 1e18 time units, well inside int64.
+constexpr double kMaxStep = 1e15;
+
+constexpr NumericKey Number(std::string_view path, double min, bool min_inclusive, double max,
+                            bool max_inclusive = true) {
+  return NumericKey{path, KeyType::kNumber, min, min_inclusive, max, max_inclusive};
+}
+constexpr NumericKey Length(std::string_view path) { return Number(path, 0, false, kMaxLength); }
+constexpr NumericKey Magnitude(std::string_view path, bool zero_allowed) {
+  return Number(path, 0, zero_allowed, kMaxMagnitude);
+}
+constexpr NumericKey Integer(std::string_view path, double min, double max = kMaxCount) {
+  return NumericKey{path, KeyType::kInteger, min, true, max, true};
+}
+
+constexpr NumericKey kKeys[] = {
+    Length("world.width"),
+    Length("world.height"),
+    Length("world.obstacle.thickness"),
+    Integer("robots.count", 1, 100000),
+    Length("robots.radius"),
+    Length("robots.sensor_range"),
+    Length("robots.v_max"),
+    Number("robots.w_max_deg", 0, false, 180),
+    Integer("controller.hidden", 0, 10000),
+    Integer("medea.lifetime", 1),
+    Number("medea.radio_radius", 0, true, kMaxRadio),
+    Magnitude("medea.sigma_initial", false),
+    Magnitude("medea.sigma_min", false),
+    Magnitude("medea.sigma_max", false),
+    Number("medea.alpha", 0, true, 1, false),
+    Integer("medea.tournament_size", 1),
+    Integer("medea.max_list_size", 0),
+    Integer("medea.restart_after_inactive_generations", 0),
+    Number("clock.period_drift", 0, true, 0.5, false),
+    Integer("sun.switch_every_generations", 0),
+    Integer("food.count", 0, 10000000),
+    Length("food.radius"),
+    Magnitude("food.value", false),
+    Integer("food.regrow_delay", 1),
+    Integer("food.regrow_threshold", 0),
+    Number("food.regrow_slope", -kMaxMagnitude, true, kMaxMagnitude),
+    Number("food.regrow_offset", -kMaxMagnitude, true, kMaxMagnitude),
+    Integer("food.lag_max", 1),
+    Integer("energy.from_generation", 0),
+    Magnitude("energy.max", false),
+    Magnitude("energy.initial", false),
+    Magnitude("energy.per_step", true),
+    Magnitude("energy.revival", false),
+    Magnitude("energy.fixed_cost", true),
+    Integer("energy.maturity_steps", 0),
+    NumericKey{"pressure.start_step", KeyType::kStep, 0, true, kMaxStep, true},
+    Integer("pressure.every", 1),
+    Integer("pressure.increment", 0),
+    Integer("run.generations", 1),
+    Integer("run.checkpoint_every", 0),
+};
+
+// The nearest values inside an exclusive bound: a millionth of the range's scale.
+double Inside(double bound, double toward) {
+  const double scale = std::max({std::fabs(bound), std::fabs(toward), 1.0});
+  return bound + (toward > bound ? 1 : -1) * scale * 1e-6;
+}
+
+}  // namespace
+
+bool NumericKey::Contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  const bool above = min_inclusive ? x >= min : x > min;
+  const bool below = max_inclusive ? x <= max : x < max;
+  return above && below;
+}
+
+std::string NumericKey::Expected() const {
+  if (type != KeyType::kNumber) return fmt::format("an integer in [{}, {}]", min, max);
+  return fmt::format("a number in {}{}, {}{}", min_inclusive ? "[" : "(", min, max,
+                     max_inclusive ? "]" : ")");
+}
+
+double NumericKey::Lowest() const {
+  if (min_inclusive) return min;
+  return type == KeyType::kNumber ? Inside(min, max) : min + 1;
+}
+
+double NumericKey::Highest() const {
+  if (max_inclusive) return max;
+  return type == KeyType::kNumber ? Inside(max, min) : max - 1;
+}
+
+std::span<const NumericKey> ScenarioNumericKeys() { return kKeys; }
+
+const NumericKey& NumericKeyOf(std::string_view path) {
+  for (const NumericKey& key : kKeys) {
+    if (key.path == path) return key;
+  }
+  throw std::logic_error(fmt::format("scenario key {} is not in the table of numeric keys", path));
+}
+
+}  // namespace medea
