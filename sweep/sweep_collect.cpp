@@ -4,8 +4,11 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
 
 #include "replay/genealogy_summary.h"
@@ -51,6 +54,42 @@ Result<RunTables> ReadRun(const std::filesystem::path& dir) {
 }
 
 std::string Number(double value) { return fmt::format("{}", value); }
+
+std::optional<std::int64_t> IntegerField(const std::string& text) {
+  std::int64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// A run's indicators.csv must hold a row for each generation the run went through, in order:
+// row k is generation k and ends at (k + 1) L, and the rows reach the run's end (outcome.csv's
+// end_time, rounded up to a generation's end). A table cut short, or with a row lost, would be
+// merged as a shorter run without a word.
+Result<Ok> CheckRows(const RunTables& run, const std::string& csv) {
+  const std::optional<std::int64_t> end_time = IntegerField(run.outcome[4]);
+  if (!end_time || *end_time <= 0) return Error{csv + ": its outcome.csv has no end_time"};
+  std::int64_t lifetime = 0;
+  for (std::size_t k = 0; k < run.lines.size(); ++k) {
+    const std::vector<std::string> fields = SplitCsvLine(run.lines[k]);
+    const std::optional<std::int64_t> generation = fields.size() > 1 ? IntegerField(fields[0]) : std::nullopt;
+    const std::optional<std::int64_t> row_end = fields.size() > 1 ? IntegerField(fields[1]) : std::nullopt;
+    if (k == 0 && row_end) lifetime = *row_end;
+    const auto index = static_cast<std::int64_t>(k);
+    if (!generation || !row_end || *generation != index || lifetime <= 0 ||
+        *row_end != (index + 1) * lifetime) {
+      return Error{fmt::format("{}:{}: expected the row of generation {}, ending at {}", csv, k + 2,
+                               k, (index + 1) * lifetime)};
+    }
+  }
+  const std::int64_t expected = lifetime > 0 ? (*end_time + lifetime - 1) / lifetime : 1;
+  if (static_cast<std::int64_t>(run.lines.size()) != expected) {
+    return Error{fmt::format("{}: {} rows, but the run ended at time {} (outcome.csv), after {} "
+                             "generations: the table is damaged; run it again",
+                             csv, run.lines.size(), *end_time, expected)};
+  }
+  return Ok{};
+}
 
 // The two tables being written, and what goes before each row: the sweep's parameters and seed.
 class Collector {
@@ -163,6 +202,10 @@ bool Collector::Add(const PointsRow& row) {
     err_ << "medea collect: " << run.error() << "\n";
     return false;
   }
+  if (Result<Ok> rows = CheckRows(*run, (dir / kRunIndicatorsName).string()); !rows) {
+    err_ << "medea collect: " << rows.error() << "\n";
+    return false;
+  }
   if (!WriteHeaders(*run, dir)) return false;
   std::string prefix;
   for (const std::string& v : row.values) prefix += CsvField(v) + ",";
@@ -201,7 +244,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
   std::vector<std::string> incomplete;
   std::uint64_t collected = 0;
   for (const PointsRow& row : rows) {
-    if (!RunIsComplete((std::filesystem::path(options.dir) / row.dir).string())) {
+    if (!SweepRunIncomplete((std::filesystem::path(options.dir) / row.dir).string(), row.seed).empty()) {
       incomplete.push_back(row.dir);
       continue;
     }

@@ -9,8 +9,10 @@
 //                mrca_theoretical_generations = time back / lifetime), from run.mlog.
 //
 // Rows are in (point, seed) order whatever order the runs finished in, so the tables of a sweep
-// run locally, resumed, or on a cluster are byte-identical. Runs that are not complete are left
-// out and named on stderr.
+// run locally, resumed, or on a cluster are byte-identical. Runs that are not complete
+// (SweepRunIncomplete: a process that did not exit 0, a log without its trailer or of another
+// seed or scenario) are left out and named on stderr. A complete run whose indicators.csv lacks
+// a generation's row (against its outcome.csv's end time) stops collect with exit 1.
 #pragma once
 
 #include <iosfwd>
@@ -28,7 +30,7 @@ struct CollectOptions {
 };
 
 // Returns 0 on success (even with incomplete runs left out), 1 if a file cannot be read or
-// written or no run is complete, 2 if DIR is not a sweep directory.
+// written, a run's table is damaged, or no run is complete, 2 if DIR is not a sweep directory.
 int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace medea

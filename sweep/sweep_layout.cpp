@@ -30,6 +30,27 @@ bool RunMatches(const SweepSpec& spec, const SweepRun& run, const std::string& r
          header.scenario_hash == ScenarioTextHash(CanonicalScenarioText(*scenario));
 }
 
+std::string SweepRunIncomplete(const std::string& run_dir, std::uint64_t seed) {
+  const std::filesystem::path dir(run_dir);
+  Result<std::string> exit_text = ReadTextFile((dir / kRunExitName).string());
+  if (!exit_text) return "its process has not ended";
+  const std::string status = exit_text->substr(0, exit_text->find_last_not_of(" \t\r\n") + 1);
+  if (status != "exit 0") return "its process ended with " + status;
+  if (!RunIsComplete(run_dir)) return "its log has no trailer or it has no outcome.csv";
+  Result<std::unique_ptr<LogReader>> reader = LogReader::Open((dir / kRunLogName).string());
+  Result<std::string> scenario = ReadTextFile((dir / kRunScenarioName).string());
+  if (!reader || !scenario) return "its log or scenario.toml cannot be read";
+  const LogHeader& header = (*reader)->header();
+  if (header.seed != seed) return fmt::format("its log is of seed {}, not {}", header.seed, seed);
+  if (header.engine_version != kEngineVersion) {
+    return "its log was written by medea " + header.engine_version;
+  }
+  if (header.scenario_hash != ScenarioTextHash(*scenario)) {
+    return "its log is of another scenario than its scenario.toml";
+  }
+  return "";
+}
+
 namespace {
 
 // Writes through a temporary file and a rename, so that a reader (another SLURM task starting

@@ -10,10 +10,14 @@
 //        exit                      "exit N" or "signal N", written when it ends
 //   OUT/slurm/                     the batch script, the job id and the tasks' output
 //
-// A run is complete as runs/run_directory.h says (RunIsComplete: its run.mlog ends with its
-// trailer and outcome.csv is there); anything else in its directory is re-run from scratch.
+// A run of a sweep is complete only when its process exited 0 (its `exit` marker says so), its
+// files are complete as runs/run_directory.h says (RunIsComplete: run.mlog ends with its trailer
+// and outcome.csv is there), and its log's header matches the run (SweepRunIncomplete). A run
+// killed by a signal once its files were written is not complete. Anything else in its directory
+// is re-run from scratch.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +41,11 @@ inline constexpr const char* kRunExitName = "exit";
 struct SweepSpec;
 struct SweepRun;
 bool RunMatches(const SweepSpec& spec, const SweepRun& run, const std::string& run_dir);
+
+// Why the run in `run_dir` is not complete, or "" if it is: its `exit` marker must say "exit 0",
+// RunIsComplete must hold, and its log's header must be this medea's, for `seed`, and for the
+// scenario.toml the run wrote beside it.
+std::string SweepRunIncomplete(const std::string& run_dir, std::uint64_t seed);
 
 // Creates OUT, writes points.csv and the copy of the sweep file. Fails if OUT holds the copy of
 // a different sweep file (a resumed sweep must be the same sweep).

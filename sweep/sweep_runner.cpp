@@ -157,11 +157,12 @@ void LocalSweep::Select(const std::vector<SweepRun>& runs) {
     if (run.index % options_.tasks != options_.task) continue;
     ++result_.selected;
     const std::string dir = (root_ / run.dir).string();
-    if (RunIsComplete(dir) && RunMatches(spec_, run, dir)) {
+    const bool complete = SweepRunIncomplete(dir, run.seed).empty();
+    if (complete && RunMatches(spec_, run, dir)) {
       ++result_.skipped;
       continue;
     }
-    if (RunIsComplete(dir)) {
+    if (complete) {
       fmt::print(err_, "sweep: {}: complete but made by another medea or scenario: running it again\n",
                  run.dir);
     }
@@ -225,7 +226,8 @@ void LocalSweep::Reap(pid_t pid, int status) {
   WriteMarker(dir / kRunExitName, StatusText(status));
   finished_seconds_ += std::chrono::duration<double>(Clock::now() - r.start).count();
   ++finished_;
-  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && RunIsComplete(dir.string());
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
+                  SweepRunIncomplete(dir.string(), r.run->seed).empty();
   if (ok) {
     ++result_.done;
   } else {

@@ -1,7 +1,5 @@
 #include "sweep/sweep_status.h"
 
-#include <signal.h>
-
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -9,6 +7,7 @@
 #include <fstream>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "runs/scenario_files.h"
 #include "sweep/child_process.h"
@@ -71,10 +70,38 @@ Result<PointsTable> ReadPointsTable(const std::string& sweep_dir) {
   return table;
 }
 
-RunStatus StatusOfRun(const std::string& run_dir, bool queue_active) {
+bool RunProcessRuns(long pid, const std::string& run_dir) {
+  if (pid <= 0) return false;
+  const std::filesystem::path proc = std::filesystem::path("/proc") / std::to_string(pid);
+  // /proc/PID/stat: "PID (COMM) STATE ...", COMM may hold spaces and parentheses.
+  Result<std::string> stat = ReadTextFile((proc / "stat").string());
+  if (!stat) return false;
+  const std::size_t paren = stat->rfind(')');
+  if (paren == std::string::npos || paren + 2 >= stat->size()) return false;
+  const char state = (*stat)[paren + 2];
+  if (state == 'Z' || state == 'X' || state == 'x') return false;
+  // The run's process was started with --out RUN_DIR: one argument ends with the run's own
+  // two folders (runs/<point>/seed-<n>), however the sweep directory was spelt.
+  const std::filesystem::path dir(run_dir);
+  const std::string tail = (dir.parent_path().filename() / dir.filename()).string();
+  Result<std::string> cmdline = ReadTextFile((proc / "cmdline").string());
+  if (!cmdline) return false;
+  std::size_t start = 0;
+  while (start < cmdline->size()) {
+    std::size_t end = cmdline->find('\0', start);
+    if (end == std::string::npos) end = cmdline->size();
+    const std::string_view arg(cmdline->data() + start, end - start);
+    if (arg.size() >= tail.size() && arg.substr(arg.size() - tail.size()) == tail) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+RunStatus StatusOfRun(const std::string& run_dir, std::uint64_t seed, bool queue_active) {
   const std::filesystem::path dir(run_dir);
   RunStatus status;
-  if (RunIsComplete(run_dir)) {
+  const std::string incomplete = SweepRunIncomplete(run_dir, seed);
+  if (incomplete.empty()) {
     status.state = RunState::kDone;
     return status;
   }
@@ -84,6 +111,7 @@ RunStatus StatusOfRun(const std::string& run_dir, bool queue_active) {
     if (text == "interrupted") return status;  // missing: to be run again
     status.state = RunState::kFailed;
     std::string last = LastLine((dir / kRunStderrName).string());
+    if (text == "exit 0") last = incomplete;  // it exited 0, but its files are not whole
     status.detail = text + ": " + (last.empty() ? "(nothing on stderr)" : last) +
                     "\n  stderr: " + (dir / kRunStderrName).string();
     return status;
@@ -95,7 +123,7 @@ RunStatus StatusOfRun(const std::string& run_dir, bool queue_active) {
   long pid = 0;
   words >> host >> pid;
   const bool here = host == HostName();
-  const bool alive = here ? pid > 0 && kill(static_cast<pid_t>(pid), 0) == 0 : queue_active;
+  const bool alive = here ? RunProcessRuns(pid, run_dir) : queue_active;
   if (alive) {
     status.state = RunState::kRunning;
     status.detail = "on " + host;
@@ -115,7 +143,8 @@ int SweepStatusCommand(const std::string& sweep_dir, std::ostream& out, std::ost
   std::uint64_t counts[4] = {0, 0, 0, 0};
   std::string failures;
   for (const PointsRow& row : table->rows) {
-    const RunStatus s = StatusOfRun((std::filesystem::path(sweep_dir) / row.dir).string(), queue_active);
+    const RunStatus s =
+        StatusOfRun((std::filesystem::path(sweep_dir) / row.dir).string(), row.seed, queue_active);
     ++counts[static_cast<int>(s.state)];
     if (s.state == RunState::kFailed) {
       std::string label;

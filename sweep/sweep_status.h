@@ -36,7 +36,15 @@ struct RunStatus {
   std::string detail;  // failed: "exit 2: <last stderr line>"; running: "on HOST"
 };
 
-RunStatus StatusOfRun(const std::string& run_dir, bool queue_active);
+// Done when the run is complete (SweepRunIncomplete); failed when its process ended otherwise;
+// running when its process runs: on this host, a process that is not a zombie and runs this run
+// (its command line names the run's directory); elsewhere, while the SLURM job is queued.
+RunStatus StatusOfRun(const std::string& run_dir, std::uint64_t seed, bool queue_active);
+
+// True if process `pid` of this host is running the run in `run_dir`. kill(pid, 0) is not
+// enough: it succeeds on a zombie (a run that died but was not yet reaped) and on a process that
+// took the pid of a run that ended.
+bool RunProcessRuns(long pid, const std::string& run_dir);
 
 // Prints the counts, then each failed run. Returns 0 if every run is done, 1 if not, 2 if DIR
 // is not a sweep directory.

@@ -207,6 +207,7 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
     RunDirectoryOptions options;
     options.out_dir = spec->out_dir + "/" + run.dir;
     REQUIRE(RunToDirectory(*scenario, run.seed, options).ok());
+    std::ofstream(options.out_dir + "/" + kRunExitName) << "exit 0\n";  // as the runner writes
   }
   for (const SweepRun& run : runs) CHECK(RunIsComplete(spec->out_dir + "/" + run.dir));
   // The last run loses its log's tail: incomplete.

@@ -78,6 +78,72 @@ sed -i 's/^lifetime = 400/lifetime = 300/' "$tmp/base.toml"
 check "a run made from an older base scenario is run again" grep -q "running it again" "$tmp/stale.out"
 check "and the new run has the new lifetime" grep -q "lifetime = 300" "$(find "$tmp/stale/runs" -name scenario.toml)"
 
+# A run is complete only when its process exited 0, its log has its trailer, and its header
+# matches the run: files that look complete are not enough. Damage a copy of the whole sweep.
+cp -r "$tmp/whole" "$tmp/damaged"
+runs_dirs=($(find "$tmp/damaged/runs" -mindepth 2 -maxdepth 2 -type d | sort))
+echo "signal 11" > "${runs_dirs[0]}/exit"  # killed by a signal once its files were written
+"$medea" sweep status "$tmp/damaged" > "$tmp/damaged.status" 2>&1
+check "status: a run killed by a signal is failed, not done" \
+  grep -q "8 runs: 7 done, 0 running, 1 failed, 0 missing" "$tmp/damaged.status"
+check "status: the failed run's signal is named" grep -q "signal 11" "$tmp/damaged.status"
+"$medea" collect "$tmp/damaged" > /dev/null 2> "$tmp/damaged.collect"
+check "collect leaves a run killed by a signal out" \
+  grep -q "1 of 8 runs are not complete" "$tmp/damaged.collect"
+check "the collected table lacks its rows" test "$(wc -l < "$tmp/damaged/table.csv")" = 85
+"$medea" sweep "$tmp/resume.toml" --out "$tmp/damaged" --jobs 2 > "$tmp/damaged.rerun" 2>&1
+check "a resumed sweep runs a run killed by a signal again" \
+  grep -q "7 complete already, 1 to run" "$tmp/damaged.rerun"
+"$medea" collect "$tmp/damaged" > /dev/null 2>&1
+check "re-run, the tables are the uninterrupted sweep's" cmp -s "$tmp/whole/table.csv" "$tmp/damaged/table.csv"
+
+# Logs swapped between two seeds: complete files, the wrong header.
+mv "${runs_dirs[0]}/run.mlog" "$tmp/swap.mlog"
+mv "${runs_dirs[1]}/run.mlog" "${runs_dirs[0]}/run.mlog"
+mv "$tmp/swap.mlog" "${runs_dirs[1]}/run.mlog"
+"$medea" sweep status "$tmp/damaged" > "$tmp/damaged.status" 2>&1
+check "status: runs whose logs are another seed's are not done" \
+  grep -q "8 runs: 6 done, 0 running, 2 failed, 0 missing" "$tmp/damaged.status"
+check "status says whose seed the log is" grep -q "its log is of seed" "$tmp/damaged.status"
+"$medea" sweep "$tmp/resume.toml" --out "$tmp/damaged" --jobs 2 > /dev/null 2>&1
+
+# A table that lost its last row: collect refuses, naming the file.
+sed -i '$ d' "${runs_dirs[2]}/indicators.csv"
+"$medea" collect "$tmp/damaged" > /dev/null 2> "$tmp/damaged.collect"
+check "collect of a run whose table lacks its last row exits 1" test $? = 1
+check "collect names the short table" \
+  grep -q "${runs_dirs[2]}/indicators.csv: 11 rows, but the run ended at time 4800000" "$tmp/damaged.collect"
+sed -i '2 d' "${runs_dirs[2]}/indicators.csv"
+"$medea" collect "$tmp/damaged" > /dev/null 2> "$tmp/damaged.collect"
+check "collect names a row lost in the middle" \
+  grep -q "indicators.csv:2: expected the row of generation 0, ending at" "$tmp/damaged.collect"
+
+# A dead run shown as running: a zombie (ended, not reaped) keeps its pid and kill -0 succeeds
+# on it; a pid taken by another process is alive but is not the run.
+rm -f "${runs_dirs[3]}/exit" "${runs_dirs[3]}/outcome.csv"
+python3 -c 'import os, sys, time
+pid = os.fork()
+if pid == 0: os._exit(0)
+print(pid, flush=True)
+time.sleep(30)' > "$tmp/zombie.pid" &
+zombie_parent=$!
+for _ in $(seq 1 100); do [ -s "$tmp/zombie.pid" ] && break; sleep 0.05; done
+zombie=$(cat "$tmp/zombie.pid")
+sleep 0.2
+check "the test made a zombie" grep -q '^Z' <(awk '{print $3}' /proc/$zombie/stat 2> /dev/null)
+echo "$(hostname) $zombie" > "${runs_dirs[3]}/started"
+"$medea" sweep status "$tmp/damaged" > "$tmp/damaged.status" 2>&1
+check "status: a zombie run is missing, not running" \
+  grep -q "8 runs: 7 done, 0 running, 0 failed, 1 missing" "$tmp/damaged.status"
+kill "$zombie_parent" 2> /dev/null; wait "$zombie_parent" 2> /dev/null
+sleep 30 &
+other=$!
+echo "$(hostname) $other" > "${runs_dirs[3]}/started"
+"$medea" sweep status "$tmp/damaged" > "$tmp/damaged.status" 2>&1
+check "status: a pid taken by another process is not the run" \
+  grep -q "8 runs: 7 done, 0 running, 0 failed, 1 missing" "$tmp/damaged.status"
+kill "$other"; wait "$other" 2> /dev/null
+
 # A sweep in which one point has a negative radio radius.
 cat > "$tmp/bad.toml" <<TOML
 scenario = "$root/scenarios/two_suns.toml"
