@@ -138,6 +138,8 @@ void LogReader::Seek(const FrameInfo& frame) {
   status_.frames = frame.index;
   status_.events = frame.first_event;
   pos_ = frame.offset;
+  // The frame read before it ended no later than it starts (it was read in order once).
+  previous_last_time_ = frame.first_time;
 }
 
 bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
@@ -159,6 +161,15 @@ bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
     if (!decoded.ok()) return Corrupt(pos_, decoded.error());
     skipped = *decoded;
   }
+  // Frames follow each other in time (docs/log_format.md): two whole frames swapped (each
+  // intact, the trailer's counts still right) show as one that starts before the end of the
+  // one read before it.
+  if (status_.frames > 0 && frame.first_time < previous_last_time_) {
+    return Corrupt(pos_, fmt::format("frame {} starts at t={}, before frame {} ends (t={}): "
+                                     "frames out of order",
+                                     status_.frames, frame.first_time, status_.frames - 1,
+                                     previous_last_time_));
+  }
   *info = FrameInfo{.offset = pos_,
                     .size = frame.frame_size(),
                     .index = status_.frames,
@@ -167,6 +178,7 @@ bool LogReader::NextFrame(FrameInfo* info, std::vector<Event>* events) {
                     .first_time = frame.first_time,
                     .last_time = frame.last_time};
   pos_ += frame.frame_size();
+  previous_last_time_ = frame.last_time;
   ++status_.frames;
   status_.events += frame.event_count;
   status_.skipped_unknown += skipped;

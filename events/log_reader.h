@@ -6,7 +6,8 @@
 //   complete   the trailer was read and nothing follows it;
 //   truncated  the file stops early (a crash, a full disk, a copy in progress): every complete
 //              frame before the cut was read, and `offset` is where the incomplete tail starts;
-//   corrupt    a frame failed a check (checksum, length, decompression, decoding, unknown tag):
+//   corrupt    a frame failed a check (checksum, length, decompression, decoding, unknown tag,
+//              a frame that starts before the frame ahead of it ends):
 //              `offset` is where that frame starts and `message` says what was wrong. Reading
 //              stops there; the events before it are good.
 //              An I/O error while reading ends reading the same way (corrupt, at the frame being
@@ -119,6 +120,7 @@ class LogReader {
   LogHeader header_;
   LogStatus status_;
   std::uint64_t pos_ = 0;
+  Time previous_last_time_ = 0;  // of the events frame read last (checked once one was read)
 
   std::vector<std::uint8_t> compressed_;
   std::vector<std::uint64_t> message_;  // 8-byte aligned, as Cap'n Proto requires

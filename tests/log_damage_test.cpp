@@ -376,6 +376,37 @@ TEST_CASE("a missing middle frame is caught by the trailer's counts", "[log]") {
   CHECK_THAT(read->status.message, Catch::Contains("trailer counts"));
 }
 
+// Two whole frames swapped: each frame is intact and the trailer's counts still hold, but time
+// runs backwards from one frame to the next. Every way of reading the log must refuse it.
+TEST_CASE("two whole frames swapped are corrupt: frames out of order", "[log]") {
+  const SmallLog log = MakeSmallLog();
+  const FrameInfo& a = log.frames[2];
+  const FrameInfo& b = log.frames[3];
+  REQUIRE(a.offset + a.size == b.offset);
+  std::string bytes = log.bytes;
+  bytes.replace(a.offset, a.size + b.size,
+                log.bytes.substr(b.offset, b.size) + log.bytes.substr(a.offset, a.size));
+  auto read = ReadBytes(bytes, "swapped");
+  REQUIRE(read.ok());
+  CHECK(read->status.end == LogEnd::kCorrupt);
+  CHECK(read->status.offset == a.offset + b.size);  // where the earlier frame now sits
+  CHECK_THAT(read->status.message, Catch::Contains("frames out of order"));
+  // The events before it are good, and in time order.
+  REQUIRE(read->events.size() == a.first_event + b.event_count);
+  for (std::size_t i = 1; i < read->events.size(); ++i) {
+    CHECK(EventTime(read->events[i - 1]) <= EventTime(read->events[i]));
+  }
+
+  // Skipping frames (what an index and RunIsComplete do) sees it too.
+  auto reader = LogReader::Open(TempPath("swapped.medealog"));
+  REQUIRE(reader.ok());
+  FrameInfo info;
+  while ((*reader)->SkipFrame(&info)) {
+  }
+  CHECK((*reader)->status().end == LogEnd::kCorrupt);
+  CHECK_THAT((*reader)->status().message, Catch::Contains("frames out of order"));
+}
+
 TEST_CASE("bytes after the trailer are corrupt", "[log]") {
   const SmallLog log = MakeSmallLog();
   auto read = ReadBytes(log.bytes + std::string(3, 'x'));

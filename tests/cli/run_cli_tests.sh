@@ -117,6 +117,28 @@ check "--no-log removes a stale run.mlog of an earlier run" test ! -e "$tmp/nolo
 run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --out "$tmp/same" --quiet
 check "the same run gives a byte-identical log" cmp -s "$tmp/ok/run.mlog" "$tmp/same/run.mlog"
 
+# Two whole frames swapped (each intact, the trailer kept): time would run backwards in dump;
+# every command refuses the log (docs/log_format.md, "Frames").
+python3 - "$tmp/ok/run.mlog" "$tmp/swapped.mlog" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+pos = 20 + struct.unpack_from("<I", data, 12)[0]
+frames = []
+while pos < len(data):
+    size = 40 + struct.unpack_from("<I", data, pos + 4)[0]
+    frames.append((pos, size))
+    pos += size
+(a, sa), (b, sb) = frames[1], frames[2]
+open(sys.argv[2], "wb").write(data[:a] + data[b:b + sb] + data[a:a + sa] + data[b + sb:])
+PY
+run dump "$tmp/swapped.mlog"
+check "dump of a log with two frames swapped exits 2" code_is 2
+check "dump says the frames are out of order" stderr_has "frames out of order"
+run verify "$tmp/swapped.mlog"
+check "verify of a log with two frames swapped fails" test "$(cat "$tmp/code")" != 0
+run genealogy "$tmp/swapped.mlog"
+check "genealogy of a log with two frames swapped exits 2" code_is 2
+
 run dump --header "$tmp/ok/run.mlog"
 check "dump exits 0" code_is 0
 check "dump --header prints the seed" stdout_has "# seed: 1"
