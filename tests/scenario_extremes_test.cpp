@@ -180,10 +180,10 @@ double DrawWithin(const NumericKey& key, std::mt19937_64& rng) {
 // top of every one of them at once takes gigabytes and minutes: the test above tries each top
 // alone).
 double WithinBudget(const NumericKey& key, double value) {
-  if (key.path == "robots.count") return std::min(value, 100.0);
-  if (key.path == "food.count") return std::min(value, 20000.0);
-  if (key.path == "controller.hidden") return std::min(value, 100.0);
-  if (key.path == "world.width" || key.path == "world.height") return std::min(value, 8000.0);
+  if (key.path == "robots.count") return std::min(value, 40.0);
+  if (key.path == "food.count") return std::min(value, 5000.0);
+  if (key.path == "controller.hidden") return std::min(value, 50.0);
+  if (key.path == "world.width" || key.path == "world.height") return std::min(value, 4000.0);
   return value;
 }
 

@@ -960,7 +960,7 @@ ScenarioSpec RandomSpec(std::mt19937_64& rng) {
 
   // Food and energy, within the parser's cross-checks (docs/scenario_format.md).
   s.energy_enabled = rng() % 3 != 0;
-  s.food_count = s.energy_enabled && rng() % 4 != 0 ? RandomCount(rng, 1, 10000000) : 0;
+  s.food_count = s.energy_enabled && rng() % 4 != 0 ? RandomCount(rng, 1, 1000000) : 0;
   s.food_radius = RandomIn(rng, 1e-3, 20.0);
   s.food_value = RandomIn(rng, 1e-3, 1e4);
   s.regrow_delay = RandomCount(rng, 1);

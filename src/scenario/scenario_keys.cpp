@@ -54,7 +54,7 @@ constexpr NumericKey kKeys[] = {
     Integer("medea.restart_after_inactive_generations", 0),
     Number("clock.period_drift", 0, true, 0.5, false),
     Integer("sun.switch_every_generations", 0),
-    Integer("food.count", 0, 10000000),
+    Integer("food.count", 0, 1000000),
     Length("food.radius"),
     Magnitude("food.value", false),
     Integer("food.regrow_delay", 1),
