@@ -157,7 +157,7 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
   if (end.stopped) return StoppedRun(outputs, end, sim, options);
   tracker->Finish();
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return FinishRun(sim, outputs, std::move(summary));
+  return FinishRun(std::move(restored->sim), outputs, std::move(summary));
 }
 
 }  // namespace medea

@@ -17,9 +17,11 @@ RunError WriteFailed(std::string message) {
   return RunError{RunFailure::kWriteFailed, std::move(message)};
 }
 
-// outcome.csv: one row saying whether the swarm survived, for sweeps to collect.
+// outcome.csv: one row saying whether the swarm survived, for sweeps to collect. It marks the run
+// complete, so it is written under a temporary name and renamed: it exists whole or not at all.
 Result<Ok> WriteOutcome(const RunSummary& summary) {
-  std::ofstream csv(summary.outcome_path, std::ios::binary);
+  const std::string temp = summary.outcome_path + ".tmp";
+  std::ofstream csv(temp, std::ios::binary);
   csv << kOutcomeCsvHeader << "\n";
   if (summary.extinction_time) {
     csv << fmt::format("extinct,{},{},{},{}\n", *summary.extinction_time,
@@ -29,7 +31,12 @@ Result<Ok> WriteOutcome(const RunSummary& summary) {
     csv << fmt::format("survived,,,{},{}\n", summary.robots_with_genome_at_end, summary.end_time);
   }
   csv.close();
-  if (!csv) return Error{"cannot write " + summary.outcome_path};
+  std::error_code ec;
+  if (csv) std::filesystem::rename(temp, summary.outcome_path, ec);
+  if (!csv || ec) {
+    std::filesystem::remove(temp, ec);
+    return Error{"cannot write " + summary.outcome_path};
+  }
   return Ok{};
 }
 
@@ -113,8 +120,8 @@ SimulateEnd Simulate(Simulation& sim, OpenOutputs& outputs, const RunDirectoryOp
   return SimulateEnd{};
 }
 
-RunResult FinishRun(const Simulation& sim, OpenOutputs& outputs, RunSummary summary) {
-  SummariseEnd(sim, &summary);
+RunResult FinishRun(std::unique_ptr<Simulation> sim, OpenOutputs& outputs, RunSummary summary) {
+  SummariseEnd(*sim, &summary);
   if (outputs.log) {
     if (Result<Ok> finished = outputs.log->Finish(); !finished) return WriteFailed(finished.error());
     summary.log_events = outputs.log->events_recorded();
@@ -122,6 +129,9 @@ RunResult FinishRun(const Simulation& sim, OpenOutputs& outputs, RunSummary summ
   }
   outputs.indicators.close();
   if (!outputs.indicators) return WriteFailed("error writing " + summary.indicators_path);
+  // The simulation and its world go before outcome.csv is written, so that a run which fails
+  // even while they are destroyed does not leave a directory that looks complete.
+  sim.reset();
   if (Result<Ok> written = WriteOutcome(summary); !written) return WriteFailed(written.error());
   return summary;
 }

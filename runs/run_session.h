@@ -50,9 +50,9 @@ struct SimulateEnd {
 SimulateEnd Simulate(Simulation& sim, OpenOutputs& outputs, const RunDirectoryOptions& options,
                      Time resumed_at);
 
-// The last steps of a run that reached its end: the log's trailer, indicators.csv closed, then
-// outcome.csv (which marks the directory complete).
-RunResult FinishRun(const Simulation& sim, OpenOutputs& outputs, RunSummary summary);
+// The last steps of a run that reached its end: the log's trailer, indicators.csv closed, the
+// simulation destroyed, then outcome.csv (which marks the directory complete).
+RunResult FinishRun(std::unique_ptr<Simulation> sim, OpenOutputs& outputs, RunSummary summary);
 
 // A run stopped by a signal: the log and indicators.csv stay as they are, without outcome.csv.
 RunResult StoppedRun(OpenOutputs& outputs, const SimulateEnd& end, const Simulation& sim,

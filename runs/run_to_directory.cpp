@@ -50,6 +50,9 @@ std::string ScenarioError(const RunDirectoryOptions& options, const std::string&
 Result<OpenOutputs> OpenRunFiles(const Simulation& sim, std::uint64_t seed,
                                  const RunDirectoryOptions& options, const RunSummary& paths) {
   OpenOutputs outputs;
+  // An outcome.csv left by an earlier run here would make this one look complete if it failed.
+  std::error_code removed;
+  std::filesystem::remove(paths.outcome_path, removed);
   const std::string canonical = CanonicalScenarioText(sim.world().spec());
   // The log is created first: if it cannot be, nothing else is written.
   if (options.write_log) {
@@ -112,7 +115,7 @@ RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
   if (end.stopped) return StoppedRun(*outputs, end, sim, options);
   tracker->Finish();
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return FinishRun(sim, *outputs, std::move(summary));
+  return FinishRun(std::move(created.value()), *outputs, std::move(summary));
 }
 
 }  // namespace medea
