@@ -3,6 +3,8 @@
 
 add_library(medea_commands STATIC
   battle_command.cpp
+  consensus_command.cpp
+  file_output.cpp
   genealogy_command.cpp
   replay_commands.cpp
   run_command.cpp
@@ -12,7 +14,7 @@ add_library(medea_commands STATIC
 medea_target_defaults(medea_commands)
 target_link_libraries(medea_commands
   PUBLIC medea_runs medea_sweep medea_view medea_engine medea_scenario medea_replay medea_replayer
-         medea_genealogy medea_log fmt::fmt)
+         medea_genealogy medea_analysis medea_log fmt::fmt)
 
 # The flags: one registration function per subcommand (cli/commands.h, main.cpp tells how to
 # add one). CLI11 is slow to compile: only these three files include it.

@@ -24,6 +24,7 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen);
 void AddBattleCommand(CLI::App& app, CommandAction& chosen);
 void AddViewCommand(CLI::App& app, CommandAction& chosen);
 void AddFrameCommand(CLI::App& app, CommandAction& chosen);
+void AddConsensusCommand(CLI::App& app, CommandAction& chosen);
 
 // cli/commands_sweep.cpp: many runs (docs/sweeps.md).
 void AddSweepCommand(CLI::App& app, CommandAction& chosen);

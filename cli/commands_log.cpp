@@ -1,4 +1,5 @@
-// The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle.
+// The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle,
+// view, frame, consensus.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -6,6 +7,7 @@
 #include <memory>
 
 #include "cli/battle_command.h"
+#include "cli/consensus_command.h"
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "cli/genealogy_command.h"
@@ -190,6 +192,27 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
       ->capture_default_str();
   cmd->callback([frame, &chosen] {
     chosen = [frame] { return FrameCommand(*frame, std::cout, std::cerr); };
+  });
+}
+
+void AddConsensusCommand(CLI::App& app, CommandAction& chosen) {
+  auto consensus = std::make_shared<ConsensusCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "consensus", "Re-run a log, checking it as it goes, and classify where its active robots\n"
+                   "stand relative to the sun: toward, away, double (two groups), misc or\n"
+                   "extinction, at the end of each sun period and of the run (docs/consensus.md).\n"
+                   "Prints a one-line verdict. Exit 0; 1 if the re-run diverges; 2 on bad input.");
+  cmd->add_option("log", consensus->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--out", consensus->out,
+                  "Write the classes as CSV (generation, class, shares per region, distances)");
+  cmd->add_option("--threshold", consensus->thresholds,
+                  "Set a threshold, e.g. --threshold near=0.2; repeatable; keys: near, far,\n"
+                  "majority, group_link, group_share, stable (docs/consensus.md)");
+  cmd->add_option("--generations", consensus->generations,
+                  "Classify at the end of these generations, comma-separated (0-based)")
+      ->delimiter(',');
+  cmd->callback([consensus, &chosen] {
+    chosen = [consensus] { return ConsensusCommand(*consensus, std::cout, std::cerr); };
   });
 }
 

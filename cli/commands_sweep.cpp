@@ -45,17 +45,22 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
 void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
   auto collect = std::make_shared<CollectOptions>();
   auto no_mrca = std::make_shared<bool>(false);
+  auto no_consensus = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "collect", "Merge a sweep's complete runs into DIR/table.csv (one row per run and generation)\n"
                  "and DIR/summary.csv (one row per run: outcome, medians of the last 10\n"
-                 "generations, generations to the MRCA); rows in (point, seed) order.");
+                 "generations, generations to the MRCA, the final consensus class); rows in\n"
+                 "(point, seed) order.");
   cmd->add_option("dir", collect->dir, "The sweep's output directory")->required();
   cmd->add_option("--out", collect->table_path, "The per-generation table (default DIR/table.csv)");
   cmd->add_option("--summary", collect->summary_path, "The per-run summary (default DIR/summary.csv)");
   cmd->add_flag("--no-mrca", *no_mrca, "Leave out the MRCA columns (they read every run.mlog)");
-  cmd->callback([collect, no_mrca, &chosen] {
-    chosen = [collect, no_mrca] {
+  cmd->add_flag("--no-consensus", *no_consensus,
+                "Leave out the consensus column (it re-runs every run.mlog: as long as the sweep)");
+  cmd->callback([collect, no_mrca, no_consensus, &chosen] {
+    chosen = [collect, no_mrca, no_consensus] {
       collect->mrca = !*no_mrca;
+      collect->consensus = !*no_consensus;
       return CollectCommand(*collect, std::cout, std::cerr);
     };
   });

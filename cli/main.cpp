@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   medea::AddBattleCommand(app, chosen);
   medea::AddViewCommand(app, chosen);
   medea::AddFrameCommand(app, chosen);
+  medea::AddConsensusCommand(app, chosen);
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);

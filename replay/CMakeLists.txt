@@ -34,6 +34,16 @@ medea_target_defaults(medea_genealogy)
 target_link_libraries(medea_genealogy
   PUBLIC medea_log medea_engine medea_scenario medea_event_vocabulary fmt::fmt Threads::Threads)
 
+# Analyses of a re-run's poses: consensus classes (medea consensus).
+add_library(medea_analysis STATIC
+  consensus.cpp
+  consensus_run.cpp
+  swarm_sampler.cpp
+)
+medea_target_defaults(medea_analysis)
+target_link_libraries(medea_analysis
+  PUBLIC medea_replayer medea_replay medea_engine fmt::fmt)
+
 # The replay page and stills (medea view, medea frame): a re-run recorded frame by frame, with
 # the viewer's page (viewer/, bundled by the build) compiled in.
 set(MEDEA_PAGE_TEMPLATE_CPP ${CMAKE_CURRENT_BINARY_DIR}/viewer_page_template.cpp)

@@ -9,7 +9,8 @@ add_library(medea_sweep STATIC
   sweep_runner.cpp
   sweep_slurm.cpp
   sweep_status.cpp
+  summary_consensus.cpp
 )
 medea_target_defaults(medea_sweep)
 target_link_libraries(medea_sweep
-  PUBLIC medea_runs medea_genealogy medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)
+  PUBLIC medea_runs medea_genealogy medea_analysis medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)

@@ -16,6 +16,7 @@
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
 #include "sweep/sweep_status.h"
+#include "sweep/summary_consensus.h"
 
 namespace medea {
 namespace {
@@ -101,6 +102,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
       summary << prefix_header << ",outcome,extinction_generation,robots_with_genome_at_end";
       for (std::size_t c = 2; c < columns.size(); ++c) summary << "," << columns[c];
       if (options.mrca) summary << ",mrca_generations,mrca_theoretical_generations";
+      if (options.consensus) summary << "," << kSummaryConsensusColumn;
       summary << "\n";
     } else if (run->header != indicator_header) {
       err << "medea collect: " << (dir / kRunIndicatorsName).string()
@@ -138,6 +140,14 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
       } else {
         summary << ",,";
       }
+    }
+    if (options.consensus) {
+      Result<std::string> consensus = FinalConsensusClass(dir.string());
+      if (!consensus) {
+        err << "medea collect: " << consensus.error() << "\n";
+        return 1;
+      }
+      summary << "," << *consensus;
     }
     summary << "\n";
     ++collected;

@@ -6,7 +6,8 @@
 //                extinction_generation, robots_with_genome_at_end, the median over the last 10
 //                generations of each indicator (under the indicator's own name), and the
 //                generations back to the MRCA of the final population (mrca_generations, and
-//                mrca_theoretical_generations = time back / lifetime), from run.mlog.
+//                mrca_theoretical_generations = time back / lifetime), from run.mlog, and
+//                the consensus class at the end of the run (consensus, sweep/summary_consensus.h).
 //
 // Rows are in (point, seed) order whatever order the runs finished in, so the tables of a sweep
 // run locally, resumed, or on a cluster are byte-identical. Runs that are not complete are left
@@ -25,6 +26,7 @@ struct CollectOptions {
   std::string table_path;    // default DIR/table.csv
   std::string summary_path;  // default DIR/summary.csv
   bool mrca = true;          // read each run.mlog for the MRCA columns
+  bool consensus = true;     // re-run each run.mlog for the consensus column
 };
 
 // Returns 0 on success (even with incomplete runs left out), 1 if a file cannot be read or

@@ -88,3 +88,8 @@ add_test(NAME layering
           "$<JOIN:$<TARGET_PROPERTY:medea_event_vocabulary,LINK_LIBRARIES>,$<COMMA>>")
 add_test(NAME layering_check_refuses_forbidden_includes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_test.sh)
+
+# Analyses of a re-run's poses and genomes: consensus classes.
+medea_test(analysis_tests
+  SOURCES consensus_test.cpp
+  LIBS medea_analysis medea_log)

@@ -237,6 +237,12 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
   CHECK(rows[0].find(",mrca_generations,mrca_theoretical_generations") != std::string::npos);
   CHECK(rows[1].rfind("20,1,survived,,", 0) == 0);
   CHECK(SplitCsvLine(rows[1]).size() == SplitCsvLine(rows[0]).size());
+  // The last column: the consensus class at the end of each run, from a re-run of its log.
+  CHECK(SplitCsvLine(rows[0]).back() == "consensus");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string cls = SplitCsvLine(rows[i]).back();
+    CHECK((cls == "toward" || cls == "away" || cls == "double" || cls == "misc" || cls == "extinction"));
+  }
 }
 
 }  // namespace medea

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Determinism across builds (README.md, "Determinism contract"): builds `medea` with gcc at -O0 and
 # with clang at -O3 -march=native (both with -ffp-contract=off, from the top CMakeLists), runs the
-# golden scenarios with each, and compares the logs byte for byte with each other and with golden/.
+# golden scenarios with each, and compares the logs byte for byte with each other and with golden/,
+# then the output of an analysis that re-runs a log (medea consensus) on a golden log, byte for
+# byte between the two builds.
 # The gcc build is limited to the 4-lane sensing kernel and the clang build picks the widest default
 # the CPU has (AVX-512 on 256-bit registers, else AVX2), so the two kernels are compared end to end.
 # The clang build has the tests too: tools/test.sh runs ctest on it after this check.
@@ -41,6 +43,24 @@ for log in "$root"/out-gcc-O0/*/run.mlog; do
     echo "cross-build: $name: gcc -O0 and clang -O3 -march=native logs are byte-identical"
   else
     echo "FAILED: cross-build: $name: the logs of gcc -O0 and clang -O3 -march=native differ" >&2
+    status=1
+  fi
+done
+
+# The analyses of a re-run, on the golden two_suns log (a second or so).
+analyses() {  # analyses BUILD: writes into $root/analyses-BUILD
+  local medea="$root/$1/cli/medea" out="$root/analyses-$1"
+  rm -rf "$out" && mkdir -p "$out"
+  "$medea" consensus golden/two_suns_20x10.mlog --generations 1,4,9 --out "$out/consensus.csv" \
+    > "$out/consensus.txt"
+}
+analyses gcc-O0 || status=1
+analyses clang-O3-native || status=1
+for file in consensus.csv consensus.txt; do
+  if cmp "$root/analyses-gcc-O0/$file" "$root/analyses-clang-O3-native/$file"; then
+    echo "cross-build: $file: identical on gcc -O0 and clang -O3 -march=native"
+  else
+    echo "FAILED: cross-build: $file differs between gcc -O0 and clang -O3 -march=native" >&2
     status=1
   fi
 done

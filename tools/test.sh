@@ -3,7 +3,7 @@
 #  1. a normal build (Release, gcc) and every Catch2 test through ctest;
 #  2. the same under AddressSanitizer and UndefinedBehaviorSanitizer;
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
-#     genealogy and battle) and the
+#     genealogy and battle; consensus) and the
 #     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
 #     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
@@ -11,7 +11,8 @@
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
 #  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
 #     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs
-#     (cross_build_check.sh), and every Catch2 test again on that clang build, so that both
+#     and identical consensus outputs (cross_build_check.sh), and every
+#     Catch2 test again on that clang build, so that both
 #     compilers' builds are tested;
 #  6. a short libFuzzer session on every reader of outside bytes (tools/fuzz.sh).
 set -euo pipefail
@@ -26,6 +27,7 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 echo "== CLI checks"
 tests/cli/run_cli_tests.sh build/cli/medea
 tests/cli/genealogy_cli_tests.sh build/cli/medea
+tests/cli/analysis_cli_tests.sh build/cli/medea
 echo "== golden files"
 tests/golden/run_golden.sh build/cli/medea
 echo "== the replay page: medea view and frame, the page's unit tests, the page in Chromium"
@@ -43,6 +45,7 @@ echo "== tests under sanitizers"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
 tests/cli/run_cli_tests.sh build-asan/cli/medea
 tests/cli/genealogy_cli_tests.sh build-asan/cli/medea
+tests/cli/analysis_cli_tests.sh build-asan/cli/medea
 tests/golden/run_golden.sh build-asan/cli/medea
 tests/cli/view_cli_tests.sh build-asan/cli/medea
 tests/sweep/run_sweep_tests.sh build-asan/cli/medea
