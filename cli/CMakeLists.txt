@@ -5,6 +5,7 @@ add_library(medea_commands STATIC
   battle_command.cpp
   consensus_command.cpp
   file_output.cpp
+  genomes_command.cpp
   genealogy_command.cpp
   replay_commands.cpp
   run_command.cpp

@@ -25,6 +25,7 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen);
 void AddViewCommand(CLI::App& app, CommandAction& chosen);
 void AddFrameCommand(CLI::App& app, CommandAction& chosen);
 void AddConsensusCommand(CLI::App& app, CommandAction& chosen);
+void AddGenomesCommand(CLI::App& app, CommandAction& chosen);
 
 // cli/commands_sweep.cpp: many runs (docs/sweeps.md).
 void AddSweepCommand(CLI::App& app, CommandAction& chosen);

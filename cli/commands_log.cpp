@@ -1,5 +1,5 @@
 // The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle,
-// view, frame, consensus.
+// view, frame, consensus, genomes.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "cli/genealogy_command.h"
+#include "cli/genomes_command.h"
 #include "cli/replay_commands.h"
 #include "cli/run_command.h"
 #include "cli/view_command.h"
@@ -213,6 +214,27 @@ void AddConsensusCommand(CLI::App& app, CommandAction& chosen) {
       ->delimiter(',');
   cmd->callback([consensus, &chosen] {
     chosen = [consensus] { return ConsensusCommand(*consensus, std::cout, std::cerr); };
+  });
+}
+
+void AddGenomesCommand(CLI::App& app, CommandAction& chosen) {
+  auto genomes = std::make_shared<GenomesCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "genomes", "Re-run a log, checking it as it goes, and map its genomes: with --pca, the\n"
+                 "living genomes of every generation on the principal components of the run's,\n"
+                 "the variance explained, the mean distance to the centroid, k-means clusters\n"
+                 "of one generation with their distance to the sun, and a figure\n"
+                 "(docs/genome_space.md). Exit 0; 1 if the re-run diverges; 2 on bad input.");
+  cmd->add_option("log", genomes->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_flag("--pca", genomes->pca, "Principal components, convergence and clusters");
+  cmd->add_option("--out", genomes->out_base,
+                  "Base of the outputs: BASE_pca.csv, BASE_variance.csv, BASE_centroid.csv,\n"
+                  "BASE_clusters.csv, BASE.png, BASE.svg (default: genomes beside the log)");
+  cmd->add_option("--clusters-at", genomes->clusters_at,
+                  "Cluster the genomes of this generation (default: the last with 2 or more)");
+  cmd->add_option("--k", genomes->k, "Clusters (default: the rule in docs/genome_space.md)");
+  cmd->callback([genomes, &chosen] {
+    chosen = [genomes] { return GenomesCommand(*genomes, std::cout, std::cerr); };
   });
 }
 

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   medea::AddViewCommand(app, chosen);
   medea::AddFrameCommand(app, chosen);
   medea::AddConsensusCommand(app, chosen);
+  medea::AddGenomesCommand(app, chosen);
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);

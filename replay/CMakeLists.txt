@@ -34,15 +34,26 @@ medea_target_defaults(medea_genealogy)
 target_link_libraries(medea_genealogy
   PUBLIC medea_log medea_engine medea_scenario medea_event_vocabulary fmt::fmt Threads::Threads)
 
-# Analyses of a re-run's poses: consensus classes (medea consensus).
+# Genome space's linear algebra, the one user of Eigen. Eigen's explicit SIMD would change the
+# order of the eigensolver's sums between builds; without it every build runs the same scalar
+# operations (genome_space.h). Eigen stays a private detail: no header of ours includes it.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(medea_genome_space STATIC genome_space.cpp)
+medea_target_defaults(medea_genome_space)
+target_compile_definitions(medea_genome_space PRIVATE EIGEN_DONT_VECTORIZE)
+target_link_libraries(medea_genome_space PUBLIC medea_common PRIVATE Eigen3::Eigen)
+
+# Analyses of a re-run's poses and genomes: consensus classes (medea consensus) and genome space
+# (medea genomes --pca).
 add_library(medea_analysis STATIC
   consensus.cpp
   consensus_run.cpp
+  genome_space_run.cpp
   swarm_sampler.cpp
 )
 medea_target_defaults(medea_analysis)
 target_link_libraries(medea_analysis
-  PUBLIC medea_replayer medea_replay medea_engine fmt::fmt)
+  PUBLIC medea_replayer medea_replay medea_engine medea_genome_space fmt::fmt)
 
 # The replay page and stills (medea view, medea frame): a re-run recorded frame by frame, with
 # the viewer's page (viewer/, bundled by the build) compiled in.

@@ -2,8 +2,8 @@
 # Determinism across builds (README.md, "Determinism contract"): builds `medea` with gcc at -O0 and
 # with clang at -O3 -march=native (both with -ffp-contract=off, from the top CMakeLists), runs the
 # golden scenarios with each, and compares the logs byte for byte with each other and with golden/,
-# then the output of an analysis that re-runs a log (medea consensus) on a golden log, byte for
-# byte between the two builds.
+# then the outputs of the analyses that re-run a log (medea consensus, medea genomes --pca: Eigen,
+# docs/genome_space.md) on a golden log, byte for byte between the two builds.
 # The gcc build is limited to the 4-lane sensing kernel and the clang build picks the widest default
 # the CPU has (AVX-512 on 256-bit registers, else AVX2), so the two kernels are compared end to end.
 # The clang build has the tests too: tools/test.sh runs ctest on it after this check.
@@ -47,16 +47,19 @@ for log in "$root"/out-gcc-O0/*/run.mlog; do
   fi
 done
 
-# The analyses of a re-run, on the golden two_suns log (a second or so).
+# The analyses of a re-run, on the golden two_suns log (a second each).
 analyses() {  # analyses BUILD: writes into $root/analyses-BUILD
   local medea="$root/$1/cli/medea" out="$root/analyses-$1"
   rm -rf "$out" && mkdir -p "$out"
   "$medea" consensus golden/two_suns_20x10.mlog --generations 1,4,9 --out "$out/consensus.csv" \
     > "$out/consensus.txt"
+  "$medea" genomes golden/two_suns_20x10.mlog --pca --out "$out/genomes" | sed "s|$out/||g" \
+    > "$out/genomes.txt"
 }
 analyses gcc-O0 || status=1
 analyses clang-O3-native || status=1
-for file in consensus.csv consensus.txt; do
+for file in consensus.csv consensus.txt genomes_pca.csv genomes_variance.csv genomes_centroid.csv \
+            genomes_clusters.csv genomes.txt; do
   if cmp "$root/analyses-gcc-O0/$file" "$root/analyses-clang-O3-native/$file"; then
     echo "cross-build: $file: identical on gcc -O0 and clang -O3 -march=native"
   else

@@ -15,8 +15,9 @@ packages=(
   zlib1g-dev chromium
   # bench/bench_view.sh times commands with /usr/bin/time
   time
-  # tests/cli/analysis_cli_tests.sh reads medea consensus's table with pandas
-  python3-pandas
+  # medea genomes --pca: the eigensolver of the genomes' covariance (replay/genome_space.cpp);
+  # tests/cli/analysis_cli_tests.sh reads its and medea consensus's tables with pandas
+  libeigen3-dev python3-pandas
 )
 # node and npm: Debian's, unless a node is already installed (its own npm comes with it).
 command -v node > /dev/null || packages+=(nodejs npm)

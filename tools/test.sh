@@ -3,7 +3,7 @@
 #  1. a normal build (Release, gcc) and every Catch2 test through ctest;
 #  2. the same under AddressSanitizer and UndefinedBehaviorSanitizer;
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
-#     genealogy and battle; consensus) and the
+#     genealogy and battle; consensus and genomes --pca) and the
 #     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
 #     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
@@ -11,7 +11,7 @@
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
 #  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
 #     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs
-#     and identical consensus outputs (cross_build_check.sh), and every
+#     and identical consensus and genomes --pca outputs (cross_build_check.sh), and every
 #     Catch2 test again on that clang build, so that both
 #     compilers' builds are tested;
 #  6. a short libFuzzer session on every reader of outside bytes (tools/fuzz.sh).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `medea consensus` as a user runs them, on a real
+# End-to-end checks of `medea consensus` and `medea genomes --pca` as a user runs them, on a real
 # short two_suns log: exit codes, one-line errors on bad input, and the files they write, read
 # back with pandas.
 #   tests/cli/analysis_cli_tests.sh PATH/TO/medea
@@ -58,5 +58,40 @@ check "an unwritable CSV leaves nothing" test ! -e "$tmp/no/such/dir/c.csv.parti
 run consensus "$tmp/commons/run.mlog"
 check "a scenario without a sun exits 2" code_is 2
 check "a scenario without a sun says so" stderr_has "the scenario has no sun"
+
+run genomes "$log" --pca --out "$tmp/g/genomes"
+check "genomes --pca exits 0" code_is 0
+check "genomes --pca prints the variance explained" stdout_has "variance explained: pc1 "
+check "genomes --pca prints the clusters" stdout_has "generation 5: k = "
+check "the figure is drawn" test -s "$tmp/g/genomes.png" -a -s "$tmp/g/genomes.svg"
+check "the tables are read by pandas" "$python" - "$tmp/g/genomes" <<'PY'
+import sys, pandas as pd
+base = sys.argv[1]
+pca = pd.read_csv(base + "_pca.csv")
+assert list(pca.columns) == ["generation", "genome", "robot", "pc1", "pc2", "pc3"]
+assert sorted(pca.generation.unique()) == list(range(6))
+var = pd.read_csv(base + "_variance.csv")
+assert abs(var.share.sum() - 1) < 1e-9 and (var.variance.diff().dropna() <= 0).all()
+cen = pd.read_csv(base + "_centroid.csv")
+assert list(cen.living) == list(pca.groupby("generation").size())
+clu = pd.read_csv(base + "_clusters.csv")
+assert (clu.generation == 5).all() and len(clu) == (pca.generation == 5).sum()
+assert clu.sun_distance.notna().all()
+PY
+
+"$medea" run scenarios/two_suns.toml --generations 1 --set robots.count=1 --out "$tmp/one" \
+  --quiet > /dev/null
+run genomes "$tmp/one/run.mlog" --pca --out "$tmp/one/g"
+check "--pca with fewer than 2 living genomes exits 2" code_is 2
+check "--pca with fewer than 2 living genomes says so in one line" \
+  test "$(cat "$tmp/stderr")" = "medea genomes: $tmp/one/run.mlog: --pca: 1 living genome over the whole run; principal components need at least 2 genomes"
+check "--pca with fewer than 2 living genomes writes nothing" test ! -e "$tmp/one/g_pca.csv"
+run genomes "$log"
+check "genomes without --pca exits 2" code_is 2
+run genomes "$log" --pca --out "$tmp/g/x" --clusters-at 9
+check "--clusters-at past the end exits 2" code_is 2
+run genomes "$log" --pca --out "$tmp/g/x" --k 999
+check "--k above the genomes exits 2" code_is 2
+check "--k above the genomes says the range" stderr_has "--k 999: expected 1 to"
 
 report "analysis cli"
