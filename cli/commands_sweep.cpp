@@ -71,10 +71,16 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   CLI::App* cmd = app.add_subcommand(
       "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png and BASE.svg,\n"
               "with the data (BASE.dat) and the script (BASE.gp) beside them.");
-  cmd->add_option("table", plot->table_path, "table.csv or summary.csv from medea collect")->required();
-  cmd->add_option("--kind", plot->kind, "over-generations, success-vs-population or box")
-      ->required()->check(CLI::IsMember({"over-generations", "success-vs-population", "box"}));
-  cmd->add_option("--y", plot->y, "The indicator (a column of the table)");
+  cmd->add_option("table", plot->table_path,
+                  "table.csv or summary.csv from medea collect; final-positions: OUT/points.csv")
+      ->required();
+  cmd->add_option("--kind", plot->kind,
+                  "over-generations, success-vs-population, box or final-positions")
+      ->required()->check(CLI::IsMember(
+          {"over-generations", "success-vs-population", "box", "final-positions"}));
+  cmd->add_option("--y", plot->y,
+                  "The indicator (a column of the table); final-positions: orientation (default)\n"
+                  "or distance");
   cmd->add_option("--x", plot->x, "The x column (default: generation; robots.count for success-vs-population)");
   cmd->add_option("--group", plot->group, "One line per value of this column (success-vs-population: default medea.radio_radius)");
   cmd->add_option("--out", plot->out_base, "Base name of the figures: BASE.png, BASE.svg")->required();
@@ -83,6 +89,7 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   cmd->callback([plot, &chosen] {
     chosen = [plot] {
       if (plot->kind == "success-vs-population" && plot->y.empty()) plot->y = "outcome";
+      if (plot->kind == "final-positions" && plot->y.empty()) plot->y = "orientation";
       return PlotCommand(*plot, std::cout, std::cerr);
     };
   });

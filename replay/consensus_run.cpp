@@ -48,6 +48,8 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
   std::vector<std::uint32_t> generations = options.generations;
   const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
     const ScenarioSpec& spec = world.spec();
+    report.arena_width = spec.width;
+    report.arena_height = spec.height;
     if (spec.sun_positions.empty()) {
       report.has_sun = false;
       return Error{"the scenario has no sun: consensus classes are positions relative to it"};
@@ -72,7 +74,14 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
     return moments;
   };
   std::map<Time, SwarmPoses> poses;  // ordered: keyed by time, iterated in time order
-  const SampleCallback sample = [&poses](Time t, const Simulation& sim) { poses[t] = PosesOf(sim); };
+  const SampleCallback sample = [&](Time t, const Simulation& sim) {
+    poses[t] = PosesOf(sim);
+    const RobotTable& robots = sim.robots();
+    report.last_poses.clear();
+    for (RobotId r = 0; r < robots.count; ++r) {
+      report.last_poses.push_back({robots.position[r], robots.active[r] != 0});
+    }
+  };
   Result<SamplerOutcome> outcome = RerunAndSample(options.log_path, choose, sample);
   if (!report.has_sun && options.no_sun_is_empty) return report;
   if (!outcome) return Error{outcome.error()};

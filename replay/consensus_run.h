@@ -30,11 +30,19 @@ struct ConsensusRow {
   ConsensusMoment moment;
 };
 
+struct RobotPose {
+  Vec2 position;
+  bool active = false;
+};
+
 struct ConsensusReport {
   SamplerOutcome rerun;
   std::vector<ConsensusRow> rows;  // in time order; fewer than asked when the log is cut
   std::uint32_t generations_asked = 0;
   bool has_sun = true;  // false: the log was not re-run (no_sun_is_empty)
+  std::vector<RobotPose> last_poses;  // every robot, active or not, at the last moment sampled
+  double arena_width = 0.0;
+  double arena_height = 0.0;
 };
 
 // Fails (a message naming the log) on a log that cannot be read, a scenario without a sun, a

@@ -3,6 +3,7 @@
 add_library(medea_sweep STATIC
   child_process.cpp
   sweep_collect.cpp
+  plot_final_positions.cpp
   sweep_file.cpp
   sweep_layout.cpp
   sweep_plot.cpp

@@ -142,7 +142,7 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
       }
     }
     if (options.consensus) {
-      Result<std::string> consensus = FinalConsensusClass(dir.string());
+      Result<std::string> consensus = SummariseFinalSwarm(dir.string());
       if (!consensus) {
         err << "medea collect: " << consensus.error() << "\n";
         return 1;

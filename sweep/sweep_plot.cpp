@@ -13,6 +13,7 @@
 
 #include "replay/indicators.h"
 #include "sweep/child_process.h"
+#include "sweep/plot_final_positions.h"
 #include "sweep/sweep_file.h"
 
 namespace medea {
@@ -85,11 +86,7 @@ std::string Quoted(const std::string& text) {  // a gnuplot single-quoted string
 
 std::string Num(double v) { return fmt::format("{}", v); }
 
-struct Figure {
-  std::string data;    // BASE.dat
-  std::string setup;   // labels, ranges
-  std::string plot;    // the plot command
-};
+using Figure = PlotFigure;
 
 Result<Figure> OverGenerations(const CsvTable& t, const std::string& path, const PlotOptions& o) {
   const std::string x_name = o.x.empty() ? "generation" : o.x;
@@ -228,8 +225,11 @@ int PlotCommand(const PlotOptions& o, std::ostream& out, std::ostream& err) {
     figure = SuccessVsPopulation(*table, o.table_path, o);
   } else if (o.kind == "box") {
     figure = Box(*table, o.table_path, o);
+  } else if (o.kind == kFinalPositionsKind) {
+    figure = FinalPositionsFigure(o.table_path, o);
   } else {
-    err << "medea plot: --kind: expected over-generations, success-vs-population or box, got " << o.kind << "\n";
+    err << "medea plot: --kind: expected over-generations, success-vs-population, box or "
+           "final-positions, got " << o.kind << "\n";
     return 2;
   }
   if (!figure) {

@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "runs/run_to_directory.h"
 #include "runs/scenario_files.h"
+#include "sweep/summary_consensus.h"
 #include "sweep/sweep_collect.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
@@ -243,6 +245,37 @@ TEST_CASE("collect merges complete runs in (point, seed) order and leaves incomp
     const std::string cls = SplitCsvLine(rows[i]).back();
     CHECK((cls == "toward" || cls == "away" || cls == "double" || cls == "misc" || cls == "extinction"));
   }
+}
+
+}  // namespace medea
+
+namespace medea {
+
+TEST_CASE("final positions: orientation around the centre from +y toward +x, distance over half "
+          "the diagonal, both 0..100") {
+  const double w = 1000.0;
+  const double h = 500.0;
+  const std::vector<RobotPose> poses = {
+      {{500.0, 500.0}, true},   // +y from the centre: 0
+      {{1000.0, 250.0}, true},  // +x (east): 25
+      {{500.0, 0.0}, false},    // -y: 50
+      {{0.0, 250.0}, true},     // west: 75
+      {{1000.0, 500.0}, true},  // a corner, at the full half diagonal
+  };
+  const std::string csv = FinalPositionsCsv(poses, w, h);
+  std::istringstream lines(csv);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(SplitCsvLine(line));
+  REQUIRE(rows.size() == 6);
+  CHECK(rows[0] == std::vector<std::string>{"robot", "active", "x", "y", "orientation", "distance"});
+  CHECK(rows[1][4] == "0.0000");
+  CHECK(rows[2][4] == "25.0000");
+  CHECK(rows[3][4] == "50.0000");
+  CHECK(rows[3][1] == "0");
+  CHECK(rows[4][4] == "75.0000");
+  CHECK(std::stod(rows[5][4]) == Approx(std::atan2(500.0, 250.0) / (2 * M_PI) * 100.0).margin(1e-4));
+  CHECK(rows[5][5] == "100.0000");
+  CHECK(std::stod(rows[2][5]) == Approx(500.0 / std::hypot(500.0, 250.0) * 100.0).margin(1e-4));
 }
 
 }  // namespace medea

@@ -3,7 +3,8 @@
 #   - a sweep killed with SIGKILL after some runs finished, then resumed, gives the same merged
 #     tables as an uninterrupted sweep;
 #   - a point with an invalid parameter is reported, the other points complete, exit non-zero;
-#   - plots from a small collected table are valid PNG and SVG images of the expected size.
+#   - plots from a small collected table are valid PNG and SVG images of the expected size,
+#     the heat map of final positions included.
 #   tests/sweep/run_sweep_tests.sh PATH/TO/medea
 # Prints "N passed, M failed" and exits non-zero if anything failed.
 set -uo pipefail
@@ -143,6 +144,21 @@ check "box PNG is 1000 x 600" png_ok "$tmp/fig/box.png" 1000 600
 check "box SVG is 1000 x 600" svg_ok "$tmp/fig/box.svg" 1000 600
 check "the gnuplot script is kept beside the figure" grep -q "set terminal pngcairo" "$tmp/fig/box.gp"
 check "the figure has axis labels" grep -q "set xlabel 'robots.count'" "$tmp/fig/box.gp"
+# The heat map of final positions, from the final_positions.csv that collect wrote per run.
+check "collect writes each run's final positions" \
+  test "$(find "$tmp/whole/runs" -name final_positions.csv | wc -l)" = 8
+"$medea" plot "$tmp/whole/points.csv" --kind final-positions --y distance \
+  --out "$tmp/fig/final" > /dev/null 2>&1
+check "plot final-positions exits 0" test $? = 0
+check "final-positions PNG is 800 x 500" png_ok "$tmp/fig/final.png" 800 500
+check "final-positions SVG is 800 x 500" svg_ok "$tmp/fig/final.svg" 800 500
+check "final-positions has 20 bins per population" test "$(grep -vc '^#' "$tmp/fig/final.dat")" = 40
+check "each population's shares sum to 1" awk '!/^#/ { s[$1] += $3 } END { for (x in s) if (s[x] < 0.999 || s[x] > 1.001) exit 1 }' "$tmp/fig/final.dat"
+"$medea" plot "$tmp/whole/summary.csv" --kind final-positions --out "$tmp/fig/bad" > /dev/null 2> "$tmp/bad.err"
+check "final-positions on another table exits 2" test $? = 2
+check "final-positions on another table asks for points.csv" grep -q "expected a sweep's points.csv" "$tmp/bad.err"
+"$medea" plot "$tmp/whole/points.csv" --kind final-positions --y speed --out "$tmp/fig/bad" > /dev/null 2> "$tmp/bad.err"
+check "final-positions with another --y exits 2" test $? = 2
 PATH=/nonexistent "$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x robots.count \
   --out "$tmp/fig/nognuplot" > /dev/null 2> "$tmp/nognuplot.err"
 check "plot without gnuplot exits 1" test $? = 1
