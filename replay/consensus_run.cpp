@@ -57,6 +57,7 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
     if (generations.empty()) {
       generations = DefaultConsensusGenerations(spec.generations, spec.sun_switch_every_generations);
     }
+    if (generations.empty()) return Error{"the run has no generation to classify"};
     std::sort(generations.begin(), generations.end());
     generations.erase(std::unique(generations.begin(), generations.end()), generations.end());
     if (generations.back() >= spec.generations) {
