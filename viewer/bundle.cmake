@@ -13,7 +13,7 @@ endif()
 if(NOT DEFINED MODULES)
   # Every module after the modules it imports (checked below).
   set(MODULES
-    colours.js food.js sun.js timeline.js decode.js density.js genealogy.js links.js rays.js
+    sun.js colours.js food.js timeline.js decode.js density.js genealogy.js links.js rays.js
     robot_sprites.js arena.js charts.js tree_view.js robot_panel.js main.js)
 endif()
 

@@ -4,8 +4,25 @@
 // (a small integer) and a bucket to a colour. Sigma and energy are continuous: they are
 // quantised to RAMP_LEVELS buckets along the ramp, finer than the eye separates.
 
+import { sunTrack } from "./sun.js";
+
 export const RAMP_LEVELS = 48;
-export const COLOUR_MODES = ["state", "lineage", "sigma", "energy"];
+export const COLOUR_MODES = ["state", "lineage", "sigma", "energy", "region"];
+
+// The consensus regions of `medea consensus` (docs/consensus.md) at its default thresholds:
+// toward the sun within NEAR x its reach (its distance to the arena's farthest corner), away
+// from it beyond FAR x its reach.
+export const REGION_NEAR = 0.25;
+export const REGION_FAR = 0.75;
+const ACTIVE_STATE = 0;
+
+// 1 toward, 2 between, 3 away from a sun at (sx, sy) in a width x height arena; 0 without a sun.
+export function regionOf(x, y, sx, sy, width, height) {
+  if (Number.isNaN(sx)) return 0;
+  const reach = Math.hypot(Math.max(sx, width - sx), Math.max(sy, height - sy));
+  const d = Math.hypot(x - sx, y - sy);
+  return d <= REGION_NEAR * reach ? 1 : d >= REGION_FAR * reach ? 3 : 2;
+}
 
 export function clamp01(t) {
   return t < 0 ? 0 : t > 1 ? 1 : t;  // NaN stays NaN
@@ -110,7 +127,27 @@ export function makeColouring(mode, run) {
       },
     };
   }
+  if (mode === "region") {
+    const sun = sunTrack(meta, run.times || Float64Array.from(meta.frames.times));
+    const { width, height } = meta.arena;
+    return {
+      mode, colours: regionColours(palette),
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) {
+          const k = r * frames + frame;
+          out[r] = state[k] === ACTIVE_STATE
+            ? regionOf(run.x[k], run.y[k], sun.x[frame], sun.y[frame], width, height) : 0;
+        }
+      },
+    };
+  }
   throw new Error(`unknown colour mode ${mode}`);
+}
+
+// No region (inactive, or no sun), toward, between, away: the ramp's bright end for the sun.
+function regionColours(palette) {
+  return [palette.no_branch, rampColour(palette.ramp, 1), rampColour(palette.ramp, 0.5),
+          rampColour(palette.ramp, 0)];
 }
 
 // Legend entries: {label, colour} swatches, or {ramp, low, high} for a continuous scale.
@@ -131,6 +168,13 @@ export function legendOf(mode, run) {
       return { label, colour };
     });
     return [...entries, { label: "no branch / no genome", colour: palette.no_branch }];
+  }
+  if (mode === "region") {
+    const [none, toward, between, away] = regionColours(palette);
+    return [{ label: `toward the sun (within ${REGION_NEAR} of its reach)`, colour: toward },
+            { label: "between", colour: between },
+            { label: `away from the sun (beyond ${REGION_FAR} of its reach)`, colour: away },
+            { label: "inactive / no sun", colour: none }];
   }
   const ramp = mode === "sigma"
     ? { ramp: palette.ramp, low: `σ ${meta.sigma.min}`, high: `σ ${meta.sigma.max}`, log: true }

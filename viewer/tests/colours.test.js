@@ -1,7 +1,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { branchColour, darker, energyFraction, legendOf, makeColouring, parseHex, rampColour,
-         RAMP_LEVELS, sigmaFraction } from "../colours.js";
+         RAMP_LEVELS, regionOf, sigmaFraction } from "../colours.js";
 import { PALETTE, smallRun } from "./small_run.js";
 
 test("the ramp interpolates linearly in RGB between its stops", () => {
@@ -79,4 +79,18 @@ test("legends name the states and the branches with their top genomes", () => {
   assert.equal(labels.length, 11);
   assert.equal(labels[0], "branches 0, 10, 20");
   assert.equal(labels[3], "branches 3, 13");
+});
+
+test("the region colouring: toward, between or away from the sun of the frame", () => {
+  const run = { ...smallRun(), robots: 3, frames: 5 };
+  const [none, toward, between, away] = [PALETTE.no_branch, rampColour(PALETTE.ramp, 1),
+                                         rampColour(PALETTE.ramp, 0.5), rampColour(PALETTE.ramp, 0)];
+  // Frame 0, the east sun at (90, 25), reach 93.4: robots at x = 10, 30, 50 are 80, 60 and 40
+  // from it: away, between, between.
+  assert.deepEqual(coloursAt(run, "region", 0), [away, between, between]);
+  // Frame 3, the west sun at (10, 25): robot 0 is 4 from it, robot 1 24 (just past 0.25 x 93.4),
+  // robot 2 is listening.
+  assert.deepEqual(coloursAt(run, "region", 3), [toward, between, none]);
+  assert.equal(regionOf(50, 25, NaN, NaN, 100, 50), 0);  // no sun
+  assert.deepEqual(legendOf("region", run).map((e) => e.colour), [toward, between, away, none]);
 });
