@@ -26,6 +26,8 @@ void AddViewCommand(CLI::App& app, CommandAction& chosen);
 void AddFrameCommand(CLI::App& app, CommandAction& chosen);
 void AddExportCommand(CLI::App& app, CommandAction& chosen);
 void AddColumnsCommand(CLI::App& app, CommandAction& chosen);
+void AddConsensusCommand(CLI::App& app, CommandAction& chosen);
+void AddGenomesCommand(CLI::App& app, CommandAction& chosen);
 
 // cli/commands_sweep.cpp: many runs (docs/sweeps.md).
 void AddSweepCommand(CLI::App& app, CommandAction& chosen);

@@ -1,5 +1,5 @@
 // The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle,
-// view, frame, export and columns.
+// view, frame, export, columns, consensus and genomes.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -7,10 +7,12 @@
 #include <memory>
 
 #include "cli/battle_command.h"
+#include "cli/consensus_command.h"
 #include "cli/commands.h"
 #include "cli/export_command.h"
 #include "cli/flag_checks.h"
 #include "cli/genealogy_command.h"
+#include "cli/genomes_command.h"
 #include "cli/replay_commands.h"
 #include "cli/run_command.h"
 #include "cli/view_command.h"
@@ -265,6 +267,48 @@ void AddColumnsCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--out", options->out, "File to write (default: stdout)");
   cmd->callback([options, &chosen] {
     chosen = [options] { return ColumnsCommand(*options, std::cout, std::cerr); };
+  });
+}
+
+void AddConsensusCommand(CLI::App& app, CommandAction& chosen) {
+  auto consensus = std::make_shared<ConsensusCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "consensus", "Re-run a log, checking it as it goes, and classify where its active robots\n"
+                   "stand relative to the sun: toward, away, double (two groups), misc or\n"
+                   "extinction, at the end of each sun period and of the run (docs/consensus.md).\n"
+                   "Prints a one-line verdict. Exit 0; 1 if the re-run diverges; 2 on bad input.");
+  cmd->add_option("log", consensus->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_option("--out", consensus->out,
+                  "Write the classes as CSV (generation, class, shares per region, distances)");
+  cmd->add_option("--threshold", consensus->thresholds,
+                  "Set a threshold, e.g. --threshold near=0.2; repeatable; keys: near, far,\n"
+                  "majority, group_link, group_share, stable (docs/consensus.md)");
+  cmd->add_option("--generations", consensus->generations,
+                  "Classify at the end of these generations, comma-separated (0-based)")
+      ->delimiter(',');
+  cmd->callback([consensus, &chosen] {
+    chosen = [consensus] { return ConsensusCommand(*consensus, std::cout, std::cerr); };
+  });
+}
+
+void AddGenomesCommand(CLI::App& app, CommandAction& chosen) {
+  auto genomes = std::make_shared<GenomesCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "genomes", "Re-run a log, checking it as it goes, and map its genomes: with --pca, the\n"
+                 "living genomes of every generation on the principal components of the run's,\n"
+                 "the variance explained, the mean distance to the centroid, k-means clusters\n"
+                 "of one generation with their distance to the sun, and a figure\n"
+                 "(docs/genome_space.md). Exit 0; 1 if the re-run diverges; 2 on bad input.");
+  cmd->add_option("log", genomes->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_flag("--pca", genomes->pca, "Principal components, convergence and clusters");
+  cmd->add_option("--out", genomes->out_base,
+                  "Base of the outputs: BASE_pca.csv, BASE_variance.csv, BASE_centroid.csv,\n"
+                  "BASE_clusters.csv, BASE.png, BASE.svg (default: genomes beside the log)");
+  cmd->add_option("--clusters-at", genomes->clusters_at,
+                  "Cluster the genomes of this generation (default: the last with 2 or more)");
+  cmd->add_option("--k", genomes->k, "Clusters (default: the rule in docs/genome_space.md)");
+  cmd->callback([genomes, &chosen] {
+    chosen = [genomes] { return GenomesCommand(*genomes, std::cout, std::cerr); };
   });
 }
 

@@ -51,10 +51,12 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
 void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
   auto collect = std::make_shared<CollectOptions>();
   auto no_mrca = std::make_shared<bool>(false);
+  auto no_consensus = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "collect", "Merge a sweep's complete runs into DIR/table.csv (one row per run and generation)\n"
                  "and DIR/summary.csv (one row per run: outcome, medians of the last 10\n"
-                 "generations, generations to the MRCA); rows in (point, seed) order.");
+                 "generations, generations to the MRCA, the final consensus class); rows in\n"
+                 "(point, seed) order.");
   cmd->add_option("dir", collect->dir, "The sweep's output directory")->required();
   cmd->add_option("--out", collect->table_path, "The per-generation table (default DIR/table.csv)");
   cmd->add_option("--summary", collect->summary_path, "The per-run summary (default DIR/summary.csv)");
@@ -63,9 +65,12 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--sqlite", *sqlite,
                   "Also write the tables into one SQLite database: runs (run_id, point_id, seed,\n"
                   "every axis), generations and summary keyed by run_id, and columns");
-  cmd->callback([collect, no_mrca, sqlite, &chosen] {
-    chosen = [collect, no_mrca, sqlite] {
+  cmd->add_flag("--no-consensus", *no_consensus,
+                "Leave out the consensus column (it re-runs every run.mlog: as long as the sweep)");
+  cmd->callback([collect, no_mrca, no_consensus, sqlite, &chosen] {
+    chosen = [collect, no_mrca, no_consensus, sqlite] {
       collect->mrca = !*no_mrca;
+      collect->consensus = !*no_consensus;
       const int code = CollectCommand(*collect, std::cout, std::cerr);
       if (code != 0 || sqlite->empty()) return code;
       return CollectSqliteCommand(*collect, *sqlite, std::cout, std::cerr);
@@ -78,10 +83,16 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   CLI::App* cmd = app.add_subcommand(
       "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png and BASE.svg,\n"
               "with the data (BASE.dat) and the script (BASE.gp) beside them.");
-  cmd->add_option("table", plot->table_path, "table.csv or summary.csv from medea collect")->required();
-  cmd->add_option("--kind", plot->kind, "over-generations, success-vs-population or box")
-      ->required()->check(CLI::IsMember({"over-generations", "success-vs-population", "box"}));
-  cmd->add_option("--y", plot->y, "The indicator (a column of the table)");
+  cmd->add_option("table", plot->table_path,
+                  "table.csv or summary.csv from medea collect; final-positions: OUT/points.csv")
+      ->required();
+  cmd->add_option("--kind", plot->kind,
+                  "over-generations, success-vs-population, box or final-positions")
+      ->required()->check(CLI::IsMember(
+          {"over-generations", "success-vs-population", "box", "final-positions"}));
+  cmd->add_option("--y", plot->y,
+                  "The indicator (a column of the table); final-positions: orientation (default)\n"
+                  "or distance");
   cmd->add_option("--x", plot->x, "The x column (default: generation; robots.count for success-vs-population)");
   cmd->add_option("--group", plot->group, "One line per value of this column (success-vs-population: default medea.radio_radius)");
   cmd->add_option("--out", plot->out_base, "Base name of the figures: BASE.png, BASE.svg")->required();
@@ -90,6 +101,7 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   cmd->callback([plot, &chosen] {
     chosen = [plot] {
       if (plot->kind == "success-vs-population" && plot->y.empty()) plot->y = "outcome";
+      if (plot->kind == "final-positions" && plot->y.empty()) plot->y = "orientation";
       return PlotCommand(*plot, std::cout, std::cerr);
     };
   });

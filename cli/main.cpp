@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   medea::AddFrameCommand(app, chosen);
   medea::AddExportCommand(app, chosen);
   medea::AddColumnsCommand(app, chosen);
+  medea::AddConsensusCommand(app, chosen);
+  medea::AddGenomesCommand(app, chosen);
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);

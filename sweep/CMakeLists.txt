@@ -4,13 +4,15 @@ add_library(medea_sweep STATIC
   child_process.cpp
   collect_sqlite.cpp
   sweep_collect.cpp
+  plot_final_positions.cpp
   sweep_file.cpp
   sweep_layout.cpp
   sweep_plot.cpp
   sweep_runner.cpp
   sweep_slurm.cpp
   sweep_status.cpp
+  summary_consensus.cpp
 )
 medea_target_defaults(medea_sweep)
 target_link_libraries(medea_sweep
-  PUBLIC medea_runs medea_export medea_genealogy medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)
+  PUBLIC medea_runs medea_export medea_genealogy medea_analysis medea_replay medea_log medea_engine tomlplusplus::tomlplusplus fmt::fmt)

@@ -19,6 +19,7 @@
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
 #include "sweep/sweep_status.h"
+#include "sweep/summary_consensus.h"
 
 namespace medea {
 namespace {
@@ -116,6 +117,8 @@ class Collector {
   bool WriteHeaders(const RunTables& run, const std::filesystem::path& dir);
   void WriteSummaryRow(const std::string& prefix, const RunTables& run);
   bool WriteMrca(const std::filesystem::path& dir);
+  // The final consensus class (sweep/summary_consensus.h), from a re-run of the log.
+  bool WriteConsensus(const std::filesystem::path& dir);
 
   const CollectOptions& options_;
   std::ostream& err_;
@@ -159,6 +162,7 @@ bool Collector::WriteHeaders(const RunTables& run, const std::filesystem::path& 
   summary_ << prefix_header_ << ",outcome,extinction_generation,robots_with_genome_at_end";
   for (std::size_t c = 2; c < columns_.size(); ++c) summary_ << "," << columns_[c];
   if (options_.mrca) summary_ << ",mrca_generations,mrca_theoretical_generations";
+  if (options_.consensus) summary_ << "," << kSummaryConsensusColumn;
   summary_ << "\n";
   return true;
 }
@@ -178,6 +182,16 @@ void Collector::WriteSummaryRow(const std::string& prefix, const RunTables& run)
   for (std::size_t c = 2; c < columns_.size(); ++c) {
     summary_ << "," << (last[c].empty() ? std::string() : Number(Quantile(last[c], 0.5)));
   }
+}
+
+bool Collector::WriteConsensus(const std::filesystem::path& dir) {
+  Result<std::string> consensus = SummariseFinalSwarm(dir.string());
+  if (!consensus) {
+    err_ << "medea collect: " << consensus.error() << "\n";
+    return false;
+  }
+  summary_ << "," << *consensus;
+  return true;
 }
 
 bool Collector::WriteMrca(const std::filesystem::path& dir) {
@@ -214,6 +228,7 @@ bool Collector::Add(const PointsRow& row) {
   for (const std::string& line : run->lines) table_ << prefix << "," << line << "\n";
   WriteSummaryRow(prefix, *run);
   if (options_.mrca && !WriteMrca(dir)) return false;
+  if (options_.consensus && !WriteConsensus(dir)) return false;
   summary_ << "\n";
   return true;
 }

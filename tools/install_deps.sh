@@ -18,6 +18,9 @@ packages=(
   # medea export's SQLite databases (libsqlite3-dev); its test reads them with the real clients:
   # sqlite3, pandas, and Biopython for the Newick trees
   libsqlite3-dev sqlite3 python3-pandas python3-biopython
+  # medea genomes --pca: the eigensolver of the genomes' covariance (replay/genome_space.cpp);
+  # tests/cli/analysis_cli_tests.sh reads its and medea consensus's tables with pandas
+  libeigen3-dev
 )
 # node and npm: Debian's, unless a node is already installed (its own npm comes with it).
 command -v node > /dev/null || packages+=(nodejs npm)
