@@ -44,12 +44,16 @@ for name in synchronous asynchronous commons; do
       { wait "$pid"; } 2> /dev/null  # no "Killed" line from the shell
       code=$?
       if [ "$code" -ne 0 ]; then
+        if [ -e "$dir/outcome.csv" ]; then
+          # Killed as it exited, after outcome.csv (written last) was there: the run is complete.
+          same_files "$tmp/$name-whole" "$dir" || { bad=$((bad + 1)); echo "  $name $signal $i: complete after a kill, but the files differ" >&2; }
+          continue
+        fi
         if [ "$signal" = TERM ] && [ -e "$dir/run.mlog" ] && ! grep -q "resume with: medea run --resume $dir" "$dir.err"; then
           # Killed before the run could install its handler (while starting up), or mid-way
           # without a word: only the first is allowed, and leaves no log.
           bad=$((bad + 1)); echo "  $name $signal $i: exit $code without the resume line" >&2
         fi
-        [ -e "$dir/outcome.csv" ] && { bad=$((bad + 1)); echo "  $name $signal $i: outcome.csv after a kill" >&2; }
         "$medea" run --resume "$dir" -q > /dev/null 2> "$dir.resume.err"
         rcode=$?
         if [ "$rcode" -eq 0 ]; then
