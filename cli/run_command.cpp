@@ -124,7 +124,12 @@ int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   std::string note;
   StopOnSignals stop;
   const RunResult result = ResumeInDirectory(run, &note);
-  if (!note.empty()) err << "medea run: " << note;
+  // One line per thing noted, each named as the command's messages are.
+  for (std::size_t begin = 0, end; begin < note.size(); begin = end + 1) {
+    end = note.find('\n', begin);
+    if (end == std::string::npos) end = note.size();
+    err << "medea run: " << note.substr(begin, end - begin) << "\n";
+  }
   return ReportRun(result, options, out, err);
 }
 

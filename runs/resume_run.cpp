@@ -124,9 +124,8 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
   if (note != nullptr) {
     // Reading stopped at a damaged frame: what follows it is lost, and cut with it.
     if (index->status.end == LogEnd::kCorrupt) {
-      *note = fmt::format("{} is damaged at offset {} ({}): resuming from the last snapshot "
-                          "before it\n",
-                          log_path, index->status.offset, index->status.message);
+      *note = fmt::format("{}; resuming from the last snapshot before it\n",
+                          index->status.message);
     }
     *note += passed_over;
   }

@@ -18,11 +18,7 @@ namespace {
 
 // A run with a snapshot after every generation, dense enough to live through all 8.
 std::string RunWithSnapshots() {
-  ScenarioSpec spec = testing::SmallTwoSuns(30, 8);
-  spec.width = 400;
-  spec.height = 300;
-  spec.sun_positions = {{350.0, 150.0}, {50.0, 150.0}};
-  spec.snapshot_every = 1;
+  const ScenarioSpec spec = testing::SmallDenseTwoSuns(8, 1);
   RunDirectoryOptions options;
   options.out_dir = testing::ReplayTempPath("stretches");
   std::filesystem::remove_all(options.out_dir);

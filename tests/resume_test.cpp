@@ -26,15 +26,7 @@ std::string TempDir(const std::string& name) {
   return dir.string();
 }
 
-// Small, and dense enough to survive its 8 generations (an extinct swarm takes no snapshots).
-ScenarioSpec Scenario() {
-  ScenarioSpec spec = testing::SmallTwoSuns(30, 8);
-  spec.width = 400;
-  spec.height = 300;
-  spec.sun_positions = {{350.0, 150.0}, {50.0, 150.0}};
-  spec.snapshot_every = 2;
-  return spec;
-}
+ScenarioSpec Scenario() { return testing::SmallDenseTwoSuns(8, 2); }
 
 std::string RunWhole(const ScenarioSpec& spec, const std::string& name) {
   RunDirectoryOptions options;
@@ -112,7 +104,8 @@ TEST_CASE("a damaged snapshot is passed over for the one before it, with a note"
   std::string note;
   const RunResult resumed = Resume(dir, &note);
   REQUIRE(resumed.ok());
-  CHECK(note.find("is damaged at offset " + std::to_string(last.offset)) != std::string::npos);
+  CHECK(note.find("corrupt frame at offset " + std::to_string(last.offset)) != std::string::npos);
+  CHECK(note.find("resuming from the last snapshot before it") != std::string::npos);
   RequireSameFiles(whole, dir);
 }
 

@@ -23,6 +23,17 @@ inline ScenarioSpec SmallTwoSuns(std::uint32_t robots = 20, std::uint32_t genera
   return spec;
 }
 
+// SmallTwoSuns in a small arena, dense enough to live through a few generations (an extinct
+// swarm takes no snapshots): 30 robots in 400 x 300 px, the suns at its ends.
+inline ScenarioSpec SmallDenseTwoSuns(std::uint32_t generations, std::uint32_t snapshot_every) {
+  ScenarioSpec spec = SmallTwoSuns(30, generations);
+  spec.width = 400;
+  spec.height = 300;
+  spec.sun_positions = {{350.0, 150.0}, {50.0, 150.0}};
+  spec.snapshot_every = snapshot_every;
+  return spec;
+}
+
 // The obstacles map (scenarios/maps/obstacles.toml), inline.
 inline std::vector<ObstacleSegment> ObstacleMap() {
   const double c[14][4] = {{54, 48, 84, 93},     {19, 326, 84, 298},   {101, 122, 132, 169},
