@@ -130,7 +130,10 @@ Result<VerifyReport> VerifyLogInStretches(const std::string& log_path,
   Result<LogPlan> planned = Plan(log_path);
   if (!planned.ok()) return Error{planned.error()};
   const LogPlan& plan = *planned;
-  const auto [first, last] = Window(plan, options);
+  // Plain variables, not a structured binding: the threads' lambda captures them.
+  const std::pair<std::size_t, std::size_t> window = Window(plan, options);
+  const std::size_t first = window.first;
+  const std::size_t last = window.second;
   const std::size_t count = last - first + 1;
   std::vector<StretchResult> results(count);
   std::atomic<std::size_t> next{0};
