@@ -3,6 +3,7 @@
 add_library(medea_sweep STATIC
   child_process.cpp
   collect_sqlite.cpp
+  csv_table.cpp
   sweep_collect.cpp
   plot_final_positions.cpp
   sweep_file.cpp

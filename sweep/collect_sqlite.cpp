@@ -13,33 +13,12 @@
 #include "replay/export_sqlite.h"
 #include "replay/export_writer.h"
 #include "sweep/sweep_collect.h"
+#include "sweep/csv_table.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_status.h"
 
 namespace medea {
 namespace {
-
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-Result<CsvTable> ReadCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line)) return Error{"cannot read " + path};
-  CsvTable table;
-  table.header = SplitCsvLine(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    table.rows.push_back(SplitCsvLine(line));
-    if (table.rows.back().size() != table.header.size()) {
-      return Error{fmt::format("{}:{}: expected {} fields", path, table.rows.size() + 1,
-                               table.header.size())};
-    }
-  }
-  return table;
-}
 
 bool IsInteger(const std::string& text) {
   if (text.empty()) return false;
