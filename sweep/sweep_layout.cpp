@@ -30,6 +30,15 @@ bool RunMatches(const SweepSpec& spec, const SweepRun& run, const std::string& r
          header.scenario_hash == ScenarioTextHash(CanonicalScenarioText(*scenario));
 }
 
+bool RunResumable(const SweepSpec& spec, const SweepRun& run, const std::string& run_dir) {
+  const std::filesystem::path dir(run_dir);
+  if (!RunMatches(spec, run, run_dir)) return false;
+  Result<LogIndex> index = IndexLog((dir / kRunLogName).string());
+  if (!index || index->status.end == LogEnd::kComplete || index->snapshots.empty()) return false;
+  Result<std::string> scenario = ReadTextFile((dir / kRunScenarioName).string());
+  return scenario && *scenario == index->header.scenario_text;
+}
+
 std::string SweepRunIncomplete(const std::string& run_dir, std::uint64_t seed) {
   const std::filesystem::path dir(run_dir);
   Result<std::string> exit_text = ReadTextFile((dir / kRunExitName).string());

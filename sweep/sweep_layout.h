@@ -47,6 +47,11 @@ bool RunMatches(const SweepSpec& spec, const SweepRun& run, const std::string& r
 // scenario.toml the run wrote beside it.
 std::string SweepRunIncomplete(const std::string& run_dir, std::uint64_t seed);
 
+// Whether an incomplete run in `run_dir` can go on with `medea run --resume` rather than start
+// again: its log is of this run as RunMatches says, has no trailer, holds at least one snapshot,
+// and the scenario.toml beside it is the one its log was run from.
+bool RunResumable(const SweepSpec& spec, const SweepRun& run, const std::string& run_dir);
+
 // Creates OUT, writes points.csv and the copy of the sweep file. Fails if OUT holds the copy of
 // a different sweep file (a resumed sweep must be the same sweep).
 Result<Ok> PrepareSweepDir(const SweepSpec& spec, const std::vector<SweepRun>& runs);

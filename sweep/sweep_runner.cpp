@@ -110,6 +110,12 @@ struct Running {
   Clock::time_point start;
 };
 
+// A run to do: from scratch, or on from the last snapshot of the log a killed run left.
+struct ToDo {
+  const SweepRun* run = nullptr;
+  bool resume = false;
+};
+
 // One local sweep while it runs: the runs to do, the children running, the counts, and the
 // status line. Run() starts runs up to the job limit, reaps the ones that end and reports now
 // and then, until every run has ended or a stop signal came.
@@ -129,7 +135,7 @@ class LocalSweep {
 
  private:
   void StartRuns();
-  void Start(const SweepRun& run);
+  void Start(const ToDo& todo);
   void Reap(pid_t pid, int status);
   void ReportFailure(const SweepRun& run, int status, const std::filesystem::path& dir);
   void Report();
@@ -142,8 +148,9 @@ class LocalSweep {
   std::ostream& err_;
   const std::filesystem::path root_;
   SweepRunnerResult result_;
-  std::vector<const SweepRun*> todo_;
+  std::vector<ToDo> todo_;
   std::size_t next_ = 0;
+  std::uint64_t resumed_ = 0;  // runs of todo_ that go on from a snapshot
   std::map<pid_t, Running> running_;
   Clock::time_point start_;  // when Run() began
   Clock::time_point last_report_;
@@ -166,11 +173,15 @@ void LocalSweep::Select(const std::vector<SweepRun>& runs) {
       fmt::print(err_, "sweep: {}: complete but made by another medea or scenario: running it again\n",
                  run.dir);
     }
-    todo_.push_back(&run);
+    const bool resume = !complete && RunResumable(spec_, run, dir);
+    resumed_ += resume ? 1 : 0;
+    todo_.push_back(ToDo{&run, resume});
   }
-  fmt::print(out_, "sweep: {} runs{}: {} complete already, {} to run on {} job{}\n", result_.selected,
+  fmt::print(out_, "sweep: {} runs{}: {} complete already, {} to run{} on {} job{}\n", result_.selected,
              options_.tasks > 1 ? fmt::format(" in task {} of {}", options_.task, options_.tasks) : "",
-             result_.skipped, todo_.size(), options_.jobs, options_.jobs == 1 ? "" : "s");
+             result_.skipped, todo_.size(),
+             resumed_ > 0 ? fmt::format(" ({} from the snapshot a stopped run left)", resumed_) : "",
+             options_.jobs, options_.jobs == 1 ? "" : "s");
   out_.flush();
 }
 
@@ -192,16 +203,24 @@ void LocalSweep::Run() {
 
 void LocalSweep::StartRuns() {
   while (next_ < todo_.size() && running_.size() < options_.jobs && g_stop_signal == 0) {
-    Start(*todo_[next_++]);
+    Start(todo_[next_++]);
   }
 }
 
-void LocalSweep::Start(const SweepRun& run) {
+void LocalSweep::Start(const ToDo& todo) {
+  const SweepRun& run = *todo.run;
   const std::filesystem::path dir = root_ / run.dir;
   std::error_code ec;
-  std::filesystem::remove_all(dir, ec);  // an incomplete run starts from scratch
-  std::filesystem::create_directories(dir, ec);
-  const pid_t pid = ec ? -1 : Spawn(options_.program, RunArguments(spec_, run, dir.string()), dir);
+  if (todo.resume) {
+    std::filesystem::remove(dir / kRunExitName, ec);  // the marker of the run that was stopped
+  } else {
+    std::filesystem::remove_all(dir, ec);  // what a run left without a snapshot is of no use
+    std::filesystem::create_directories(dir, ec);
+  }
+  const std::vector<std::string> args =
+      todo.resume ? std::vector<std::string>{"run", "--resume", dir.string(), "--quiet"}
+                  : RunArguments(spec_, run, dir.string());
+  const pid_t pid = ec ? -1 : Spawn(options_.program, args, dir);
   if (pid < 0) {
     ClearStatus();
     fmt::print(err_, "medea sweep: run {} (point {}: {}, seed {}) could not start: {}\n", run.index,

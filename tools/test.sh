@@ -21,33 +21,45 @@ cd "$(dirname "$0")/.."
 tools/install_deps.sh
 
 jobs=$(nproc)
-echo "== build (gcc, Release)"
+# Each stage's heading, after the time the stage before it took (CI must stay under 30 minutes).
+suite_start=$(date +%s)
+stage_start=""
+stage() {
+  local now
+  now=$(date +%s)
+  if [ -n "$stage_start" ]; then
+    echo "   (that took $((now - stage_start)) s; $((now - suite_start)) s so far)"
+  fi
+  stage_start=$now
+  echo "== $1"
+}
+stage "build (gcc, Release)"
 tools/build.sh build
-echo "== tests"
+stage "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
-echo "== CLI checks"
+stage "CLI checks"
 tests/cli/run_cli_tests.sh build/cli/medea
 tests/cli/genealogy_cli_tests.sh build/cli/medea
 tests/cli/export_cli_tests.sh build/cli/medea
 tests/cli/tutorial_tests.sh build/cli/medea
-echo "== stop and resume: runs killed at random moments, resumed to the same bytes"
+stage "stop and resume: runs killed at random moments, resumed to the same bytes"
 tests/cli/resume_tests.sh build/cli/medea
 tests/cli/analysis_cli_tests.sh build/cli/medea
-echo "== golden files"
+stage "golden files"
 tests/golden/run_golden.sh build/cli/medea
-echo "== the replay page: medea view and frame, the page's unit tests, the page in Chromium"
+stage "the replay page: medea view and frame, the page's unit tests, the page in Chromium"
 tests/cli/view_cli_tests.sh build/cli/medea
 (cd viewer && node --test tests/)
 node tests/viewer/browser_test.mjs build/cli/medea
-echo "== sweeps"
+stage "sweeps"
 tests/sweep/run_sweep_tests.sh build/cli/medea
 tests/sweep/collect_sqlite_tests.sh build/cli/medea
-echo "== sweep through SLURM (single node on localhost)"
+stage "sweep through SLURM (single node on localhost)"
 tests/slurm/run_slurm_test.sh build/cli/medea
 
-echo "== build (gcc, AddressSanitizer + UndefinedBehaviorSanitizer)"
+stage "build (gcc, AddressSanitizer + UndefinedBehaviorSanitizer)"
 tools/build.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DMEDEA_SANITIZE=address,undefined -DMEDEA_BUILD_BENCH=OFF
-echo "== tests under sanitizers"
+stage "tests under sanitizers"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
 tests/cli/run_cli_tests.sh build-asan/cli/medea
 tests/cli/genealogy_cli_tests.sh build-asan/cli/medea
@@ -58,10 +70,10 @@ tests/cli/view_cli_tests.sh build-asan/cli/medea
 tests/sweep/run_sweep_tests.sh build-asan/cli/medea
 tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea
 
-echo "== determinism across builds (gcc -O0, clang -O3 -march=native)"
+stage "determinism across builds (gcc -O0, clang -O3 -march=native)"
 tools/cross_build_check.sh build-cross
-echo "== tests on the clang -O3 -march=native build (built by the cross-build check)"
+stage "tests on the clang -O3 -march=native build (built by the cross-build check)"
 ctest --test-dir build-cross/clang-O3-native --output-on-failure -j "$jobs"
-echo "== fuzzing the log reader and the scenario parser (clang, libFuzzer)"
+stage "fuzzing the log reader and the scenario parser (clang, libFuzzer)"
 tools/fuzz.sh build-fuzz 20
-echo "== all tests passed"
+stage "all tests passed"

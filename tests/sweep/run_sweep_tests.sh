@@ -79,6 +79,45 @@ sed -i 's/^lifetime = 400/lifetime = 300/' "$tmp/base.toml"
 check "a run made from an older base scenario is run again" grep -q "running it again" "$tmp/stale.out"
 check "and the new run has the new lifetime" grep -q "lifetime = 300" "$(find "$tmp/stale/runs" -name scenario.toml)"
 
+# A run killed mid-way after its log got a snapshot goes on from that snapshot (medea run
+# --resume), not from the start, and ends with the bytes of an uninterrupted run.
+cat > "$tmp/snap.toml" <<TOML
+scenario = "$root/scenarios/two_suns.toml"
+out = "$tmp/snap"
+generations = 150
+[seeds]
+count = 1
+first = 4
+[[axis]]
+key = "run.snapshot_every"
+values = [2]
+[[axis]]
+key = "robots.count"
+values = [20]
+TOML
+"$medea" run scenarios/two_suns.toml --seed 4 --generations 150 --set run.snapshot_every=2 \
+  --set robots.count=20 -q --out "$tmp/snap-whole" > /dev/null 2>&1
+"$medea" sweep "$tmp/snap.toml" --jobs 1 > "$tmp/snap-killed.out" 2>&1 &
+sweep_pid=$!
+snap_log=""
+for _ in $(seq 1 600); do  # until the run's log holds a few checkpoints, so a snapshot
+  snap_log=$(find "$tmp/snap/runs" -name run.mlog 2> /dev/null | head -n 1)
+  if [ -n "$snap_log" ] && [ "$("$medea" dump --kinds checkpoint "$snap_log" 2> /dev/null | wc -l)" -ge 4 ]; then
+    break
+  fi
+  sleep 0.02
+done
+{ kill -KILL "$sweep_pid"; wait "$sweep_pid"; } 2> /dev/null
+snap_dir=$(dirname "$snap_log")
+check "the sweep was killed before its run finished" test ! -e "$snap_dir/outcome.csv"
+"$medea" sweep "$tmp/snap.toml" --jobs 1 > "$tmp/snap-resumed.out" 2>&1
+check "the sweep goes on after the kill (exit 0)" test $? = 0
+check "the sweep says the run goes on from its snapshot" \
+  grep -q "1 to run (1 from the snapshot a stopped run left)" "$tmp/snap-resumed.out"
+for f in run.mlog indicators.csv outcome.csv; do
+  check "resumed from the snapshot: $f is the uninterrupted run's" cmp -s "$tmp/snap-whole/$f" "$snap_dir/$f"
+done
+
 # A run is complete only when its process exited 0, its log has its trailer, and its header
 # matches the run: files that look complete are not enough. Damage a copy of the whole sweep.
 cp -r "$tmp/whole" "$tmp/damaged"
