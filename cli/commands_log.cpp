@@ -35,6 +35,14 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
       "Go on with the stopped or killed run in DIR from its log's last snapshot, to the files\n"
       "an uninterrupted run writes (no scenario, --seed or --set: the log has them)");
   resume->excludes(scenario);
+  CLI::Option* from = cmd->add_option(
+      "--from", run->branch_from,
+      "A what-if branch of the run logged in LOG: go on from its snapshot at or before\n"
+      "generation --at, with the keys --set changes, into --out (the parent's seed)");
+  from->excludes(scenario)->excludes(resume);
+  cmd->add_option("--at", run->branch_at, "The generation a --from branch starts at")
+      ->check(IntegerOf<std::uint32_t>())
+      ->needs(from);
   cmd->add_option("--seed", run->seed, "Random seed (an integer from 0 to 2^64 - 1)")
       ->check(IntegerOf<std::uint64_t>())
       ->capture_default_str();
@@ -51,8 +59,16 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
   cmd->callback([run, no_log, cmd, &chosen] {
     chosen = [run, no_log, cmd] {
-      if (run->resume_dir.empty() && run->scenario_path.empty()) {
-        std::cerr << "medea run: a scenario file is required (or --resume DIR)\n";
+      if (run->resume_dir.empty() && run->scenario_path.empty() && run->branch_from.empty()) {
+        std::cerr << "medea run: a scenario file is required (or --resume DIR, or --from LOG)\n";
+        return 2;
+      }
+      if (!run->branch_from.empty() &&
+          (cmd->count("--at") == 0 || cmd->count("--seed") > 0 || cmd->count("--pose-every") > 0 ||
+           *no_log)) {
+        std::cerr << "medea run: --from LOG needs --at G, and takes the parent's seed and pose "
+                     "sampling and writes a log: it cannot be combined with --seed, "
+                     "--pose-every or --no-log\n";
         return 2;
       }
       if (!run->resume_dir.empty() &&

@@ -114,6 +114,15 @@ int ReportRun(const RunResult& result, const RunCommandOptions& options, std::os
   return 0;
 }
 
+// One line per thing noted, each named as the command's messages are.
+void PrintNote(const std::string& note, std::ostream& err) {
+  for (std::size_t begin = 0, end; begin < note.size(); begin = end + 1) {
+    end = note.find('\n', begin);
+    if (end == std::string::npos) end = note.size();
+    err << "medea run: " << note.substr(begin, end - begin) << "\n";
+  }
+}
+
 int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   RunDirectoryOptions run;
   run.out_dir = options.resume_dir;
@@ -124,12 +133,28 @@ int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   std::string note;
   StopOnSignals stop;
   const RunResult result = ResumeInDirectory(run, &note);
-  // One line per thing noted, each named as the command's messages are.
-  for (std::size_t begin = 0, end; begin < note.size(); begin = end + 1) {
-    end = note.find('\n', begin);
-    if (end == std::string::npos) end = note.size();
-    err << "medea run: " << note.substr(begin, end - begin) << "\n";
+  PrintNote(note, err);
+  return ReportRun(result, options, out, err);
+}
+
+int BranchCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  BranchSpec branch;
+  branch.parent_log = options.branch_from;
+  branch.at_generation = options.branch_at;
+  branch.overrides = options.overrides;
+  if (options.generations) {
+    branch.overrides.push_back(fmt::format("run.generations={}", *options.generations));
   }
+  RunDirectoryOptions run;
+  run.out_dir = options.out_dir;
+  run.on_generation = [&](const RunProgress& progress) {
+    PrintGeneration(progress, options, out, err);
+  };
+  run.stop_signal = &g_stop_signal;
+  std::string note;
+  StopOnSignals stop;
+  const RunResult result = BranchToDirectory(branch, run, &note);
+  PrintNote(note, err);
   return ReportRun(result, options, out, err);
 }
 
@@ -137,6 +162,7 @@ int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 
 int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.resume_dir.empty()) return ResumeCommand(options, out, err);
+  if (!options.branch_from.empty()) return BranchCommand(options, out, err);
   std::vector<std::string> overrides = options.overrides;
   if (options.generations) overrides.push_back(fmt::format("run.generations={}", *options.generations));
   Result<ScenarioSpec> spec = LoadScenarioFile(options.scenario_path, overrides);

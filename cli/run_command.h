@@ -14,6 +14,8 @@ namespace medea {
 struct RunCommandOptions {
   std::string scenario_path;
   std::string resume_dir;  // --resume DIR: go on with the stopped run in DIR instead
+  std::string branch_from;  // --from LOG: a what-if branch of LOG at generation branch_at
+  std::uint32_t branch_at = 0;
   std::uint64_t seed = 1;
   std::string out_dir = "out";
   std::vector<std::string> overrides;        // --set key=value

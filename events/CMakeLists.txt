@@ -27,6 +27,7 @@ add_library(medea_log STATIC
   event_codec.cpp
   frame_reading.cpp
   log_writer.cpp
+  log_hash.cpp
   log_reader.cpp
 )
 medea_target_defaults(medea_log)

@@ -279,6 +279,9 @@ void EncodeHeader(const LogHeader& header, schema::Header::Builder body) {
   body.setSeed(header.seed);
   body.setPoseEvery(header.pose_every);
   body.setProvenance(AsText(header.provenance));
+  body.setParentLogHash(header.parent_log_hash);
+  body.setBranchTime(header.branch_time);
+  body.setBranchGeneration(header.branch_generation);
 }
 
 void DecodeHeader(schema::Header::Reader body, LogHeader* header) {
@@ -288,6 +291,9 @@ void DecodeHeader(schema::Header::Reader body, LogHeader* header) {
   header->seed = body.getSeed();
   header->pose_every = body.getPoseEvery();
   header->provenance = FromText(body.getProvenance());
+  header->parent_log_hash = body.getParentLogHash();
+  header->branch_time = body.getBranchTime();
+  header->branch_generation = body.getBranchGeneration();
 }
 
 }  // namespace medea

@@ -27,6 +27,9 @@
 //                    = the snapshot's time, whose payload decompresses to a message with root
 //                    Snapshot; it follows the events frame that the checkpoint at that time closed.
 //
+//   branch        := (1.2) a log whose header names a parent log is a branch of it: its first
+//                    frame is the snapshot at the branch time, and its events begin there.
+//
 //   trailer_frame := a frame with tag kFrameTrailer, event_count 0, first/last time 0, whose
 //                    payload decompresses to a message with root Trailer. Nothing follows it.
 //
@@ -41,6 +44,8 @@
 #include <cstdint>
 #include <string>
 
+#include "common/time.h"
+
 namespace medea {
 
 // "\x8A" keeps text tools and 7-bit channels off the file; "\r\n" catches newline translation
@@ -50,7 +55,7 @@ inline constexpr std::array<std::uint8_t, 8> kMagic = {0x8A, 'm', 'e', 'd', 'e',
 // A reader accepts any minor of its own major (newer minors only add fields, event kinds and
 // frame tags, which it skips) and refuses any other major.
 inline constexpr std::uint16_t kFormatMajor = 1;
-inline constexpr std::uint16_t kFormatMinor = 1;
+inline constexpr std::uint16_t kFormatMinor = 2;
 
 inline constexpr std::size_t kMagicSize = 8;
 inline constexpr std::size_t kFileHeaderFixedSize = 20;  // magic, major, minor, length, crc
@@ -101,6 +106,12 @@ struct LogHeader {
   std::uint64_t seed = 0;
   std::uint32_t pose_every = 0;    // steps between pose samples; 0 = no poses
   std::string provenance;          // empty by default; not part of the run, diff ignores it
+  // A branch of another log (since 1.2): that log's LogFileHash (0: not a branch), and the time
+  // and generation of the snapshot it went on from, where its events begin.
+  std::uint64_t parent_log_hash = 0;
+  Time branch_time = 0;
+  std::uint32_t branch_generation = 0;
+  bool is_branch() const { return parent_log_hash != 0; }
   bool operator==(const LogHeader&) const = default;
 };
 

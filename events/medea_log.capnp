@@ -24,6 +24,10 @@ struct Header {
   seed @3 :UInt64;
   poseEvery @4 :UInt32;      # steps between pose samples; 0 = no poses
   provenance @5 :Text;       # free text, empty by default; diff ignores it
+  # (1.2) A branch (`medea run --from`): the run went on from a snapshot of another log.
+  parentLogHash @6 :UInt64;  # LogFileHash of the parent log; 0: not a branch
+  branchTime @7 :Int64;      # the parent snapshot's time, where this log's events begin
+  branchGeneration @8 :UInt32;  # that snapshot's generation (checkpoints before it)
 }
 
 # Values match the C++ enums in events/event.h.

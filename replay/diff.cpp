@@ -8,6 +8,7 @@
 #include <memory>
 #include <string_view>
 
+#include "events/log_hash.h"
 #include "replay/event_text.h"
 #include "scenario/scenario_parse.h"
 
@@ -32,20 +33,30 @@ class RawFrames {
   std::ifstream in_;
 };
 
-// The first frame at which the two logs' frames differ as bytes (or the number of frames they
-// both have, when all of those agree).
+// Where each log's comparison starts: frame and event indexes (both 0, unless one log is a
+// branch of the other: then the parent starts at its snapshot at the branch time).
+struct Start {
+  std::size_t frame_a = 0;
+  std::size_t frame_b = 0;
+  std::uint64_t event_a = 0;
+  std::uint64_t event_b = 0;
+};
+
+// The first frame (counted from the starts) at which the two logs' frames differ as bytes (or
+// the number of frames they both have from there, when all of those agree).
 std::size_t FirstDifferingFrame(const std::string& path_a, const LogIndex& a,
-                                const std::string& path_b, const LogIndex& b) {
+                                const std::string& path_b, const LogIndex& b, const Start& start) {
   RawFrames raw_a(path_a);
   RawFrames raw_b(path_b);
   std::vector<char> bytes_a;
   std::vector<char> bytes_b;
-  const std::size_t n = std::min(a.frames.size(), b.frames.size());
+  const std::size_t n = std::min(a.frames.size() - std::min(a.frames.size(), start.frame_a),
+                                 b.frames.size() - std::min(b.frames.size(), start.frame_b));
   for (std::size_t i = 0; i < n; ++i) {
-    const FrameInfo& fa = a.frames[i];
-    const FrameInfo& fb = b.frames[i];
+    const FrameInfo& fa = a.frames[start.frame_a + i];
+    const FrameInfo& fb = b.frames[start.frame_b + i];
     if (fa.size != fb.size || fa.event_count != fb.event_count ||
-        fa.first_event != fb.first_event) {
+        fa.first_event - start.event_a != fb.first_event - start.event_b) {
       return i;
     }
     if (!raw_a.Read(fa, &bytes_a) || !raw_b.Read(fb, &bytes_b) || bytes_a != bytes_b) return i;
@@ -152,6 +163,51 @@ std::string DescribeEnd(const LogStatus& s) {
   return "?";
 }
 
+// The snapshot of `index` at time t, if it has one.
+const SnapshotInfo* SnapshotAt(const LogIndex& index, Time t) {
+  for (const SnapshotInfo& s : index.snapshots) {
+    if (s.time == t) return &s;
+  }
+  return nullptr;
+}
+
+// Whether the two snapshots hold the same state; false if either does not read.
+bool SameState(const std::string& path_a, const SnapshotInfo& a, const std::string& path_b,
+               const SnapshotInfo& b) {
+  Result<std::unique_ptr<LogReader>> ra = LogReader::Open(path_a);
+  Result<std::unique_ptr<LogReader>> rb = LogReader::Open(path_b);
+  if (!ra || !rb) return false;
+  Result<SnapshotContents> ca = (*ra)->ReadSnapshot(a);
+  Result<SnapshotContents> cb = (*rb)->ReadSnapshot(b);
+  return ca && cb && ca->state == cb->state;
+}
+
+// If one log is a branch of the other: how they relate, and where each one's comparison starts.
+Result<std::optional<BranchRelation>> FindBranch(const std::string& path_a, const LogIndex& a,
+                                                 const std::string& path_b, const LogIndex& b,
+                                                 Start* start) {
+  const bool b_child = b.header.is_branch();
+  if (!b_child && !a.header.is_branch()) return std::optional<BranchRelation>{};
+  const std::string& parent_path = b_child ? path_a : path_b;
+  const LogIndex& parent = b_child ? a : b;
+  const LogIndex& child = b_child ? b : a;
+  Result<std::uint64_t> hash = LogFileHash(parent_path);
+  if (!hash) return Error{hash.error()};
+  if (*hash != child.header.parent_log_hash) return std::optional<BranchRelation>{};
+  BranchRelation relation{b_child, child.header.branch_generation, child.header.branch_time};
+  const SnapshotInfo* from = SnapshotAt(parent, relation.time);
+  if (from == nullptr || child.snapshots.empty()) {
+    return Error{fmt::format("{} is a branch of {} from step {}, but the parent has no snapshot "
+                             "there", b_child ? path_b : path_a, parent_path,
+                             relation.time / kStep)};
+  }
+  relation.same_state = SameState(parent_path, *from, b_child ? path_b : path_a,
+                                  child.snapshots.front());
+  (b_child ? start->frame_a : start->frame_b) = from->frames_before;
+  (b_child ? start->event_a : start->event_b) = from->events_before;
+  return std::optional<BranchRelation>{relation};
+}
+
 }  // namespace
 
 Result<DiffReport> DiffLogs(const std::string& path_a, const std::string& path_b,
@@ -172,17 +228,28 @@ Result<DiffReport> DiffLogs(const std::string& path_a, const std::string& path_b
   report.header_b = b.header();
   report.header_differences = HeaderDifferences(report.header_a, report.header_b);
   report.generation_time = GenerationTime(report.header_a);
+  Start start;
+  Result<std::optional<BranchRelation>> branch =
+      FindBranch(path_a, *index_a, path_b, *index_b, &start);
+  if (!branch) return Error{branch.error()};
+  report.branch = *branch;
 
   // Skip the byte-identical frames, but decode the last of them again: it gives the context
   // before the divergence and, usually, the last checkpoint that agreed.
-  const std::size_t first_differing = FirstDifferingFrame(path_a, *index_a, path_b, *index_b);
+  const std::size_t first_differing =
+      FirstDifferingFrame(path_a, *index_a, path_b, *index_b, start);
   std::uint64_t first_index = 0;
-  if (first_differing > 0) {
-    const std::size_t start = first_differing - 1;
-    a.Seek(index_a->frames[start]);
-    b.Seek(index_b->frames[start]);
-    report.frames_skipped = start;
-    report.events_skipped = index_a->frames[start].first_event;
+  if (first_differing > 0 || report.branch) {
+    const std::size_t skipped = first_differing > 0 ? first_differing - 1 : 0;
+    if (start.frame_a + skipped < index_a->frames.size()) {
+      a.Seek(index_a->frames[start.frame_a + skipped]);
+    }
+    if (start.frame_b + skipped < index_b->frames.size()) {
+      b.Seek(index_b->frames[start.frame_b + skipped]);
+    }
+    report.frames_skipped = skipped;
+    report.events_skipped =
+        skipped == 0 ? 0 : index_a->frames[start.frame_a + skipped].first_event - start.event_a;
     first_index = report.events_skipped;
   }
 
@@ -224,8 +291,20 @@ std::string FormatDiffReport(const std::string& path_a, const std::string& path_
     for (const std::string& line : r.header_differences) fmt::format_to(it, "  {}\n", line);
   }
 
+  if (r.branch) {
+    fmt::format_to(it,
+                   "branch: {} is a branch of {} from generation {} (step {}), {}; compared from "
+                   "there (events counted from the branch point)\n",
+                   r.branch->b_is_branch ? "B" : "A", r.branch->b_is_branch ? "A" : "B",
+                   r.branch->generation, r.branch->time / kStep,
+                   r.branch->same_state ? "from the parent's very state there"
+                                        : "from a state that DIFFERS from the parent's there");
+  }
   if (!r.divergence) {
-    if (r.header_differences.empty()) {
+    if (r.branch) {
+      fmt::format_to(it, "after the branch point the events are identical ({} events)",
+                     r.events_matched);
+    } else if (r.header_differences.empty()) {
       fmt::format_to(it, "identical: {} events", r.events_matched);
     } else {
       fmt::format_to(it, "the events are identical ({} events), the headers are not",
@@ -241,8 +320,9 @@ std::string FormatDiffReport(const std::string& path_a, const std::string& path_
   }
 
   const Divergence& d = *r.divergence;
-  fmt::format_to(it, "the logs agree on their first {} events ({} frames skipped as identical "
-                 "bytes)\n", r.events_matched, r.frames_skipped);
+  fmt::format_to(it, "the logs agree on their first {} events{} ({} frames skipped as identical "
+                 "bytes)\n", r.events_matched, r.branch ? " after the branch point" : "",
+                 r.frames_skipped);
   out += FormatDivergence(d, "A", "B");
   if (!d.a) fmt::format_to(it, "  A ends here: {}\n", DescribeEnd(r.status_a));
   if (!d.b) fmt::format_to(it, "  B ends here: {}\n", DescribeEnd(r.status_b));

@@ -33,16 +33,27 @@ struct CheckpointPair {
   std::optional<CheckpointEvent> b;
 };
 
+// When one log is a branch of the other (`medea run --from`): they are compared from the branch
+// point on, the parent from its snapshot there and the branch from its start.
+struct BranchRelation {
+  bool b_is_branch = true;  // B is the branch of A (else A of B)
+  std::uint32_t generation = 0;
+  Time time = 0;
+  bool same_state = false;  // the branch starts from the very state the parent's snapshot holds
+};
+
 struct DiffReport {
   LogHeader header_a;
   LogHeader header_b;
   // What differs between the headers, one line each ("seed: 1 vs 2", a scenario line, ...).
   // Provenance is ignored.
   std::vector<std::string> header_differences;
+  std::optional<BranchRelation> branch;
 
   std::uint64_t frames_skipped = 0;   // leading frames found byte-identical, not decompressed
   std::uint64_t events_skipped = 0;   // the events in them
-  std::uint64_t events_matched = 0;   // all identical leading events (skipped ones included)
+  std::uint64_t events_matched = 0;   // all identical leading events (skipped ones included),
+                                      // counted from the branch point for a branch
   std::optional<Divergence> divergence;
 
   // From the divergence on (the divergent events included), each log to its end.

@@ -126,6 +126,10 @@ std::string FormatHeader(const LogHeader& header) {
     }
     fmt::format_to(it, "# provenance: {}\n", line);
   }
+  if (header.is_branch()) {
+    fmt::format_to(it, "# branch_of: 0x{:016x} at generation {} (step {})\n",
+                   header.parent_log_hash, header.branch_generation, header.branch_time / kStep);
+  }
   out += "# scenario:\n";
   std::string_view text = header.scenario_text;
   while (!text.empty()) {

@@ -58,6 +58,7 @@ class LogRerun {
   LogRerun() = default;
 
   LogHeader header_;
+  std::string log_path_;
   std::string scenario_name_;  // how errors name the header's scenario
   std::optional<World> world_;
   std::unique_ptr<LogReader> reader_;

@@ -104,12 +104,15 @@ Result<LogPlan> Plan(const std::string& path) {
   return plan;
 }
 
+// A branch log has no stretch before its first snapshot: its events begin there.
+std::size_t FirstStretch(const LogPlan& plan) { return plan.index.header.is_branch() ? 1 : 0; }
+
 // The stretches [first, last] a window covers.
 std::pair<std::size_t, std::size_t> Window(const LogPlan& plan,
                                            const ParallelVerifyOptions& options) {
   const std::vector<SnapshotInfo>& snapshots = plan.index.snapshots;
   const Time generation = plan.world->lifetime_time();
-  std::size_t first = 0;
+  std::size_t first = FirstStretch(plan);
   std::size_t last = snapshots.size();
   for (std::size_t s = 0; s < snapshots.size(); ++s) {
     if (options.from_generation >= 0 && snapshots[s].time <= options.from_generation * generation) {
@@ -130,6 +133,9 @@ Result<VerifyReport> VerifyLogInStretches(const std::string& log_path,
   Result<LogPlan> planned = Plan(log_path);
   if (!planned.ok()) return Error{planned.error()};
   const LogPlan& plan = *planned;
+  if (plan.index.snapshots.empty() && plan.index.header.is_branch()) {
+    return Error{log_path + ": a branch log must start with the snapshot at its branch time"};
+  }
   // Plain variables, not a structured binding: the threads' lambda captures them.
   const std::pair<std::size_t, std::size_t> window = Window(plan, options);
   const std::size_t first = window.first;
@@ -157,7 +163,7 @@ Result<VerifyReport> VerifyLogInStretches(const std::string& log_path,
   VerifyReport report;
   report.header = plan.index.header;
   const std::vector<SnapshotInfo>& snapshots = plan.index.snapshots;
-  if (first > 0 || last < snapshots.size()) {
+  if (first > FirstStretch(plan) || last < snapshots.size()) {
     report.window = {first > 0 ? snapshots[first - 1].time : 0,
                      last < snapshots.size() ? snapshots[last].time : plan.world->end_time()};
   }

@@ -33,6 +33,12 @@ std::string Refusal(const std::filesystem::path& dir, const LogIndex& index) {
   if (index.status.end == LogEnd::kComplete) {
     return fmt::format("the run in {} is complete: nothing to resume", dir.string());
   }
+  if (header.is_branch()) {
+    // Its indicators.csv starts with the parent's rows, which its own log cannot give again.
+    return fmt::format("{} holds a branch of another log (from generation {}), which cannot be "
+                       "resumed: make the branch again (medea run --from PARENT --at {})",
+                       dir.string(), header.branch_generation, header.branch_generation);
+  }
   if (header.engine_version != kEngineVersion) {
     return fmt::format("{} was written by medea engine {}, this is {}: resume it with that medea",
                        (dir / kRunLogName).string(), header.engine_version, kEngineVersion);
@@ -75,24 +81,6 @@ Result<Restored> RestoreLatest(LogReader& reader, const LogIndex& index, const W
                                it->time / kStep, sim.error());
   }
   return Error{passed_over + "no snapshot of the log could be restored"};
-}
-
-// Feeds the log's events before `snapshot` to `sink` (the indicators being written again).
-Result<Ok> ReplayPrefix(const std::string& log_path, const SnapshotInfo& snapshot,
-                        EventSink& sink) {
-  Result<std::unique_ptr<LogReader>> reader = LogReader::Open(log_path);
-  if (!reader.ok()) return Error{reader.error()};
-  FrameInfo frame;
-  std::vector<Event> events;
-  std::uint64_t count = 0;
-  while (count < snapshot.events_before && (*reader)->ReadFrame(&frame, &events)) {
-    for (const Event& e : events) sink.Record(e);
-    count += events.size();
-  }
-  if (count != snapshot.events_before) {
-    return Error{fmt::format("{}: could not read the events before the snapshot", log_path)};
-  }
-  return Ok{};
 }
 
 }  // namespace

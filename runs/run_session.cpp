@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "engine/coverage_map.h"
 #include "runs/run_directory.h"
@@ -53,11 +54,28 @@ std::uint32_t GenerationAt(const World& world, Time t) {
   return static_cast<std::uint32_t>(t / world.lifetime_time());
 }
 
+}  // namespace
+
 void WriteSnapshot(Simulation& sim, OpenOutputs& outputs, Time t) {
   if (outputs.log) outputs.log->WriteSnapshot(t, GenerationAt(sim.world(), t), sim.SaveState());
 }
 
-}  // namespace
+Result<Ok> ReplayPrefix(const std::string& log_path, const SnapshotInfo& snapshot,
+                        EventSink& sink) {
+  Result<std::unique_ptr<LogReader>> reader = LogReader::Open(log_path);
+  if (!reader.ok()) return Error{reader.error()};
+  FrameInfo frame;
+  std::vector<Event> events;
+  std::uint64_t count = 0;
+  while (count < snapshot.events_before && (*reader)->ReadFrame(&frame, &events)) {
+    for (const Event& e : events) sink.Record(e);
+    count += events.size();
+  }
+  if (count != snapshot.events_before) {
+    return Error{fmt::format("{}: could not read the events before the snapshot", log_path)};
+  }
+  return Ok{};
+}
 
 RunSummary SummaryWithPaths(const RunDirectoryOptions& options) {
   const std::filesystem::path dir(options.out_dir);
@@ -144,10 +162,12 @@ RunResult StoppedRun(OpenOutputs& outputs, const SimulateEnd& end, const Simulat
     outputs.log.reset();  // closes the file without a trailer: the log reads as unfinished
     outputs.indicators.close();
     if (!ok) return WriteFailed("stopped, but the log could not be written");
+    const std::string next = options.after_stop.empty()
+                                 ? "resume with: medea run --resume " + options.out_dir
+                                 : options.after_stop;
     return RunError{RunFailure::kStopped,
-                    fmt::format("stopped by {} at {}, after a snapshot; resume with: medea run "
-                                "--resume {}",
-                                strsignal(end.signal), where, options.out_dir),
+                    fmt::format("stopped by {} at {}, after a snapshot; {}", strsignal(end.signal),
+                                where, next),
                     end.signal};
   }
   outputs.indicators.close();

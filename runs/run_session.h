@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/simulation.h"
+#include "events/log_reader.h"
 #include "events/log_writer.h"
 #include "replay/indicators.h"
 #include "runs/run_to_directory.h"
@@ -49,6 +50,14 @@ struct SimulateEnd {
 // again, as the uninterrupted run wrote it. Writes every periodic snapshot into outputs.log.
 SimulateEnd Simulate(Simulation& sim, OpenOutputs& outputs, const RunDirectoryOptions& options,
                      Time resumed_at);
+
+// Writes sim's state as the snapshot at checkpoint time t into outputs.log (if any).
+void WriteSnapshot(Simulation& sim, OpenOutputs& outputs, Time t);
+
+// Feeds the events of the log at log_path before `snapshot` to `sink` (indicators written again
+// for a resumed run or a branch).
+Result<Ok> ReplayPrefix(const std::string& log_path, const SnapshotInfo& snapshot,
+                        EventSink& sink);
 
 // The last steps of a run that reached its end: the log's trailer, indicators.csv closed, the
 // simulation destroyed, then outcome.csv (which marks the directory complete).

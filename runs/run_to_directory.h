@@ -13,6 +13,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "replay/indicators.h"
 #include "scenario/scenario_spec.h"
@@ -36,6 +37,9 @@ struct RunDirectoryOptions {
   // When set, read after every checkpoint: once it holds a signal number, the run writes a
   // snapshot and stops (RunFailure::kStopped), to be resumed by ResumeInDirectory.
   const volatile std::sig_atomic_t* stop_signal = nullptr;
+  // What the message of a run stopped that way says to do next; empty: resume it with
+  // `medea run --resume DIR`.
+  std::string after_stop;
 };
 
 struct RunSummary {
@@ -96,5 +100,25 @@ RunResult RunToDirectory(const ScenarioSpec& spec, std::uint64_t seed,
 // a log without a snapshot, a log of another engine version, a scenario.toml that is not the
 // log's. *note (if not null) says what was done, e.g. that a damaged snapshot was passed over.
 RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* note);
+
+// A what-if branch (`medea run --from LOG --at G --set ...`).
+struct BranchSpec {
+  std::string parent_log;
+  std::uint32_t at_generation = 0;
+  std::vector<std::string> overrides;  // "dotted.key=value", applied to the parent's scenario
+};
+
+// Goes on from the parent log's last snapshot at or before generation at_generation (a damaged
+// one is passed over, noted in *note), under the parent's scenario with the overrides, into
+// options.out_dir: a log whose header names the parent (its LogFileHash) and the branch point
+// and whose first frame is the snapshot there, indicators.csv with the parent's rows before the
+// branch point then the branch's, scenario.toml and outcome.csv. Without overrides its events
+// are the parent's after the branch point. Refused (kBadInput): no snapshot at or before the
+// generation, a parent that is itself a branch, overrides that change what sizes the state
+// (the robots, the food items, the controller, the arena), a run that would end before the
+// branch point, an out_dir holding the parent log. options.scenario_name and pose_every are
+// ignored (the parent's header has them).
+RunResult BranchToDirectory(const BranchSpec& branch, const RunDirectoryOptions& options,
+                            std::string* note);
 
 }  // namespace medea

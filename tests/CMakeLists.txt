@@ -80,8 +80,8 @@ medea_test(scenario_extremes_tests
 
 # A scenario run into a directory (runs/), without a process.
 medea_test(runs_tests
-  SOURCES runs_test.cpp resume_test.cpp
-  LIBS medea_runs)
+  SOURCES runs_test.cpp resume_test.cpp branch_test.cpp
+  LIBS medea_runs medea_replayer)
 
 # The replay page's data and medea frame's stills (replay/view*.h).
 medea_test(view_tests

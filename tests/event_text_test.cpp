@@ -68,7 +68,7 @@ TEST_CASE("FormatHeader writes one key per line and indents the scenario", "[tex
   header.seed = 42;
   header.pose_every = 10;
   CHECK(FormatHeader(header) ==
-        "# format: 1.1\n"
+        "# format: 1.2\n"
         "# engine: 0.1.0\n"
         "# seed: 42\n"
         "# scenario_hash: 0x0000000000abcdef\n"
@@ -80,6 +80,11 @@ TEST_CASE("FormatHeader writes one key per line and indents the scenario", "[tex
   header.provenance = "host-free\nnote";
   CHECK_THAT(FormatHeader(header), Catch::Contains("# pose_every: 10\n# provenance: host-free "
                                                    "note\n# scenario:\n"));
+  header.parent_log_hash = 0x1234;
+  header.branch_time = 3200 * kStep;
+  header.branch_generation = 8;
+  CHECK_THAT(FormatHeader(header),
+             Catch::Contains("# branch_of: 0x0000000000001234 at generation 8 (step 3200)\n"));
 }
 
 TEST_CASE("EventKindFromName inverts EventKindName", "[text]") {

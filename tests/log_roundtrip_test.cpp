@@ -137,10 +137,13 @@ TEST_CASE("NaN survives the round trip bit for bit", "[log]") {
   CHECK(std::signbit(pose.y));
 }
 
-TEST_CASE("the header round-trips, provenance included", "[log]") {
+TEST_CASE("the header round-trips, provenance and branch point included", "[log]") {
   const std::string path = TempPath("header.medealog");
   LogHeader header = SampleHeader();
   header.provenance = "built by hand\non a test";
+  header.parent_log_hash = 0xfedcba9876543210ULL;
+  header.branch_time = -7;  // any value round-trips, even one no branch has
+  header.branch_generation = 4294967295u;
   WriteLog(path, header, {});
   auto log = ReadLog(path);
   REQUIRE(log.ok());

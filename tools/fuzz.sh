@@ -16,7 +16,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/logs" "$work/scenarios"
 cp golden/*.mlog "$work/logs/"
-for log in golden/format-1.0/*.mlog; do cp "$log" "$work/logs/format-1.0-$(basename "$log")"; done
+for log in golden/format-*/*.mlog; do cp "$log" "$work/logs/$(basename "$(dirname "$log")")-$(basename "$log")"; done
 cp scenarios/*.toml scenarios/golden/*.toml scenarios/maps/*.toml "$work/scenarios/"
 # Small inputs keep each execution fast; the golden logs are a few hundred KB at most.
 "$dir/fuzz/fuzz_log_reader" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 \

@@ -108,4 +108,42 @@ check "--resume with --seed says they do not combine" stderr_has "cannot be comb
 run run scenarios/two_suns.toml --resume "$tmp/complete"
 check "--resume with a scenario file exits 2" code_is 2
 
+# What-if branches: run --from LOG --at G [--set ...], then verify and diff the branch.
+run run scenarios/two_suns.toml --generations 16 --set run.snapshot_every=4 --set robots.count=40 --seed 5 -q --out "$tmp/parent"
+check "the parent run exits 0" code_is 0
+run run --from "$tmp/parent/run.mlog" --at 9 --out "$tmp/same" -q
+check "a branch without --set exits 0" code_is 0
+check "a branch without --set has the parent's indicators" cmp -s "$tmp/parent/indicators.csv" "$tmp/same/indicators.csv"
+check "a branch without --set has the parent's outcome" cmp -s "$tmp/parent/outcome.csv" "$tmp/same/outcome.csv"
+run diff "$tmp/parent/run.mlog" "$tmp/same/run.mlog"
+check "diff of a parent and its unchanged branch exits 0" code_is 0
+check "diff names the branch point" stdout_has "B is a branch of A from generation 8 (step 3200), from the parent's very state there"
+check "diff: identical after the branch point" stdout_has "after the branch point the events are identical"
+run run --from "$tmp/parent/run.mlog" --at 8 --set medea.radio_radius=64 --out "$tmp/wide" -q
+check "a branch with --set exits 0" code_is 0
+run dump --header "$tmp/wide/run.mlog" --kinds checkpoint
+check "the branch's header names its parent and branch point" stdout_has "# branch_of: 0x"
+run verify "$tmp/wide/run.mlog"
+check "a branch verifies on its own" code_is 0
+run verify "$tmp/wide/run.mlog" --jobs 2
+check "a branch verifies in parallel" code_is 0
+run diff "$tmp/parent/run.mlog" "$tmp/wide/run.mlog"
+check "diff of a changed branch exits 1" code_is 1
+check "diff of a changed branch names the branch point" stdout_has "B is a branch of A from generation 8"
+check "diff of a changed branch shows the changed key" stdout_has "radio_radius = 64"
+run genealogy "$tmp/wide/run.mlog"
+check "genealogy of a branch says its genealogy starts in the parent" stderr_has "is a branch of another log"
+run consensus "$tmp/wide/run.mlog"
+check "a branch re-runs from its first snapshot (consensus)" code_is 0
+run run --from "$tmp/parent/run.mlog" --at 8 --set robots.count=41 --out "$tmp/resized" -q
+check "a branch that resizes the state exits 2" code_is 2
+check "a branch that resizes the state says why" stderr_has "cannot change what sizes the state"
+check "a refused branch leaves no outcome.csv" test ! -e "$tmp/resized/outcome.csv"
+run run --from "$tmp/parent/run.mlog" --out "$tmp/no-at" -q
+check "--from without --at exits 2" code_is 2
+run run --from "$tmp/parent/run.mlog" --at 8 --seed 2 --out "$tmp/seeded" -q
+check "--from with --seed exits 2" code_is 2
+run run --at 8 scenarios/two_suns.toml -q
+check "--at without --from exits 2" code_is 2
+
 report "resume tests"
