@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/sensors.h"
 #include "engine/simulation.h"
 #include "scenario/scenario_parse.h"
 
@@ -36,6 +38,22 @@ inline ScenarioSpec LoadShippedScenario(const std::string& name,
     std::exit(2);
   }
   return spec.value();
+}
+
+// The sensing kernel the runs use: the default (the widest this machine runs) or the one
+// MEDEA_SENSING_KERNEL names (4, avx2, avx512), as `medea` does; printed, since a figure means
+// little without it. Exits on a kernel this machine cannot run.
+inline void ChooseSensingKernel() {
+  if (const char* key = std::getenv("MEDEA_SENSING_KERNEL"); key != nullptr && *key != '\0') {
+    Result<SensingKernel> forced = ForceSensingKernel(key);
+    if (!forced) {
+      std::fprintf(stderr, "MEDEA_SENSING_KERNEL: %s\n", forced.error().c_str());
+      std::exit(2);
+    }
+  }
+  const SensingKernel kernel = ActiveSensingKernel();
+  std::printf("sensing kernel: %s (MEDEA_SENSING_KERNEL=%s)\n", SensingKernelName(kernel),
+              SensingKernelKey(kernel));
 }
 
 // CPU time of the calling thread. On a shared machine a run can wait for a core; wall time counts

@@ -16,6 +16,7 @@
 using namespace medea;
 
 int main(int argc, char** argv) {
+  bench::ChooseSensingKernel();
   std::uint32_t generations = 75;  // the length of the energy phase of the scenario
   std::uint64_t seed = 1;
   int repeat = 3;

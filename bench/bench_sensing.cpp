@@ -16,6 +16,7 @@
 using namespace medea;
 
 int main(int argc, char** argv) {
+  bench::ChooseSensingKernel();
   std::uint64_t warm = 50000;
   int repeat = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {

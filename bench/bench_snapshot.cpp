@@ -97,6 +97,7 @@ void Measure(const char* name, ScenarioSpec spec) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::ChooseSensingKernel();
   std::uint32_t generations = 150;
   if (argc == 3 && std::string(argv[1]) == "--generations") {
     generations = static_cast<std::uint32_t>(std::atoi(argv[2]));

@@ -21,6 +21,7 @@
 using namespace medea;
 
 int main(int argc, char** argv) {
+  bench::ChooseSensingKernel();
   std::uint32_t robots = 100;
   double radius = 32;
   std::uint64_t steps = 60000;

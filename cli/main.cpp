@@ -16,16 +16,32 @@
 // CLI11 is header-only and slow to compile: only this file and the commands_*.cpp files include
 // it, so a new command goes into an existing group file unless it starts a new group.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
 #include <string>
 
 #include "cli/commands.h"
+#include "engine/sensors.h"
 #include "engine/simulation.h"
 
+// MEDEA_SENSING_KERNEL (4, avx2, avx512) forces a sensing kernel, for measuring and testing each
+// one; every kernel gives the same readings, so runs and logs do not change.
+bool ChooseSensingKernel() {
+  const char* key = std::getenv("MEDEA_SENSING_KERNEL");
+  if (key == nullptr || *key == '\0') return true;
+  medea::Result<medea::SensingKernel> forced = medea::ForceSensingKernel(key);
+  if (!forced) std::cerr << "medea: MEDEA_SENSING_KERNEL: " << forced.error() << "\n";
+  return forced.ok();
+}
+
 int main(int argc, char** argv) {
+  if (!ChooseSensingKernel()) return 2;
   CLI::App app{
       "medea: a deterministic discrete-event simulator of mEDEA (minimal Environment-driven\n"
       "Distributed Evolutionary Adaptation) for swarms of e-puck-like robots."};
-  app.set_version_flag("--version", std::string("medea ") + medea::kEngineVersion);
+  app.set_version_flag("--version",
+                       std::string("medea ") + medea::kEngineVersion + " (sensing kernel: " +
+                           medea::SensingKernelName(medea::ActiveSensingKernel()) + ")");
   app.require_subcommand(1);
   medea::CommandAction chosen;
   medea::AddRunCommand(app, chosen);

@@ -246,3 +246,19 @@ TEST_CASE("every sensing kernel the CPU can run is offered, and so tested above"
   CHECK(kernels.size() == 1);
 #endif
 }
+
+TEST_CASE("a sensing kernel is forced by name; an unknown or unrunnable one is refused") {
+  const SensingKernel default_kernel = SensingKernels().front();
+  for (SensingKernel kernel : SensingKernels()) {
+    Result<SensingKernel> forced = ForceSensingKernel(SensingKernelKey(kernel));
+    REQUIRE(forced.ok());
+    CHECK(*forced == kernel);
+    CHECK(ActiveSensingKernel() == kernel);
+  }
+  Result<SensingKernel> unknown = ForceSensingKernel("avx9");
+  REQUIRE_FALSE(unknown.ok());
+  CHECK_THAT(unknown.error(), Catch::Contains("\"avx9\" is not a kernel; this machine runs: "));
+  CHECK_THAT(unknown.error(), Catch::Contains("4"));
+  CHECK(ActiveSensingKernel() == SensingKernel::k4Lanes);  // the last one forced stays
+  REQUIRE(ForceSensingKernel(SensingKernelKey(default_kernel)).ok());
+}

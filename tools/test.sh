@@ -5,7 +5,8 @@
 #  3. the CLI checks in tests/cli (bad input gives clear errors, run writes its outputs;
 #     genealogy and battle; runs killed and resumed to the same bytes; export, read by sqlite3
 #     and pandas; docs/tutorial.md, run; consensus and genomes --pca) and the
-#     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds;
+#     golden files through the CLI (tests/golden/run_golden.sh, golden/README.md), on both builds,
+#     and through every sensing kernel the machine runs (tests/golden/every_kernel.sh);
 #     the replay page: medea view and frame (tests/cli/view_cli_tests.sh), the page's unit tests
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
 #  4. sweeps end to end (tests/sweep: kill and resume, a failing point, plots) on both builds,
@@ -47,6 +48,7 @@ tests/cli/resume_tests.sh build/cli/medea
 tests/cli/analysis_cli_tests.sh build/cli/medea
 stage "golden files"
 tests/golden/run_golden.sh build/cli/medea
+tests/golden/every_kernel.sh build/cli/medea
 stage "the replay page: medea view and frame, the page's unit tests, the page in Chromium"
 tests/cli/view_cli_tests.sh build/cli/medea
 (cd viewer && node --test tests/)

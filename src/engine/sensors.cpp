@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <optional>
+#include <string>
 
 #include "common/check.h"
 #include "common/cpu_features.h"
@@ -131,10 +133,42 @@ std::vector<SensingKernel> SensingKernels() {
   return kernels;
 }
 
+namespace {
+std::optional<SensingKernel> g_forced_kernel;
+}  // namespace
+
+SensingKernel ActiveSensingKernel() {
+  return g_forced_kernel ? *g_forced_kernel : SensingKernels().front();
+}
+
+const char* SensingKernelKey(SensingKernel kernel) {
+  switch (kernel) {
+    case SensingKernel::k4Lanes: return "4";
+    case SensingKernel::k8LanesAvx2: return "avx2";
+    case SensingKernel::k8LanesAvx512: return "avx512";
+  }
+  return "?";
+}
+
+Result<SensingKernel> ForceSensingKernel(std::string_view key) {
+  std::string runnable;
+  for (SensingKernel kernel : SensingKernels()) {
+    if (key == SensingKernelKey(kernel)) {
+      g_forced_kernel = kernel;
+      return kernel;
+    }
+    runnable += std::string(runnable.empty() ? "" : ", ") + SensingKernelKey(kernel);
+  }
+  const bool known = key == "4" || key == "avx2" || key == "avx512";
+  return Error{std::string("sensing kernel \"") + std::string(key) + "\" " +
+               (known ? "cannot run on this CPU or build" : "is not a kernel") +
+               "; this machine runs: " + runnable};
+}
+
 void SenseProximity(const World& world, const RobotTable& robots,
                     const NeighbourSnapshot& snapshot, RobotId self, double* out,
                     double radio_radius, std::vector<RobotId>* within, NearbyRobots* nearby) {
-  static const CastFunction cast = CastFor(SensingKernels().front());
+  static const CastFunction cast = CastFor(ActiveSensingKernel());
   Sense(cast, world, robots, snapshot, self, out, radio_radius, within, nearby);
 }
 

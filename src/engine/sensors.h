@@ -4,8 +4,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
+#include "common/result.h"
 #include "engine/robot_table.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/world.h"
@@ -51,6 +53,17 @@ const char* SensingKernelName(SensingKernel kernel);
 // The kernels this machine can run, the widest first (the default). And SenseProximity with a
 // chosen one.
 std::vector<SensingKernel> SensingKernels();
+
+// The kernel SenseProximity uses: the default, or the one ForceSensingKernel chose. Fixed at the
+// first call of SenseProximity.
+SensingKernel ActiveSensingKernel();
+// Names for people and the MEDEA_SENSING_KERNEL variable: "4", "avx2", "avx512".
+const char* SensingKernelKey(SensingKernel kernel);
+// Makes SenseProximity use the kernel named `key` (SensingKernelKey), which gives the same
+// readings: for measuring and testing each kernel on one machine. Fails, saying which kernels
+// this machine runs, for an unknown name or a kernel this CPU or build cannot run.
+// REQUIRES: called before any simulation senses (SenseProximity keeps its first choice).
+Result<SensingKernel> ForceSensingKernel(std::string_view key);
 void SenseProximityWithKernel(SensingKernel kernel, const World& world, const RobotTable& robots,
                               const NeighbourSnapshot& snapshot, RobotId self, double* out,
                               double radio_radius = 0.0, std::vector<RobotId>* within = nullptr,
