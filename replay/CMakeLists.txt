@@ -45,13 +45,15 @@ medea_target_defaults(medea_genome_space)
 target_compile_definitions(medea_genome_space PRIVATE EIGEN_DONT_VECTORIZE)
 target_link_libraries(medea_genome_space PUBLIC medea_common PRIVATE Eigen3::Eigen)
 
-# Analyses of a re-run's poses and genomes: consensus classes (medea consensus) and genome space
-# (medea genomes --pca).
+# Analyses of a re-run's poses and genomes: consensus classes (medea consensus), genome space
+# (medea genomes --pca) and tracks over time (medea track).
 add_library(medea_analysis STATIC
   consensus.cpp
   consensus_run.cpp
   genome_space_run.cpp
   swarm_sampler.cpp
+  track.cpp
+  track_csv.cpp
 )
 medea_target_defaults(medea_analysis)
 target_link_libraries(medea_analysis

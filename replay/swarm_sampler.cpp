@@ -9,7 +9,7 @@
 namespace medea {
 
 Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentChooser& setup,
-                                      const SampleCallback& sample) {
+                                      const SampleCallback& sample, EventSink* observer) {
   Result<std::unique_ptr<LogRerun>> opened = LogRerun::Open(log_path, {});
   if (!opened) return Error{opened.error()};
   LogRerun& rerun = **opened;
@@ -18,7 +18,7 @@ Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentC
   std::vector<Time> moments = std::move(chosen.value());
   std::sort(moments.begin(), moments.end());
   moments.erase(std::unique(moments.begin(), moments.end()), moments.end());
-  Result<Ok> started = rerun.Start(nullptr);
+  Result<Ok> started = rerun.Start(observer);
   if (!started) return Error{started.error()};
 
   SamplerOutcome outcome;

@@ -1,6 +1,7 @@
 // Re-runs a log (replay/rerun.h) and hands the simulation to a callback at chosen moments, for
 // analyses that need the robots' poses or genomes, which the log need not carry: consensus
-// classes (replay/consensus_run.h) and genome space (replay/genome_space_run.h).
+// classes (replay/consensus_run.h), genome space (replay/genome_space_run.h) and tracks
+// (replay/track.h).
 //
 // The re-run is checked against the log as `medea verify` does, and stops at the first
 // divergence or where a cut log ends, so every sample describes the logged run.
@@ -14,6 +15,7 @@
 
 #include "common/result.h"
 #include "engine/simulation.h"
+#include "events/event_sink.h"
 #include "events/log_format.h"
 #include "events/log_reader.h"
 #include "replay/divergence.h"
@@ -34,9 +36,12 @@ struct SamplerOutcome {
 
 // Opens the log, calls `setup` with the compiled world (to choose the moments; it may fail),
 // re-runs it, calls `sample` at each of the moments `setup` returned (sorted, each at most the
-// run's end) and checks the rest of the log. Fails when the log cannot be opened or is corrupt.
+// run's end) and checks the rest of the log. `observer` (may be null) sees every event of the
+// re-run that matched the log, as it is matched. Fails when the log cannot be opened or is
+// corrupt.
 using MomentChooser = std::function<Result<std::vector<Time>>(const World& world)>;
 Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentChooser& setup,
-                                      const SampleCallback& sample);
+                                      const SampleCallback& sample,
+                                      EventSink* observer = nullptr);
 
 }  // namespace medea

@@ -103,7 +103,7 @@ add_test(NAME layering
 add_test(NAME layering_check_refuses_forbidden_includes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_test.sh)
 
-# Analyses of a re-run's poses and genomes: consensus classes, genome space.
+# Analyses of a re-run's poses and genomes: consensus classes, genome space, tracks.
 medea_test(analysis_tests
-  SOURCES consensus_test.cpp genome_space_test.cpp
+  SOURCES consensus_test.cpp genome_space_test.cpp track_test.cpp
   LIBS medea_analysis medea_log)
