@@ -12,6 +12,7 @@ add_library(medea_commands STATIC
   replay_commands.cpp
   run_command.cpp
   sweep_command.cpp
+  track_command.cpp
   view_command.cpp
 )
 medea_target_defaults(medea_commands)

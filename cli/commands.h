@@ -28,6 +28,7 @@ void AddExportCommand(CLI::App& app, CommandAction& chosen);
 void AddColumnsCommand(CLI::App& app, CommandAction& chosen);
 void AddConsensusCommand(CLI::App& app, CommandAction& chosen);
 void AddGenomesCommand(CLI::App& app, CommandAction& chosen);
+void AddTrackCommand(CLI::App& app, CommandAction& chosen);
 
 // cli/commands_sweep.cpp: many runs (docs/sweeps.md).
 void AddSweepCommand(CLI::App& app, CommandAction& chosen);

@@ -1,5 +1,5 @@
 // The flags of the commands on one run and its log: run, dump, verify, diff, genealogy, battle,
-// view, frame, export, columns, consensus and genomes.
+// view, frame, export, columns, consensus, genomes and track.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +15,7 @@
 #include "cli/genomes_command.h"
 #include "cli/replay_commands.h"
 #include "cli/run_command.h"
+#include "cli/track_command.h"
 #include "cli/view_command.h"
 #include "events/event.h"
 
@@ -309,6 +310,30 @@ void AddGenomesCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--k", genomes->k, "Clusters (default: the rule in docs/genome_space.md)");
   cmd->callback([genomes, &chosen] {
     chosen = [genomes] { return GenomesCommand(*genomes, std::cout, std::cerr); };
+  });
+}
+
+void AddTrackCommand(CLI::App& app, CommandAction& chosen) {
+  auto track = std::make_shared<TrackCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "track", "Re-run a log, checking it as it goes, and write one table of what the swarm did\n"
+               "over time as CSV (docs/track.md): active robots per step, each robot's distance\n"
+               "to the sun, chosen weights per robot and generation, or the restarts.\n"
+               "Exit 0; 1 if the re-run diverges; 2 on bad input.");
+  cmd->add_option("log", track->log_path, "Log file, e.g. out/run.mlog")->required();
+  cmd->add_flag("--active", track->active, "Active robots at every step");
+  cmd->add_flag("--sun-distance", track->sun_distance,
+                "Every robot's distance to the current sun, every --every steps");
+  cmd->add_option("--every", track->every,
+                  "Steps between two sun-distance samples (default 10)")
+      ->check(IntegerOf<std::uint32_t>());
+  cmd->add_option("--weights", track->weights,
+                  "Per robot and generation, the weight IN->OUT of its genome, e.g.\n"
+                  "sun_bearing->rotation; repeatable, one column each");
+  cmd->add_flag("--restarts", track->restarts, "Every restart: robot, step, generation");
+  cmd->add_option("--out", track->out, "Write the CSV to this file (default: stdout)");
+  cmd->callback([track, &chosen] {
+    chosen = [track] { return TrackCommand(*track, std::cout, std::cerr); };
   });
 }
 

@@ -84,12 +84,14 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
       "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png and BASE.svg,\n"
               "with the data (BASE.dat) and the script (BASE.gp) beside them.");
   cmd->add_option("table", plot->table_path,
-                  "table.csv or summary.csv from medea collect; final-positions: OUT/points.csv")
+                  "table.csv or summary.csv from medea collect; final-positions: OUT/points.csv;\n"
+                  "active, sun-distance, weights: a table of medea track")
       ->required();
   cmd->add_option("--kind", plot->kind,
-                  "over-generations, success-vs-population, box or final-positions")
-      ->required()->check(CLI::IsMember(
-          {"over-generations", "success-vs-population", "box", "final-positions"}));
+                  "over-generations, success-vs-population, box, final-positions, or active,\n"
+                  "sun-distance, weights (from medea track)")
+      ->required()->check(CLI::IsMember({"over-generations", "success-vs-population", "box",
+                                         "final-positions", "active", "sun-distance", "weights"}));
   cmd->add_option("--y", plot->y,
                   "The indicator (a column of the table); final-positions: orientation (default)\n"
                   "or distance");

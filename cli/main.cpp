@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   medea::AddColumnsCommand(app, chosen);
   medea::AddConsensusCommand(app, chosen);
   medea::AddGenomesCommand(app, chosen);
+  medea::AddTrackCommand(app, chosen);
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);
