@@ -6,6 +6,7 @@ add_library(medea_sweep STATIC
   csv_table.cpp
   sweep_collect.cpp
   plot_final_positions.cpp
+  plot_track.cpp
   sweep_file.cpp
   sweep_layout.cpp
   sweep_plot.cpp

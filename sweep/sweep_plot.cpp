@@ -14,6 +14,7 @@
 #include "replay/indicators.h"
 #include "sweep/child_process.h"
 #include "sweep/plot_final_positions.h"
+#include "sweep/plot_track.h"
 #include "sweep/csv_table.h"
 #include "sweep/sweep_file.h"
 
@@ -185,7 +186,7 @@ Result<Ok> WriteText(const std::string& path, const std::string& text) {
 }  // namespace
 
 int PlotCommand(const PlotOptions& o, std::ostream& out, std::ostream& err) {
-  if (o.y.empty()) {
+  if (o.y.empty() && !IsTrackKind(o.kind)) {
     err << "medea plot: expected --y COLUMN (the indicator to plot)\n";
     return 2;
   }
@@ -203,9 +204,11 @@ int PlotCommand(const PlotOptions& o, std::ostream& out, std::ostream& err) {
     figure = Box(*table, o.table_path, o);
   } else if (o.kind == kFinalPositionsKind) {
     figure = FinalPositionsFigure(o.table_path, o);
+  } else if (IsTrackKind(o.kind)) {
+    figure = TrackFigure(*table, o.table_path, o);
   } else {
-    err << "medea plot: --kind: expected over-generations, success-vs-population, box or "
-           "final-positions, got " << o.kind << "\n";
+    err << "medea plot: --kind: expected over-generations, success-vs-population, box, "
+           "final-positions, active, sun-distance or weights, got " << o.kind << "\n";
     return 2;
   }
   if (!figure) {

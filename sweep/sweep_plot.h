@@ -10,7 +10,9 @@
 //                          (default robots.count), one line per --group (default
 //                          medea.radio_radius);
 //   box                    from summary.csv: box plots of --y for each value of --x (box:
-//                          quartiles, whiskers: min and max, bar: median).
+//                          quartiles, whiskers: min and max, bar: median);
+//   final-positions        sweep/plot_final_positions.h;
+//   active, sun-distance, weights  the tables of `medea track` (sweep/plot_track.h).
 // Quartiles are R's type 7 (linear interpolation), as in the indicators.
 #pragma once
 

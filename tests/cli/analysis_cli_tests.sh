@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# End-to-end checks of `medea consensus` and `medea genomes --pca` as a user runs them, on a real
-# short two_suns log: exit codes, one-line errors on bad input, and the files they write, read
-# back with pandas.
+# End-to-end checks of `medea consensus`, `medea genomes --pca` and `medea track` (with the
+# `medea plot` kinds that draw its tables) as a user runs them, on real short two_suns logs: exit
+# codes, one-line errors on bad input, and the files they write, read back with pandas.
 #   tests/cli/analysis_cli_tests.sh PATH/TO/medea
 # Prints "N passed, M failed" and exits non-zero if anything failed.
 set -uo pipefail
@@ -93,5 +93,118 @@ check "--clusters-at past the end exits 2" code_is 2
 run genomes "$log" --pca --out "$tmp/g/x" --k 999
 check "--k above the genomes exits 2" code_is 2
 check "--k above the genomes says the range" stderr_has "--k 999: expected 1 to"
+
+# medea track on a perceptron two_suns with restarts: 4 generations of 100 steps, the sun moving
+# every 2.
+"$medea" run scenarios/two_suns.toml --generations 4 --set robots.count=30 \
+  --set world.width=400 --set world.height=300 --set 'sun.positions=[[350.0, 150.0], [50.0, 150.0]]' \
+  --set medea.lifetime=100 --set sun.switch_every_generations=2 --set controller.hidden=0 \
+  --set medea.restart_after_inactive_generations=1 \
+  --out "$tmp/real" --quiet > /dev/null
+real="$tmp/real/run.mlog"
+
+run track "$real" --active --out "$tmp/t/active.csv"
+check "track into a missing folder exits 1" code_is 1
+check "track into a missing folder leaves nothing" test ! -e "$tmp/t/active.csv.partial"
+mkdir -p "$tmp/t"
+run track "$real" --active --out "$tmp/t/active.csv"
+check "track --active exits 0" code_is 0
+check "track --active says what it wrote" stdout_has "wrote $tmp/t/active.csv (400 rows)"
+check "active per step: a row per step, agreeing with indicators.csv" \
+  "$python" - "$tmp/t/active.csv" "$tmp/real/indicators.csv" <<'PY'
+import sys, pandas as pd
+t = pd.read_csv(sys.argv[1])
+assert list(t.columns) == ["step", "generation", "active"], t.columns
+assert list(t.step) == list(range(400))
+assert list(t.generation) == [s // 100 for s in range(400)]
+ind = pd.read_csv(sys.argv[2])
+last = t[t.step % 100 == 99].reset_index()
+assert list(last.active) == list(ind.active_robots), (list(last.active), list(ind.active_robots))
+PY
+
+run track "$real" --sun-distance --every 20
+check "track --sun-distance to stdout exits 0" code_is 0
+check "sun distances: every robot every 20 steps, inside the arena's reach" \
+  "$python" - "$tmp/stdout" <<'PY'
+import sys, pandas as pd
+t = pd.read_csv(sys.argv[1])
+assert list(t.columns) == ["robot", "step", "distance", "active"], t.columns
+assert len(t) == 30 * 20 and sorted(t.step.unique()) == list(range(0, 400, 20))
+assert t.distance.between(0, (400 ** 2 + 300 ** 2) ** 0.5).all()
+assert set(t.active) <= {0, 1}
+PY
+"$medea" track "$real" --sun-distance --out "$tmp/t/distance.csv" > /dev/null
+
+run track "$real" --weights 'sun_bearing->rotation' --weights 'sun_bearing->translation' \
+  --out "$tmp/t/weights.csv"
+check "track --weights exits 0" code_is 0
+run track "$real" --restarts --out "$tmp/t/restarts.csv"
+check "track --restarts exits 0" code_is 0
+check "weights and restarts agree with the log's births and restarts (medea export)" \
+  "$python" - "$tmp/t" <<'PY'
+import sys, pandas as pd
+w = pd.read_csv(sys.argv[1] + "/weights.csv")
+assert list(w.columns) == ["robot", "generation", "genome", "sun_bearing->rotation",
+                           "sun_bearing->translation"], w.columns
+assert w.genome.is_unique and (w.generation.between(0, 3)).all()
+assert w["sun_bearing->rotation"].between(-1, 1).all()  # weight bounds
+r = pd.read_csv(sys.argv[1] + "/restarts.csv")
+assert list(r.columns) == ["robot", "step", "generation"], r.columns
+assert len(r) > 0 and (r.step % 100 == 0).all() and (r.generation == r.step // 100).all()
+# Each restart is followed by a fresh genome of that robot in that generation.
+born = set(zip(w.robot, w.generation))
+assert all((x.robot, x.generation) in born for x in r.itertuples())
+PY
+
+# The figures of the tables: valid PNG and SVG of the size asked, drawing every row.
+image_ok() {  # image_ok BASE W H: PNG and SVG of W x H
+  "$python" - "$1" "$2" "$3" <<'PY'
+import struct, sys, xml.etree.ElementTree as ET
+base, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+png = open(base + ".png", "rb").read(24)
+assert png[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", png[16:24]) == (w, h)
+svg = ET.parse(base + ".svg").getroot()
+assert svg.tag.endswith("svg") and (svg.get("width"), svg.get("height")) == (str(w), str(h))
+PY
+}
+dat_rows() { grep -v '^#' "$1" | grep -c .; }
+run plot "$tmp/t/active.csv" --kind active --out "$tmp/t/active"
+check "plot --kind active exits 0" code_is 0
+check "the active figure is 800 x 500" image_ok "$tmp/t/active" 800 500
+check "the active figure draws every step" test "$(dat_rows "$tmp/t/active.dat")" = 400
+run plot "$tmp/t/distance.csv" --kind sun-distance --out "$tmp/t/distance" --width 1000 --height 400
+check "plot --kind sun-distance exits 0" code_is 0
+check "the density map is 1000 x 400" image_ok "$tmp/t/distance" 1000 400
+check "the density map counts every active robot sample once" \
+  test "$("$python" -c 'import sys, pandas as pd; print(pd.read_csv(sys.argv[1]).active.sum())' \
+         "$tmp/t/distance.csv")" = "$(awk '!/^#/ && NF { s += $6 } END { print s }' "$tmp/t/distance.dat")"
+check "the density map shows time in steps" grep -q "set xlabel 'step'" "$tmp/t/distance.gp"
+run plot "$tmp/t/weights.csv" --kind weights --out "$tmp/t/weights"
+check "plot --kind weights exits 0" code_is 0
+check "the weights figure is 800 x 500" image_ok "$tmp/t/weights" 800 500
+check "the weights figure draws every row of both weights, and 4 medians each" \
+  test "$(dat_rows "$tmp/t/weights.dat")" = $(( 2 * ($(wc -l < "$tmp/t/weights.csv") - 1) + 8 ))
+run plot "$tmp/t/weights.csv" --kind sun-distance --out "$tmp/t/bad"
+check "plot --kind sun-distance of another table exits 2" code_is 2
+check "plot --kind sun-distance of another table says which it needs" \
+  stderr_has "expected a table of medea track --sun-distance"
+
+run track "$real"
+check "track without a table exits 2" code_is 2
+check "track without a table says which in one line" \
+  test "$(cat "$tmp/stderr")" = "medea track: expected one of --active, --sun-distance, --weights IN->OUT or --restarts"
+run track "$real" --active --restarts
+check "track with two tables exits 2" code_is 2
+run track "$real" --active --every 5
+check "--every without --sun-distance exits 2" code_is 2
+run track "$real" --weights 'sun->rotation' --out "$tmp/t/none.csv"
+check "an unknown weight exits 2" code_is 2
+check "an unknown weight lists the valid names in one line" test "$(wc -l < "$tmp/stderr")" = 1
+check "an unknown weight lists the valid names" stderr_has "no such weight; this controller's weights are proximity_0->translation,"
+check "an unknown weight writes nothing" test ! -e "$tmp/t/none.csv"
+run track "$tmp/commons/run.mlog" --sun-distance
+check "--sun-distance without a sun exits 2" code_is 2
+check "--sun-distance without a sun says so in one line" \
+  test "$(cat "$tmp/stderr")" = "medea track: $tmp/commons/run.mlog: --sun-distance: the scenario has no sun"
 
 report "analysis cli"
