@@ -97,6 +97,24 @@ struct TimeBins {
   }
 };
 
+using RobotSamples = std::map<std::pair<std::size_t, int>, std::uint64_t>;  // (time, distance bin)
+
+// Every bin, a scan line per distance bin as `with image` reads them; an empty bin's robots NaN.
+std::string DensityGrid(const TimeBins& bins, double height, const RobotSamples& robot_samples) {
+  std::string data;
+  for (int d = 0; d < kSunDistanceBins; ++d) {
+    for (std::size_t b = 0; b < bins.samples.size(); ++b) {
+      const auto cell = robot_samples.find({b, d});
+      const std::uint64_t n = cell == robot_samples.end() ? 0 : cell->second;
+      const double robots = static_cast<double>(n) / static_cast<double>(bins.samples[b]);
+      data += fmt::format("{} {} {} {}\n", (bins.start[b] + bins.start[b + 1]) / 2,
+                          (d + 0.5) * height, n == 0 ? "NaN" : fmt::format("{}", robots), n);
+    }
+    data += "\n";
+  }
+  return data;
+}
+
 Result<PlotFigure> SunDistanceFigure(const CsvTable& t, const std::string& path) {
   Result<TimeAxis> time = TimeAxisOf(t, path, kSunDistanceKind);
   if (!time) return Error{time.error()};
@@ -112,7 +130,7 @@ Result<PlotFigure> SunDistanceFigure(const CsvTable& t, const std::string& path)
   }
   const TimeBins bins(std::move(times));
   const double height = far > 0 ? far / kSunDistanceBins : 1.0;
-  std::map<std::pair<std::size_t, int>, std::uint64_t> robot_samples;  // (time bin, distance bin)
+  RobotSamples robot_samples;
   std::uint64_t drawn = 0;
   for (const auto& row : t.rows) {
     if (row[*active] != "1") continue;
@@ -122,22 +140,19 @@ Result<PlotFigure> SunDistanceFigure(const CsvTable& t, const std::string& path)
   }
   if (drawn == 0) return Error{fmt::format("{}: no active robot to draw", path)};
   PlotFigure f;
-  f.data = fmt::format("# {0}_from {0}_to distance_from distance_to robots robot_samples "
-                       "({1} active robot samples)\n", time->minutes ? "minutes" : "step", drawn);
-  for (const auto& [cell, n] : robot_samples) {
-    const auto [b, d] = cell;
-    f.data += fmt::format("{} {} {} {} {} {}\n", bins.start[b], bins.start[b + 1], d * height,
-                          (d + 1) * height, static_cast<double>(n) / bins.samples[b], n);
-  }
+  f.data = fmt::format("# {}_centre distance_centre robots robot_samples ({} active robot "
+                       "samples; robots NaN: none)\n", time->minutes ? "minutes" : "step", drawn);
+  f.data += DensityGrid(bins, height, robot_samples);
   f.setup = fmt::format(
       "set xlabel {}\nset ylabel 'distance to the sun (px)'\n"
       "set title 'active robots by distance to the sun over time'\n"
-      "set xrange [{}:{}]\nset yrange [0:{}]\nset cblabel 'robots'\nset cbrange [0:*]\n"
+      "set xrange [{}:{}]\nset yrange [0:{}]\nset cblabel 'robots (log scale)'\n"
+      "set logscale cb\nset cbtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, "
+      "200, 500, 1000)\n"
       "set palette defined (0 '#fde725', 0.35 '#5ec962', 0.6 '#21918c', 0.8 '#3b528b', "
       "1 '#440154')\nunset key\nunset grid\n",
       Quoted(time->Label()), bins.start.front(), bins.start.back(), far > 0 ? far : 1.0);
-  f.plot = "plot data using (($1+$2)/2):(($3+$4)/2):(($2-$1)/2):(($4-$3)/2):5 "
-           "with boxxyerror fs solid 1.0 noborder lc palette\n";
+  f.plot = "plot data using 1:2:3 with image\n";  // NaN, an empty bin, is left blank
   return f;
 }
 

@@ -4,7 +4,8 @@
 //   sun-distance  a density map of the active robots' distance to the sun over time: time on x,
 //                 distance on y (40 bins), colour = robots in the bin at a sample, averaged over
 //                 the samples of a time bin (at most 200 time bins; one sample each when the
-//                 table has no more samples than that) (from `track --sun-distance`);
+//                 table has no more samples than that), on a log scale: a swarm gathered at the
+//                 sun would otherwise hide the few robots elsewhere (from `track --sun-distance`);
 //   weights       every weight column over generations: one point per robot and generation, and
 //                 the median across robots as a line (from `track --weights ...`).
 // Time is in minutes when the table has a `seconds` column, else in steps. None takes --y, --x

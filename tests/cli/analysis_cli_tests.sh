@@ -177,8 +177,10 @@ check "plot --kind sun-distance exits 0" code_is 0
 check "the density map is 1000 x 400" image_ok "$tmp/t/distance" 1000 400
 check "the density map counts every active robot sample once" \
   test "$("$python" -c 'import sys, pandas as pd; print(pd.read_csv(sys.argv[1]).active.sum())' \
-         "$tmp/t/distance.csv")" = "$(awk '!/^#/ && NF { s += $6 } END { print s }' "$tmp/t/distance.dat")"
+         "$tmp/t/distance.csv")" = "$(awk '!/^#/ && NF { s += $4 } END { print s }' "$tmp/t/distance.dat")"
 check "the density map shows time in steps" grep -q "set xlabel 'step'" "$tmp/t/distance.gp"
+check "the density map is a full grid: 40 distance bins of 40 samples" \
+  test "$(dat_rows "$tmp/t/distance.dat")" = 1600
 run plot "$tmp/t/weights.csv" --kind weights --out "$tmp/t/weights"
 check "plot --kind weights exits 0" code_is 0
 check "the weights figure is 800 x 500" image_ok "$tmp/t/weights" 800 500
