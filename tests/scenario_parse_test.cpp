@@ -887,6 +887,20 @@ TEST_CASE("canonical text has the keys added after format 1.0 only where they ar
   CHECK(commons.find("\nrefill = \"at_death\"\nmaturity_steps = 410\n") != std::string::npos);
 }
 
+TEST_CASE("clock.seconds_per_step is parsed, bounded and written only when set") {
+  CHECK(SpecOf(kSun).seconds_per_step == 0.0);
+  CHECK(CanonicalScenarioText(SpecOf(kSun)).find("seconds_per_step") == std::string::npos);
+  const ScenarioSpec real = SpecOf(kSun + "[clock]\nseconds_per_step = 0.2\n");
+  CHECK(real.seconds_per_step == 0.2);
+  const std::string text = CanonicalScenarioText(real);
+  CHECK(text.find("\nperiod_drift = 0.0\nseconds_per_step = 0.2\n") != std::string::npos);
+  CHECK(SpecOf(text) == real);
+  CHECK(ErrorOf(kSun + "[clock]\nseconds_per_step = 3601\n") ==
+        "dir/test.toml:4: clock.seconds_per_step: expected a number in [0, 3600], got 3601");
+  CHECK(ErrorOf(kSun, {"clock.seconds_per_step=-0.2"}) ==
+        "--set: clock.seconds_per_step: expected a number in [0, 3600], got -0.2");
+}
+
 TEST_CASE("canonical text round-trips the shipped scenario") {
   const std::string text = ReadFile(kSourceDir + "/scenarios/two_suns.toml");
   const ScenarioSpec spec = SpecOf(text);

@@ -53,6 +53,7 @@ constexpr NumericKey kKeys[] = {
     Integer("medea.max_list_size", 0),
     Integer("medea.restart_after_inactive_generations", 0),
     Number("clock.period_drift", 0, true, 0.5, false),
+    Number("clock.seconds_per_step", 0, true, 3600),
     Integer("sun.switch_every_generations", 0),
     Integer("food.count", 0, 1000000),
     Length("food.radius"),

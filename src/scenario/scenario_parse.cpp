@@ -453,7 +453,7 @@ void ReadMedea(const TableReader& medea, ScenarioSpec& spec) {
 }
 
 void ReadClock(const TableReader& clock, ScenarioSpec& spec) {
-  clock.CheckKeys({"mode", "period_drift"});
+  clock.CheckKeys({"mode", "period_drift", "seconds_per_step"});
   spec.generation_mode = clock.Choice(
       "mode", spec.generation_mode, {GenerationMode::kSynchronous, GenerationMode::kAsynchronous},
       GenerationModeName);
@@ -463,6 +463,7 @@ void ReadClock(const TableReader& clock, ScenarioSpec& spec) {
     clock.Fail(clock.Get("period_drift"), "period_drift",
                "0 when clock.mode is \"synchronous\"");
   }
+  spec.seconds_per_step = clock.Number("seconds_per_step", spec.seconds_per_step);
 }
 
 void ReadSun(const TableReader& sun, ScenarioSpec& spec) {

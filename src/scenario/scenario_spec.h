@@ -104,6 +104,10 @@ struct ScenarioSpec {
   // Asynchronous only: each robot's step period is kStep * (1 + u * period_drift), u uniform in
   // [-1, 1], rounded to whole time units. 0 keeps every robot on the common step grid.
   double period_drift = 0.0;
+  // The physical duration of one step, in seconds (e-puck: 0.2, five control updates a second),
+  // so that outputs can show minutes. 0: steps have no physical duration. The model never reads
+  // it.
+  double seconds_per_step = 0.0;
 
   // [sun]
   std::vector<Vec2> sun_positions;             // empty: no sun

@@ -96,6 +96,8 @@ void AppendClock(std::string& out, const ScenarioSpec& spec) {
   AppendTableHeader(out, "[clock]");
   AppendName(out, "mode", GenerationModeName(spec.generation_mode));
   AppendFloat(out, "period_drift", spec.period_drift);
+  // Added after log format 1.0: written only when set (see AppendEnergy).
+  if (spec.seconds_per_step != 0.0) AppendFloat(out, "seconds_per_step", spec.seconds_per_step);
 }
 
 void AppendSun(std::string& out, const ScenarioSpec& spec) {
