@@ -110,6 +110,7 @@ Result<TrackReport> RunTrack(const std::string& log_path, const TrackRequest& re
   TrackEvents events(request, &report);
   const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
     const ScenarioSpec& spec = world.spec();
+    report.seconds_per_step = spec.seconds_per_step;
     if (request.sun_distance && spec.sun_positions.empty()) {
       return Error{"--sun-distance: the scenario has no sun"};
     }

@@ -170,6 +170,17 @@ TEST_CASE("a step's physical duration adds a seconds column", "[track]") {
   report.seconds_per_step = 0.2;
   CHECK(ActiveCsv(report) == "step,seconds,generation,active\n0,0.000000,0,5\n7,1.400000,0,4\n");
   CHECK(RestartsCsv(report) == "robot,step,seconds,generation\n2,100,20.000000,1\n");
+
+  ScenarioSpec spec = testing::SmallTwoSuns(5, 1);
+  spec.seconds_per_step = 0.2;
+  const std::string path = testing::ReplayTempPath("track_seconds.mlog");
+  testing::WriteRunLog(path, spec, 1);
+  TrackRequest request;
+  request.active = true;
+  Result<TrackReport> timed = RunTrack(path, request);
+  REQUIRE(timed.ok());
+  CHECK(timed->seconds_per_step == 0.2);
+  CHECK(ActiveCsv(*timed).rfind("step,seconds,generation,active\n0,0.000000,0,5\n", 0) == 0);
 }
 
 TEST_CASE("bad requests are refused before the re-run", "[track]") {

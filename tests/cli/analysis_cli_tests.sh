@@ -94,12 +94,12 @@ run genomes "$log" --pca --out "$tmp/g/x" --k 999
 check "--k above the genomes exits 2" code_is 2
 check "--k above the genomes says the range" stderr_has "--k 999: expected 1 to"
 
-# medea track on a perceptron two_suns with restarts: 4 generations of 100 steps, the sun moving
-# every 2.
+# medea track on a perceptron two_suns with restarts and e-puck steps of 0.2 s: 4 generations of
+# 100 steps, the sun moving every 2.
 "$medea" run scenarios/two_suns.toml --generations 4 --set robots.count=30 \
   --set world.width=400 --set world.height=300 --set 'sun.positions=[[350.0, 150.0], [50.0, 150.0]]' \
   --set medea.lifetime=100 --set sun.switch_every_generations=2 --set controller.hidden=0 \
-  --set medea.restart_after_inactive_generations=1 \
+  --set medea.restart_after_inactive_generations=1 --set clock.seconds_per_step=0.2 \
   --out "$tmp/real" --quiet > /dev/null
 real="$tmp/real/run.mlog"
 
@@ -110,12 +110,13 @@ mkdir -p "$tmp/t"
 run track "$real" --active --out "$tmp/t/active.csv"
 check "track --active exits 0" code_is 0
 check "track --active says what it wrote" stdout_has "wrote $tmp/t/active.csv (400 rows)"
-check "active per step: a row per step, agreeing with indicators.csv" \
+check "active per step: a row per step, in seconds too, agreeing with indicators.csv" \
   "$python" - "$tmp/t/active.csv" "$tmp/real/indicators.csv" <<'PY'
 import sys, pandas as pd
 t = pd.read_csv(sys.argv[1])
-assert list(t.columns) == ["step", "generation", "active"], t.columns
+assert list(t.columns) == ["step", "seconds", "generation", "active"], t.columns
 assert list(t.step) == list(range(400))
+assert ((t.seconds - 0.2 * t.step).abs() < 1e-9).all()
 assert list(t.generation) == [s // 100 for s in range(400)]
 ind = pd.read_csv(sys.argv[2])
 last = t[t.step % 100 == 99].reset_index()
@@ -128,7 +129,7 @@ check "sun distances: every robot every 20 steps, inside the arena's reach" \
   "$python" - "$tmp/stdout" <<'PY'
 import sys, pandas as pd
 t = pd.read_csv(sys.argv[1])
-assert list(t.columns) == ["robot", "step", "distance", "active"], t.columns
+assert list(t.columns) == ["robot", "step", "seconds", "distance", "active"], t.columns
 assert len(t) == 30 * 20 and sorted(t.step.unique()) == list(range(0, 400, 20))
 assert t.distance.between(0, (400 ** 2 + 300 ** 2) ** 0.5).all()
 assert set(t.active) <= {0, 1}
@@ -149,7 +150,8 @@ assert list(w.columns) == ["robot", "generation", "genome", "sun_bearing->rotati
 assert w.genome.is_unique and (w.generation.between(0, 3)).all()
 assert w["sun_bearing->rotation"].between(-1, 1).all()  # weight bounds
 r = pd.read_csv(sys.argv[1] + "/restarts.csv")
-assert list(r.columns) == ["robot", "step", "generation"], r.columns
+assert list(r.columns) == ["robot", "step", "seconds", "generation"], r.columns
+assert ((r.seconds - 0.2 * r.step).abs() < 1e-9).all()
 assert len(r) > 0 and (r.step % 100 == 0).all() and (r.generation == r.step // 100).all()
 # Each restart is followed by a fresh genome of that robot in that generation.
 born = set(zip(w.robot, w.generation))
@@ -178,7 +180,7 @@ check "the density map is 1000 x 400" image_ok "$tmp/t/distance" 1000 400
 check "the density map counts every active robot sample once" \
   test "$("$python" -c 'import sys, pandas as pd; print(pd.read_csv(sys.argv[1]).active.sum())' \
          "$tmp/t/distance.csv")" = "$(awk '!/^#/ && NF { s += $4 } END { print s }' "$tmp/t/distance.dat")"
-check "the density map shows time in steps" grep -q "set xlabel 'step'" "$tmp/t/distance.gp"
+check "the density map shows time in minutes" grep -q "set xlabel 'time (minutes)'" "$tmp/t/distance.gp"
 check "the density map is a full grid: 40 distance bins of 40 samples" \
   test "$(dat_rows "$tmp/t/distance.dat")" = 1600
 run plot "$tmp/t/weights.csv" --kind weights --out "$tmp/t/weights"
