@@ -66,7 +66,7 @@ Result<PlotFigure> ActiveFigure(const CsvTable& t, const std::string& path) {
   f.data = fmt::format("# {} active ({} rows)\n", time->minutes ? "minutes" : "step", t.rows.size());
   for (const auto& row : t.rows) f.data += fmt::format("{} {}\n", time->Of(row), row[*active]);
   f.setup = fmt::format("set xlabel {}\nset ylabel 'active robots'\nset yrange [0:*]\n"
-                        "set title 'active robots per step'\nunset key\n",
+                        "set title 'active robots per step'\nunset key\nset autoscale xfix\n",
                         Quoted(time->Label()));
   f.plot = "plot data using 1:2 with lines lw 1.5 lc 1\n";
   return f;
