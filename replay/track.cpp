@@ -84,6 +84,7 @@ std::vector<Time> Moments(const TrackRequest& request, std::uint64_t steps) {
 }
 
 void Sample(const TrackRequest& request, Time t, const Simulation& sim, TrackReport* report) {
+  if (sim.Done() && t > sim.now()) return;  // stopped at extinction: the step never ran
   const std::uint64_t step = static_cast<std::uint64_t>(t / kStep) - 1;
   const RobotTable& robots = sim.robots();
   if (request.active) {

@@ -11,7 +11,8 @@
 // still shows that generation's robots, before its selections. The `generation` of a weights or
 // restart row is the robot's own: the number of its generation ends before it, which is the
 // run's generation in a synchronous run. Births and restarts at the run's end time (the
-// selections of its last generation end) begin no generation of the run and have no row.
+// selections of its last generation end) begin no generation of the run and have no row. A run
+// that stops at extinction (run.stop_at_extinction) has no row for the steps it never took.
 #pragma once
 
 #include <cstdint>

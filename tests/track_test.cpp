@@ -162,6 +162,21 @@ TEST_CASE("restarts are the log's restart events", "[track]") {
   CHECK(RestartsCsv(report).rfind("robot,step,generation\n", 0) == 0);
 }
 
+TEST_CASE("a run stopped at extinction has no row past it", "[track]") {
+  ScenarioSpec spec = testing::SmallTwoSuns(2, 6);  // 2 robots in 1024 x 530: nobody meets
+  spec.stop_at_extinction = true;
+  const std::string path = testing::ReplayTempPath("track_extinct.mlog");
+  testing::WriteRunLog(path, spec, 1);
+  TrackRequest request;
+  request.active = true;
+  const Result<TrackReport> report = RunTrack(path, request);
+  REQUIRE(report.ok());
+  REQUIRE_FALSE(report->active.empty());
+  REQUIRE(report->active.size() < Steps(spec));
+  CHECK(report->active.size() % spec.lifetime == 0);  // extinct at a generation end
+  CHECK(report->active.back().active > 0);             // its last step still had robots
+}
+
 TEST_CASE("a step's physical duration adds a seconds column", "[track]") {
   TrackReport report;
   report.active = {{0, 0, 5}, {7, 0, 4}};
