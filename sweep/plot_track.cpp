@@ -45,7 +45,9 @@ struct TimeAxis {
 };
 
 Result<TimeAxis> TimeAxisOf(const CsvTable& t, const std::string& path, const std::string& kind) {
-  if (std::optional<std::size_t> seconds = FindColumn(t, "seconds")) return TimeAxis{*seconds, true};
+  if (std::optional<std::size_t> seconds = FindColumn(t, "seconds")) {
+    return TimeAxis{*seconds, true};
+  }
   Result<std::size_t> step = NeedColumn(t, path, kind, "step");
   if (!step) return Error{step.error()};
   return TimeAxis{*step, false};
@@ -63,7 +65,8 @@ Result<PlotFigure> ActiveFigure(const CsvTable& t, const std::string& path) {
   Result<std::size_t> active = NeedColumn(t, path, kActiveKind, "active");
   if (!active) return Error{active.error()};
   PlotFigure f;
-  f.data = fmt::format("# {} active ({} rows)\n", time->minutes ? "minutes" : "step", t.rows.size());
+  f.data = fmt::format("# {} active ({} rows)\n", time->minutes ? "minutes" : "step",
+                       t.rows.size());
   for (const auto& row : t.rows) f.data += fmt::format("{} {}\n", time->Of(row), row[*active]);
   f.setup = fmt::format("set xlabel {}\nset ylabel 'active robots'\nset yrange [0:*]\n"
                         "set title 'active robots per step'\nunset key\nset autoscale xfix\n",
@@ -177,12 +180,15 @@ Result<PlotFigure> WeightsFigure(const CsvTable& t, const std::string& path) {
       by_generation[Number(row[*generation])].push_back(Number(row[w]));
     }
     f.data += fmt::format("\n\n# {}: generation median\n", t.header[w]);
-    for (auto& [g, values] : by_generation) f.data += fmt::format("{} {}\n", g, Quantile(values, 0.5));
+    for (auto& [g, values] : by_generation) {
+      f.data += fmt::format("{} {}\n", g, Quantile(values, 0.5));
+    }
     f.data += "\n\n";
     last_generation = std::max(last_generation, by_generation.rbegin()->first);
     // Side by side within a generation, so that the weights' points do not hide each other.
     const double shift = (static_cast<double>(k) - (weights - 1) / 2.0) * 0.6 / weights;
-    plot += fmt::format("{}data index {} using ($1+{}):2 with points pt 7 ps 0.3 lc {} notitle, \\\n"
+    plot += fmt::format("{}data index {} using ($1+{}):2 with points pt 7 ps 0.3 lc {} "
+                        "notitle, \\\n"
                         "     data index {} using ($1+{}):2 with lines lw 2 lc {} title {}",
                         k == 0 ? "" : ", \\\n     ", 2 * k, shift, k + 1, 2 * k + 1, shift, k + 1,
                         Quoted(t.header[w] + " (median)"));

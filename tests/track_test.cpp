@@ -59,7 +59,9 @@ std::vector<E> EventsOf(const std::vector<Event>& events) {
   return found;
 }
 
-std::uint64_t Steps(const ScenarioSpec& spec) { return std::uint64_t{spec.lifetime} * spec.generations; }
+std::uint64_t Steps(const ScenarioSpec& spec) {
+  return std::uint64_t{spec.lifetime} * spec.generations;
+}
 
 TEST_CASE("active per step matches the indicators at every generation's end", "[track]") {
   const TrackLog& log = Log();
@@ -70,7 +72,8 @@ TEST_CASE("active per step matches the indicators at every generation's end", "[
   std::vector<GenerationRow> generations;
   Result<World> world = World::Compile(log.spec);
   REQUIRE(world.ok());
-  IndicatorTracker indicators(world->lifetime_time(), CoverageCellCount(world->width(), world->height()),
+  IndicatorTracker indicators(world->lifetime_time(),
+                              CoverageCellCount(world->width(), world->height()),
                               [&](const GenerationRow& row) { generations.push_back(row); });
   for (const Event& e : log.events) indicators.Record(e);
   indicators.Finish();
