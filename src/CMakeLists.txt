@@ -41,6 +41,7 @@ add_library(medea_engine STATIC
   engine/model_state.cpp
   engine/motion.cpp
   engine/neighbour_snapshot.cpp
+  engine/reality_gap.cpp
   engine/robot_table.cpp
   engine/sensors.cpp
   engine/simulation.cpp

@@ -83,6 +83,20 @@ TEST_CASE("a stopped run, resumed, ends as the uninterrupted run") {
   }
 }
 
+TEST_CASE("a stopped two_suns_real run, resumed, ends as the uninterrupted run") {
+  // Dropouts under way and sun samples on their way must come back from the snapshot.
+  Result<ScenarioSpec> spec = testing::ShippedScenario(
+      "two_suns_real", {"run.generations=8", "medea.lifetime=200", "run.snapshot_every=2",
+                        "reality_gap.dropout_per_minute=3"});
+  REQUIRE(spec.ok());
+  const std::string whole = RunWhole(*spec, "real_whole");
+  for (const std::uint32_t at : {4u, 5u}) {
+    const std::string dir = RunStopped(*spec, "real_stopped" + std::to_string(at), at);
+    REQUIRE(Resume(dir).ok());
+    RequireSameFiles(whole, dir);
+  }
+}
+
 TEST_CASE("a damaged snapshot is passed over for the one before it, with a note") {
   const ScenarioSpec spec = Scenario();
   const std::string whole = RunWhole(spec, "whole-damaged");

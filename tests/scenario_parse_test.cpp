@@ -375,7 +375,7 @@ TEST_CASE("errors name file, line, key and expectation") {
   SECTION("unknown top-level table") {
     CHECK(ErrorOf(kSun + "[robot]\ncount = 3\n") ==
           "dir/test.toml:3: robot: expected a key of the top level (one of name, world, robots, "
-          "controller, medea, clock, sun, food, energy, pressure, run), got unknown key "
+          "controller, medea, clock, sun, food, energy, pressure, run, reality_gap), got unknown key "
           "\"robot\"");
   }
   SECTION("unknown key in an obstacle") {
@@ -899,6 +899,44 @@ TEST_CASE("clock.seconds_per_step is parsed, bounded and written only when set")
         "dir/test.toml:4: clock.seconds_per_step: expected a number in [0, 3600], got 3601");
   CHECK(ErrorOf(kSun, {"clock.seconds_per_step=-0.2"}) ==
         "--set: clock.seconds_per_step: expected a number in [0, 3600], got -0.2");
+}
+
+TEST_CASE("[reality_gap] keys are bounded, must act, and are written only when set") {
+  CHECK_FALSE(SpecOf(kSun).gap.Enabled());
+  CHECK(CanonicalScenarioText(SpecOf(kSun)).find("reality_gap") == std::string::npos);
+  const std::string clock = "[clock]\nseconds_per_step = 0.2\n";
+  const ScenarioSpec real = SpecOf(kSun + clock +
+                                   "[reality_gap]\nbinary_proximity_below = 1.0\n"
+                                   "dropout_per_minute = 0.05\ndropout_contact_factor = 4\n"
+                                   "dropout_steps = 25\nsun_update_every = 5\nsun_delay = 3\n");
+  CHECK(real.gap.dropout_steps == 25);
+  CHECK(real.gap.sun_delay == 3);
+  CHECK(SpecOf(CanonicalScenarioText(real)) == real);
+  const std::string gap = kSun + clock + "[reality_gap]\n";  // the key is at line 6
+  CHECK(ErrorOf(gap + "binary_proximity_below = -1\n") ==
+        "dir/test.toml:6: reality_gap.binary_proximity_below: expected a number in [0, 1000000], "
+        "got -1");
+  CHECK(ErrorOf(gap + "dropout_contact_factor = 0.5\n") ==
+        "dir/test.toml:6: reality_gap.dropout_contact_factor: expected a number in [1, 1000000000], "
+        "got 0.5");
+  CHECK(ErrorOf(gap + "dropout_steps = 0\n") ==
+        "dir/test.toml:6: reality_gap.dropout_steps: expected an integer >= 1, got 0");
+  CHECK(ErrorOf(gap + "sun_update_every = 2\nsun_delay = 3\n") ==
+        "dir/test.toml:7: reality_gap.sun_delay: expected an integer <= "
+        "reality_gap.sun_update_every (2), got 3");
+  CHECK(ErrorOf(gap + "dropout_per_minute = 301\n") ==
+        "dir/test.toml:6: reality_gap.dropout_per_minute: expected a number <= 300.0 (one "
+        "dropout per step, in contact too), got 301");
+  CHECK(ErrorOf(kSun + "[reality_gap]\ndropout_per_minute = 0.05\n") ==
+        "dir/test.toml:4: reality_gap.dropout_per_minute: expected 0 unless "
+        "clock.seconds_per_step > 0 (a rate per minute), got 0.05");
+  CHECK(ErrorOf(kSun + "[controller]\ninputs = [\"sun\"]\n[reality_gap]\n"
+                       "binary_proximity_below = 1\n") ==
+        "dir/test.toml:6: reality_gap.binary_proximity_below: expected 0 unless "
+        "controller.inputs contains \"proximity\", got 1");
+  CHECK(ErrorOf(kSun, {"reality_gap.sun_delay=1"}) ==
+        "--set: reality_gap.sun_delay: expected an integer <= reality_gap.sun_update_every (0), "
+        "got 1");
 }
 
 TEST_CASE("canonical text round-trips the shipped scenario") {

@@ -35,6 +35,12 @@ std::vector<Scenario> Scenarios() {
       {"robots.count=30", "run.generations=6", "medea.lifetime=200", "energy.from_generation=3"});
   REQUIRE(free_run.ok());
   out.push_back({"free_run_then_energy", *free_run});
+  // The reality gap's state (dropouts under way, sun samples on their way) is in the snapshot.
+  Result<ScenarioSpec> real = testing::ShippedScenario(
+      "two_suns_real", {"run.generations=6", "medea.lifetime=200",
+                        "reality_gap.dropout_per_minute=3"});
+  REQUIRE(real.ok());
+  out.push_back({"two_suns_real", *real});
   return out;
 }
 

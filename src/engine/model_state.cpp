@@ -58,6 +58,12 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
     d.Add(state.food.available(item));
     if (!state.food.available(item)) d.Add(static_cast<std::uint64_t>(state.regrow_at[item]));
   }
+  // Empty without the reality gap, so that the digests of other runs stay what they were.
+  const RealityGapState& gap = state.gap;
+  for (std::uint32_t left : gap.offline_steps) d.Add(left);
+  for (double x : gap.sun_seen) d.AddDouble(x);
+  for (double x : gap.sun_sample) d.AddDouble(x);
+  for (std::uint64_t due : gap.sun_sample_due) d.Add(due);
   return d.value();
 }
 

@@ -14,6 +14,7 @@
 #include "engine/coverage_map.h"
 #include "engine/event_queue.h"
 #include "engine/food_field.h"
+#include "engine/reality_gap.h"
 #include "engine/robot_table.h"
 #include "numeric/random_stream.h"
 
@@ -37,6 +38,7 @@ struct ModelState {
   bool energy_phase = false;   // food and energy count (after any free run)
   std::uint32_t lag_max = 0;   // EP_LagMax in steps, raised by increasing pressure
   Time extinction_time = -1;   // no robot active and none can become active again; -1: alive
+  RealityGapState gap;         // the e-puck experiment's dropouts and stale sun (empty when off)
 };
 
 // Digest of the full state, as logged at every checkpoint (engine/state_digest.h). It reads

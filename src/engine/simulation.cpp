@@ -176,6 +176,7 @@ void Simulation::Allocate() {
   const std::uint32_t n = spec.robot_count;
   state_.robots.Resize(n, shape.WeightCount(), shape.outputs, spec.max_list_size);
   state_.coverage.Configure(spec.width, spec.height, n);
+  state_.gap.Configure(spec.gap, n);
   caches_.Configure(world_);
   thinking_.reserve(n);
   inputs_.assign(std::size_t{n} * shape.inputs, 0.0);

@@ -20,6 +20,7 @@
 #include "common/result.h"
 #include "engine/model_state.h"
 #include "engine/motion.h"
+#include "engine/reality_gap.h"
 #include "engine/sensors.h"
 #include "engine/speed_caches.h"
 #include "engine/world.h"
@@ -79,6 +80,8 @@ class Simulation {
   std::size_t sun_index() const { return state_.sun_index; }
   bool energy_phase() const { return state_.energy_phase; }
   std::uint32_t lag_max() const { return state_.lag_max; }
+  // The reality gap's state (engine/reality_gap.h): dropouts and the sun readings robots see.
+  const RealityGapState& reality_gap() const { return state_.gap; }
   // The time no robot was active and none could become active again; -1 while the swarm lives.
   Time extinction_time() const { return state_.extinction_time; }
   // Digest of the full state (engine/state_digest.h), as logged at every checkpoint.
@@ -163,6 +166,7 @@ class Simulation {
   std::vector<double> first_sums_;
   std::vector<double> second_sums_;
   LandmarkScratch landmark_scratch_;
+  SunScratch sun_scratch_;
   TurnScratch turn_scratch_;
   std::vector<std::uint32_t> tournament_;
   std::vector<FoodId> contacts_;

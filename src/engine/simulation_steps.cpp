@@ -6,6 +6,7 @@
 #include "common/check.h"
 #include "engine/food_rules.h"
 #include "engine/motion.h"
+#include "engine/reality_gap.h"
 #include "engine/sensors.h"
 #include "engine/simulation.h"
 #include "numeric/det_math.h"
@@ -32,6 +33,9 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
           std::memcpy(in, sensed, kProximityRays * sizeof(double));
         } else {
           SenseRobot(r, in, 0.0, nullptr);
+        }
+        if (spec.gap.binary_proximity_below > 0.0) {
+          BinaryProximity(spec.gap.binary_proximity_below, spec.sensor_range, in);
         }
         break;
       case InputGroup::kSun:  // filled for all robots at once by HandleSteps
@@ -74,9 +78,15 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const std::uint32_t n_in = shape.inputs;
   for (std::size_t i = 0; i < thinkers; ++i) ComputeInputs(thinking_[i], inputs_.data() + i * n_in);
   if (sun_input_column_ != kNoColumn) {
-    SenseLandmark(world_, state_.robots, thinking_.data(), thinkers,
-                  world_.spec().sun_positions[state_.sun_index], inputs_.data() + sun_input_column_, n_in,
-                  &landmark_scratch_);
+    const Vec2 sun = world_.spec().sun_positions[state_.sun_index];
+    double* sun_inputs = inputs_.data() + sun_input_column_;
+    if (state_.gap.stale_sun()) {
+      UpdateSunReadings(world_, options_.seed, state_.robots, batch, sun, &state_.gap, &sun_scratch_);
+      CopySunReadings(state_.gap, thinking_.data(), thinkers, sun_inputs, n_in);
+    } else {
+      SenseLandmark(world_, state_.robots, thinking_.data(), thinkers, sun, sun_inputs, n_in,
+                    &landmark_scratch_);
+    }
   }
   const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
   for (std::size_t i = 0; i < thinkers; ++i) {
@@ -132,6 +142,12 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     ++state_.robots.steps[r];
     Schedule(time + state_.robots.period[r], EventRank::kRobotStep, r);
     broadcasting_[r] = radio && state_.robots.active[r] && state_.robots.silent_steps[r] == 0;
+    if (state_.gap.dropouts()) {
+      caches_.RefreshSnapshot(state_.robots.position);  // once: nobody moves in this loop
+      const bool offline =
+          StepRadio(world_, options_.seed, caches_.snapshot(), state_.robots, r, &state_.gap);
+      broadcasting_[r] = broadcasting_[r] && !offline;
+    }
     // A revived robot's silent steps count down only while it is active (energy.maturity_steps).
     if (state_.robots.active[r] && state_.robots.silent_steps[r] > 0) --state_.robots.silent_steps[r];
     if (broadcasting_[r]) Schedule(time, EventRank::kBroadcast, r);
@@ -229,7 +245,7 @@ void Simulation::SenseRobot(RobotId r, double* out, double radio_radius,
 }
 
 void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
-  if (state_.robots.deaf[receiver]) return;
+  if (state_.robots.deaf[receiver] || state_.gap.Offline(receiver)) return;
   GenomeList& list = state_.robots.lists[receiver];
   const GenomeId id = state_.robots.genome[sender];
   if (list.Full()) return;

@@ -192,6 +192,18 @@ void TransferCoverage(Io& io, CoverageMap& coverage, std::uint32_t robot_count) 
   }
 }
 
+// The reality gap's columns follow only when its effects are on (their sizes come from the
+// world, on both sides), so that a snapshot of any other run keeps its bytes.
+template <typename Io>
+void TransferGap(Io& io, RealityGapState& gap) {
+  if (gap.dropouts()) Column(io, gap.offline_steps);
+  if (gap.stale_sun()) {
+    Column(io, gap.sun_seen);
+    Column(io, gap.sun_sample);
+    Column(io, gap.sun_sample_due);
+  }
+}
+
 template <typename Io>
 void Transfer(Io& io, ModelState& s) {
   std::uint64_t magic = kStateMagic;
@@ -211,6 +223,7 @@ void Transfer(Io& io, ModelState& s) {
   TransferRobots(io, s.robots);
   TransferFood(io, s.food, s.regrow_at);
   TransferCoverage(io, s.coverage, s.robots.count);
+  TransferGap(io, s.gap);
 }
 
 }  // namespace

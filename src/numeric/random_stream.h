@@ -27,6 +27,8 @@ enum class RandomPurpose : std::uint32_t {
   kEnvironment = 9,     // environment schedules (entity: 0)
   kBattle = 10,         // post-mortem battle setup (entity: battle index)
   kRelatedness = 11,    // random pairs for the relatedness indicator (entity: generation)
+  kRadioDropout = 12,   // radio dropouts (stateless, keyed by the robot's step; entity: robot)
+  kSunSample = 13,      // the step phase of stale sun samples (stateless; entity: robot)
 };
 
 // Philox4x32-10: a bijection of a 128-bit counter under a 64-bit key.

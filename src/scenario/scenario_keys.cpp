@@ -26,6 +26,7 @@ constexpr NumericKey Number(std::string_view path, double min, bool min_inclusiv
   return NumericKey{path, KeyType::kNumber, min, min_inclusive, max, max_inclusive};
 }
 constexpr NumericKey Length(std::string_view path) { return Number(path, 0, false, kMaxLength); }
+constexpr NumericKey Length0(std::string_view path) { return Number(path, 0, true, kMaxLength); }
 constexpr NumericKey Magnitude(std::string_view path, bool zero_allowed) {
   return Number(path, 0, zero_allowed, kMaxMagnitude);
 }
@@ -73,6 +74,12 @@ constexpr NumericKey kKeys[] = {
     NumericKey{"pressure.start_step", KeyType::kStep, 0, true, kMaxStep, true},
     Integer("pressure.every", 1),
     Integer("pressure.increment", 0),
+    Length0("reality_gap.binary_proximity_below"),
+    Number("reality_gap.dropout_per_minute", 0, true, kMaxMagnitude),
+    Number("reality_gap.dropout_contact_factor", 1, true, kMaxMagnitude),
+    Integer("reality_gap.dropout_steps", 1),
+    Integer("reality_gap.sun_update_every", 0),
+    Integer("reality_gap.sun_delay", 0),
     Integer("run.generations", 1),
     Integer("run.checkpoint_every", 0),
     Integer("run.snapshot_every", 0),

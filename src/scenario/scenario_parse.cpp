@@ -651,11 +651,52 @@ void CheckFoodAndEnergy(const ScenarioTables& t, const ScenarioSpec& spec) {
   }
 }
 
+// [reality_gap] (docs/model.md, "two_suns_real"). Each effect must be able to act: a value that
+// the run would silently ignore is an error, like clock.period_drift on synchronous clocks.
+void ReadRealityGap(const TableReader& gap, ScenarioSpec& spec) {
+  gap.CheckKeys({"binary_proximity_below", "dropout_per_minute", "dropout_contact_factor",
+                 "dropout_steps", "sun_update_every", "sun_delay"});
+  RealityGapSpec& g = spec.gap;
+  g.binary_proximity_below = gap.Number("binary_proximity_below", g.binary_proximity_below);
+  g.dropout_per_minute = gap.Number("dropout_per_minute", g.dropout_per_minute);
+  g.dropout_contact_factor = gap.Number("dropout_contact_factor", g.dropout_contact_factor);
+  g.dropout_steps = gap.Count("dropout_steps", g.dropout_steps);
+  g.sun_update_every = gap.Count("sun_update_every", g.sun_update_every);
+  g.sun_delay = gap.Count("sun_delay", g.sun_delay);
+  if (g.binary_proximity_below > 0.0 && !UsesInput(spec, InputGroup::kProximity)) {
+    gap.Fail(gap.Get("binary_proximity_below"), "binary_proximity_below",
+             "0 unless controller.inputs contains \"proximity\"");
+  }
+  if (g.dropout_per_minute > 0.0) {
+    const toml::node* rate = gap.Get("dropout_per_minute");
+    if (spec.seconds_per_step == 0.0) {
+      gap.Fail(rate, "dropout_per_minute", "0 unless clock.seconds_per_step > 0 (a rate per minute)");
+    }
+    if (spec.radio_radius == 0.0) {
+      gap.Fail(rate, "dropout_per_minute", "0 unless medea.radio_radius > 0");
+    }
+    const double highest = 60.0 / spec.seconds_per_step / g.dropout_contact_factor;
+    if (g.dropout_per_minute > highest) {
+      gap.Fail(rate, "dropout_per_minute",
+               fmt::format("a number <= {} (one dropout per step, in contact too)",
+                           TomlFloatText(highest)));
+    }
+  }
+  if (g.sun_update_every > 0 && !UsesInput(spec, InputGroup::kSun)) {
+    gap.Fail(gap.Get("sun_update_every"), "sun_update_every",
+             "0 unless controller.inputs contains \"sun\"");
+  }
+  if (g.sun_delay > g.sun_update_every) {
+    gap.Fail(gap.Get("sun_delay"), "sun_delay",
+             fmt::format("an integer <= reality_gap.sun_update_every ({})", g.sun_update_every));
+  }
+}
+
 ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
                           std::string_view name) {
   const TableReader top(&root, "", "the top level", name);
   top.CheckKeys({"name", "world", "robots", "controller", "medea", "clock", "sun", "food",
-                 "energy", "pressure", "run"});
+                 "energy", "pressure", "run", "reality_gap"});
   ScenarioSpec spec;
   spec.name = top.String("name", spec.name);
   ReadWorld(top.Table("world"), source, name, spec);
@@ -672,6 +713,7 @@ ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
   ReadEnergy(tables.energy, spec);
   ReadPressure(tables.pressure, spec);
   ReadRun(top.Table("run"), spec);
+  ReadRealityGap(top.Table("reality_gap"), spec);
   CheckFoodAndEnergy(tables, spec);
   return spec;
 }

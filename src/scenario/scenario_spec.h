@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "geometry/vec2.h"
+#include "scenario/reality_gap_spec.h"
 
 namespace medea {
 
@@ -146,6 +147,9 @@ struct ScenarioSpec {
   std::uint64_t pressure_start_step = 0;
   std::uint32_t pressure_every = 4000;
   std::uint32_t pressure_increment = 80;
+
+  // [reality_gap] (e-puck experiment only)
+  RealityGapSpec gap;
 
   // [run]
   std::uint32_t generations = 150;

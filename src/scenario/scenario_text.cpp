@@ -152,6 +152,20 @@ void AppendPressure(std::string& out, const ScenarioSpec& spec) {
   AppendInteger(out, "increment", spec.pressure_increment);
 }
 
+// Added after log format 1.0: the table is written only when an effect is set, so that every
+// other scenario's text stays what it was.
+void AppendRealityGap(std::string& out, const ScenarioSpec& spec) {
+  const RealityGapSpec& g = spec.gap;
+  if (!g.Enabled()) return;
+  AppendTableHeader(out, "[reality_gap]");
+  AppendFloat(out, "binary_proximity_below", g.binary_proximity_below);
+  AppendFloat(out, "dropout_per_minute", g.dropout_per_minute);
+  AppendFloat(out, "dropout_contact_factor", g.dropout_contact_factor);
+  AppendInteger(out, "dropout_steps", g.dropout_steps);
+  AppendInteger(out, "sun_update_every", g.sun_update_every);
+  AppendInteger(out, "sun_delay", g.sun_delay);
+}
+
 void AppendRun(std::string& out, const ScenarioSpec& spec) {
   AppendTableHeader(out, "[run]");
   AppendInteger(out, "generations", spec.generations);
@@ -175,6 +189,7 @@ std::string CanonicalScenarioText(const ScenarioSpec& spec) {
   AppendEnergy(out, spec);
   AppendPressure(out, spec);
   AppendRun(out, spec);
+  AppendRealityGap(out, spec);
   return out;
 }
 
