@@ -23,10 +23,12 @@ declare -A scenario_args=(
   [synchronous]="scenarios/two_suns.toml --generations 16 --set run.snapshot_every=1"
   [asynchronous]="scenarios/two_suns.toml --generations 16 --set run.snapshot_every=2 --set clock.mode=asynchronous --set clock.period_drift=0.01 --pose-every 50"
   [commons]="scenarios/commons.toml --generations 16 --set run.snapshot_every=1 --set robots.count=150"
+  [two_suns_real]="scenarios/two_suns_real.toml --generations 12 --set run.snapshot_every=1 --set reality_gap.dropout_per_minute=3"
 )
 
 resumed=0
-for name in synchronous asynchronous commons; do
+names=(synchronous asynchronous commons two_suns_real)
+for name in "${names[@]}"; do
   read -r -a args <<< "${scenario_args[$name]}"
   start=$(date +%s%N)
   "$medea" run "${args[@]}" -q --seed 5 --out "$tmp/$name-whole" > /dev/null
@@ -70,8 +72,9 @@ for name in synchronous asynchronous commons; do
   done
   check "$name: runs killed at $((2 * kills)) moments and resumed equal the uninterrupted run" test "$bad" -eq 0
 done
-echo "resume tests: $resumed of $((6 * kills)) kills resumed from a snapshot"
-check "most kills came after a snapshot and were resumed" test "$resumed" -ge $((6 * kills / 2))
+total=$((2 * ${#names[@]} * kills))
+echo "resume tests: $resumed of $total kills resumed from a snapshot"
+check "most kills came after a snapshot and were resumed" test "$resumed" -ge $((total / 2))
 
 # What --resume refuses.
 run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --out "$tmp/complete" -q

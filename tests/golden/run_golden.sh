@@ -26,6 +26,8 @@ cases=(
   "two_suns_async_20x10 scenarios/golden/two_suns_async_20x10.toml --seed 7 --pose-every 100"
   "commons_30x8 scenarios/golden/commons_30x8.toml --seed 3"
   "free_run_30x6 scenarios/golden/free_run_30x6.toml --seed 2"
+  "two_suns_real_4 scenarios/two_suns_real.toml --seed 1 --generations 4 --set sun.switch_every_generations=2"
+  "two_suns_real_r10_4 scenarios/two_suns_real_r10.toml --seed 2 --generations 4 --set sun.switch_every_generations=2"
 )
 
 ok() { passed=$((passed + 1)); }
