@@ -1,8 +1,13 @@
 // Benchmark (issue 2): two_suns with 100 robots, radio radius 32, for 60,000 steps (150
-// generations of 400), on one core, without a sink. Prints robot-steps per second.
+// generations of 400), on one core, without a sink. Prints robot-steps per second, and the
+// sensing kernel that ran.
 //
-//   build/bench/bench_two_suns [--robots N] [--radius R] [--steps S] [--seed S] [--repeat K]
-//                              [--seeds N]
+//   build/bench/bench_two_suns [--scenario NAME] [--robots N] [--radius R] [--steps S] [--seed S]
+//                              [--repeat K] [--seeds N]
+//
+// --scenario runs another shipped scenario of the two suns (two_suns_real: the e-puck swarm,
+// issue 14), so that a robot-step of each is measured the same way; --robots and --radius
+// override the file's robot count and radio radius when given.
 //
 // The figure is the best of --repeat runs of seed --seed. How fast a run goes depends on its
 // trajectory: a packed swarm costs more per sensor reading than a spread one, and seeds of the same
@@ -15,14 +20,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "bench/bench_common.h"
+#include "engine/sensors.h"
 
 using namespace medea;
 
 int main(int argc, char** argv) {
-  std::uint32_t robots = 100;
-  double radius = 32;
+  std::string scenario = "two_suns";
+  std::vector<std::string> overrides;
   std::uint64_t steps = 60000;
   std::uint64_t seed = 1;
   int repeat = 3;
@@ -30,8 +37,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
-    if (flag == "--robots") robots = static_cast<std::uint32_t>(std::atoi(value));
-    else if (flag == "--radius") radius = std::atof(value);
+    if (flag == "--scenario") scenario = value;
+    else if (flag == "--robots") overrides.push_back(std::string("robots.count=") + value);
+    else if (flag == "--radius") overrides.push_back(std::string("medea.radio_radius=") + value);
     else if (flag == "--steps") steps = std::strtoull(value, nullptr, 10);
     else if (flag == "--seed") seed = std::strtoull(value, nullptr, 10);
     else if (flag == "--repeat") repeat = std::atoi(value);
@@ -41,9 +49,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  ScenarioSpec spec = bench::LoadShippedScenario(
-      "two_suns", {"robots.count=" + std::to_string(robots),
-                   "medea.radio_radius=" + std::to_string(radius)});
+  ScenarioSpec spec = bench::LoadShippedScenario(scenario, overrides);
+  const std::uint32_t robots = spec.robot_count;
+  std::printf("sensing kernel: %s\n", SensingKernelName(SensingKernels().front()));
   spec.generations = static_cast<std::uint32_t>((steps + spec.lifetime - 1) / spec.lifetime);
   double pooled_steps = 0, pooled_seconds = 0;
   for (int n = 0; n < seeds; ++n) {
@@ -66,9 +74,9 @@ int main(int argc, char** argv) {
     }
     pooled_steps += fastest.robot_steps;
     pooled_seconds += fastest.seconds;
-    std::printf("best: %.3g robot-steps/s on one core (two_suns, %u robots, radius %g, %llu steps, "
+    std::printf("best: %.3g robot-steps/s on one core (%s, %u robots, radius %g, %llu steps, "
                 "seed %llu)\n",
-                best, robots, radius, static_cast<unsigned long long>(steps),
+                best, scenario.c_str(), robots, spec.radio_radius, static_cast<unsigned long long>(steps),
                 static_cast<unsigned long long>(run_seed));
   }
   if (seeds > 1) {
