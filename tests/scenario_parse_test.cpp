@@ -207,7 +207,8 @@ TEST_CASE("every shipped scenario file parses and round-trips through its canoni
   for (const char* expected :
        {"scenarios/two_suns.toml", "scenarios/free_run_then_energy.toml", "scenarios/commons.toml",
         "scenarios/commons_fixed_cost.toml", "scenarios/commons_kin_tournament.toml",
-        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml"}) {
+        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml",
+        "scenarios/two_suns_real.toml", "scenarios/two_suns_real_r10.toml"}) {
     CHECK(std::find(paths.begin(), paths.end(), expected) != paths.end());
   }
   for (const std::string& path : paths) {
@@ -328,6 +329,44 @@ TEST_CASE("shipped commons variants differ from commons.toml only in their varia
     CHECK(s == expected);
     CHECK(s.radio_radius > std::hypot(s.width, s.height));
   }
+}
+
+TEST_CASE("shipped two_suns_real.toml has the values docs/model.md gives") {
+  const ScenarioSpec s = Shipped("scenarios/two_suns_real.toml");
+  CHECK(s.width == 280.0);
+  CHECK(s.height == 230.0);
+  CHECK(s.obstacles.empty());
+  CHECK(s.robot_count == 20);
+  CHECK(s.robot_radius == 3.5);
+  CHECK(s.hidden == 0);
+  CHECK(WeightCount(s, 2) == 22);
+  CHECK(s.radio_radius == 20.0);
+  CHECK(s.sigma_initial == 0.1);
+  CHECK(s.sigma_min == 0.05);
+  CHECK(s.sigma_max == 0.4);
+  CHECK(s.max_list_size == 17);
+  CHECK(s.restart_after_inactive_generations == 5);
+  CHECK(s.generation_mode == GenerationMode::kAsynchronous);
+  CHECK(s.lifetime == 400);
+  CHECK(s.seconds_per_step == 0.2);
+  // About 40 minutes, the sun moved once, after about 25.
+  const double minutes = s.generations * s.lifetime * s.seconds_per_step / 60.0;
+  CHECK(minutes == Approx(40.0));
+  CHECK(s.sun_positions.size() == 2);
+  CHECK(s.sun_switch_every_generations * 2 > s.generations);
+  CHECK(s.sun_switch_every_generations * s.lifetime * s.seconds_per_step / 60.0 ==
+        Approx(25.0).epsilon(0.05));
+  // Every effect of the reality gap is on.
+  CHECK(s.gap.binary_proximity_below == 1.0);
+  CHECK(s.gap.dropout_per_minute == 0.05);
+  CHECK(s.gap.dropout_contact_factor > 1.0);
+  CHECK(s.gap.sun_update_every > 1);
+  CHECK(s.gap.sun_delay > 0);
+  ScenarioSpec r10 = Shipped("scenarios/two_suns_real_r10.toml");
+  CHECK(r10.radio_radius == 10.0);
+  r10.name = s.name;
+  r10.radio_radius = s.radio_radius;
+  CHECK(r10 == s);
 }
 
 TEST_CASE("map obstacles are appended after inline ones") {
