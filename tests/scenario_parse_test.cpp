@@ -207,7 +207,8 @@ TEST_CASE("every shipped scenario file parses and round-trips through its canoni
   for (const char* expected :
        {"scenarios/two_suns.toml", "scenarios/free_run_then_energy.toml", "scenarios/commons.toml",
         "scenarios/commons_fixed_cost.toml", "scenarios/commons_kin_tournament.toml",
-        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml"}) {
+        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml",
+        "scenarios/two_suns_real.toml", "scenarios/two_suns_real_r10.toml"}) {
     CHECK(std::find(paths.begin(), paths.end(), expected) != paths.end());
   }
   for (const std::string& path : paths) {
@@ -330,6 +331,44 @@ TEST_CASE("shipped commons variants differ from commons.toml only in their varia
   }
 }
 
+TEST_CASE("shipped two_suns_real.toml has the values docs/model.md gives") {
+  const ScenarioSpec s = Shipped("scenarios/two_suns_real.toml");
+  CHECK(s.width == 280.0);
+  CHECK(s.height == 230.0);
+  CHECK(s.obstacles.empty());
+  CHECK(s.robot_count == 20);
+  CHECK(s.robot_radius == 3.5);
+  CHECK(s.hidden == 0);
+  CHECK(WeightCount(s, 2) == 22);
+  CHECK(s.radio_radius == 20.0);
+  CHECK(s.sigma_initial == 0.1);
+  CHECK(s.sigma_min == 0.05);
+  CHECK(s.sigma_max == 0.4);
+  CHECK(s.max_list_size == 17);
+  CHECK(s.restart_after_inactive_generations == 5);
+  CHECK(s.generation_mode == GenerationMode::kAsynchronous);
+  CHECK(s.lifetime == 400);
+  CHECK(s.seconds_per_step == 0.2);
+  // About 40 minutes, the sun moved once, after about 25.
+  const double minutes = s.generations * s.lifetime * s.seconds_per_step / 60.0;
+  CHECK(minutes == Approx(40.0));
+  CHECK(s.sun_positions.size() == 2);
+  CHECK(s.sun_switch_every_generations * 2 > s.generations);
+  CHECK(s.sun_switch_every_generations * s.lifetime * s.seconds_per_step / 60.0 ==
+        Approx(25.0).epsilon(0.05));
+  // Every effect of the reality gap is on.
+  CHECK(s.gap.binary_proximity_below == 1.0);
+  CHECK(s.gap.dropout_per_minute == 0.05);
+  CHECK(s.gap.dropout_contact_factor > 1.0);
+  CHECK(s.gap.sun_update_every > 1);
+  CHECK(s.gap.sun_delay > 0);
+  ScenarioSpec r10 = Shipped("scenarios/two_suns_real_r10.toml");
+  CHECK(r10.radio_radius == 10.0);
+  r10.name = s.name;
+  r10.radio_radius = s.radio_radius;
+  CHECK(r10 == s);
+}
+
 TEST_CASE("map obstacles are appended after inline ones") {
   FakeFiles fs;
   fs.files["m.toml"] = "[[obstacle]]\na = [1, 2]\nb = [3, 4]\n";
@@ -375,7 +414,7 @@ TEST_CASE("errors name file, line, key and expectation") {
   SECTION("unknown top-level table") {
     CHECK(ErrorOf(kSun + "[robot]\ncount = 3\n") ==
           "dir/test.toml:3: robot: expected a key of the top level (one of name, world, robots, "
-          "controller, medea, clock, sun, food, energy, pressure, run), got unknown key "
+          "controller, medea, clock, sun, food, energy, pressure, run, reality_gap), got unknown key "
           "\"robot\"");
   }
   SECTION("unknown key in an obstacle") {
@@ -899,6 +938,44 @@ TEST_CASE("clock.seconds_per_step is parsed, bounded and written only when set")
         "dir/test.toml:4: clock.seconds_per_step: expected a number in [0, 3600], got 3601");
   CHECK(ErrorOf(kSun, {"clock.seconds_per_step=-0.2"}) ==
         "--set: clock.seconds_per_step: expected a number in [0, 3600], got -0.2");
+}
+
+TEST_CASE("[reality_gap] keys are bounded, must act, and are written only when set") {
+  CHECK_FALSE(SpecOf(kSun).gap.Enabled());
+  CHECK(CanonicalScenarioText(SpecOf(kSun)).find("reality_gap") == std::string::npos);
+  const std::string clock = "[clock]\nseconds_per_step = 0.2\n";
+  const ScenarioSpec real = SpecOf(kSun + clock +
+                                   "[reality_gap]\nbinary_proximity_below = 1.0\n"
+                                   "dropout_per_minute = 0.05\ndropout_contact_factor = 4\n"
+                                   "dropout_steps = 25\nsun_update_every = 5\nsun_delay = 3\n");
+  CHECK(real.gap.dropout_steps == 25);
+  CHECK(real.gap.sun_delay == 3);
+  CHECK(SpecOf(CanonicalScenarioText(real)) == real);
+  const std::string gap = kSun + clock + "[reality_gap]\n";  // the key is at line 6
+  CHECK(ErrorOf(gap + "binary_proximity_below = -1\n") ==
+        "dir/test.toml:6: reality_gap.binary_proximity_below: expected a number in [0, 1000000], "
+        "got -1");
+  CHECK(ErrorOf(gap + "dropout_contact_factor = 0.5\n") ==
+        "dir/test.toml:6: reality_gap.dropout_contact_factor: expected a number in [1, 1000000000], "
+        "got 0.5");
+  CHECK(ErrorOf(gap + "dropout_steps = 0\n") ==
+        "dir/test.toml:6: reality_gap.dropout_steps: expected an integer >= 1, got 0");
+  CHECK(ErrorOf(gap + "sun_update_every = 2\nsun_delay = 3\n") ==
+        "dir/test.toml:7: reality_gap.sun_delay: expected an integer <= "
+        "reality_gap.sun_update_every (2), got 3");
+  CHECK(ErrorOf(gap + "dropout_per_minute = 301\n") ==
+        "dir/test.toml:6: reality_gap.dropout_per_minute: expected a number <= 300.0 (one "
+        "dropout per step, in contact too), got 301");
+  CHECK(ErrorOf(kSun + "[reality_gap]\ndropout_per_minute = 0.05\n") ==
+        "dir/test.toml:4: reality_gap.dropout_per_minute: expected 0 unless "
+        "clock.seconds_per_step > 0 (a rate per minute), got 0.05");
+  CHECK(ErrorOf(kSun + "[controller]\ninputs = [\"sun\"]\n[reality_gap]\n"
+                       "binary_proximity_below = 1\n") ==
+        "dir/test.toml:6: reality_gap.binary_proximity_below: expected 0 unless "
+        "controller.inputs contains \"proximity\", got 1");
+  CHECK(ErrorOf(kSun, {"reality_gap.sun_delay=1"}) ==
+        "--set: reality_gap.sun_delay: expected an integer <= reality_gap.sun_update_every (0), "
+        "got 1");
 }
 
 TEST_CASE("canonical text round-trips the shipped scenario") {
