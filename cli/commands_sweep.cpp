@@ -81,8 +81,8 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
 void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   auto plot = std::make_shared<PlotOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png and BASE.svg,\n"
-              "with the data (BASE.dat) and the script (BASE.gp) beside them.");
+      "plot", "Draw a standard figure of a collected table with gnuplot: BASE.png, BASE.svg and\n"
+              "BASE.pdf, with the data (BASE.dat) and the script (BASE.gp) beside them.");
   cmd->add_option("table", plot->table_path,
                   "table.csv or summary.csv from medea collect; final-positions: OUT/points.csv")
       ->required();
@@ -95,9 +95,21 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
                   "or distance");
   cmd->add_option("--x", plot->x, "The x column (default: generation; robots.count for success-vs-population)");
   cmd->add_option("--group", plot->group, "One line per value of this column (success-vs-population: default medea.radio_radius)");
-  cmd->add_option("--out", plot->out_base, "Base name of the figures: BASE.png, BASE.svg")->required();
-  cmd->add_option("--width", plot->width, "Width in pixels")->capture_default_str();
-  cmd->add_option("--height", plot->height, "Height in pixels")->capture_default_str();
+  cmd->add_option("--where", plot->where,
+                  "KEY=VALUE: only the rows whose KEY has this value (repeatable; 16 matches 16.0)");
+  cmd->add_option("--facet", plot->facet, "One panel per value of this column");
+  cmd->add_option("--pool", plot->pool,
+                  "An axis of the sweep to pool over on purpose (repeatable); an axis that varies\n"
+                  "and is not --x, --group, --facet or --pool is refused");
+  cmd->add_option("--style", plot->style,
+                  "screen (default: 800 x 500 px) or paper (one column, 3.5 x 2.5 in, 8 pt fonts,\n"
+                  "the PNG at 300 dpi)")
+      ->check(CLI::IsMember({"screen", "paper"}));
+  cmd->add_option("--out", plot->out_base,
+                  "BASE: BASE.png, BASE.svg and BASE.pdf; or FILE.png, FILE.svg or FILE.pdf: that one")
+      ->required();
+  cmd->add_option("--width", plot->width, "Width in pixels (default: the style's)");
+  cmd->add_option("--height", plot->height, "Height in pixels (default: the style's)");
   cmd->callback([plot, &chosen] {
     chosen = [plot] {
       if (plot->kind == "success-vs-population" && plot->y.empty()) plot->y = "outcome";

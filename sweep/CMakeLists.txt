@@ -6,6 +6,11 @@ add_library(medea_sweep STATIC
   csv_table.cpp
   sweep_collect.cpp
   plot_final_positions.cpp
+  plot_kinds.cpp
+  plot_palette.cpp
+  plot_script.cpp
+  plot_selection.cpp
+  plot_stats.cpp
   sweep_file.cpp
   sweep_layout.cpp
   sweep_plot.cpp
@@ -13,6 +18,7 @@ add_library(medea_sweep STATIC
   sweep_slurm.cpp
   sweep_status.cpp
   summary_consensus.cpp
+  sweep_columns.cpp
 )
 medea_target_defaults(medea_sweep)
 target_link_libraries(medea_sweep

@@ -13,6 +13,7 @@
 #include "replay/export_sqlite.h"
 #include "replay/export_writer.h"
 #include "sweep/sweep_collect.h"
+#include "sweep/sweep_columns.h"
 #include "sweep/csv_table.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_status.h"
@@ -47,42 +48,6 @@ ColumnType InferType(const CsvTable& table, std::size_t column) {
   return integers ? ColumnType::kInteger : numbers ? ColumnType::kReal : ColumnType::kText;
 }
 
-const ColumnSpec* IndicatorColumn(std::string_view name) {
-  const TableSpec& indicators = ExportTableSpec(ExportTable::kIndicators);
-  for (std::size_t c = 0; c < ColumnCount(indicators); ++c) {
-    if (ColumnAt(indicators, c).name == name) return &ColumnAt(indicators, c);
-  }
-  return nullptr;
-}
-
-struct Described {
-  std::string unit;
-  std::string meaning;
-};
-
-Described Describe(std::string_view table, const std::string& column) {
-  if (column == "run_id") return {"", "the run's number in points.csv (0-based): the key of every table"};
-  if (column == "point_id") return {"", "the number of the run's grid point in points.csv"};
-  if (column == "seed") return {"", "the run's random seed"};
-  if (column == "dir") return {"", "the run's directory, relative to the sweep's"};
-  if (table == "runs") return {"", "the swept scenario key " + column + " (docs/scenario_format.md)"};
-  if (column == "outcome") return {"", "survived or extinct (outcome.csv)"};
-  if (column == "extinction_generation") return {"generations", "when it died out; missing if it survived"};
-  if (column == "robots_with_genome_at_end") return {"robots", "robots carrying a genome when the run ended"};
-  if (column == "mrca_generations") {
-    return {"generations", "mean depth of the final population minus its MRCA's; missing without an MRCA"};
-  }
-  if (column == "mrca_theoretical_generations") {
-    return {"generations", "time back to the MRCA of the final population / lifetime; missing without one"};
-  }
-  const ColumnSpec* indicator = IndicatorColumn(column);
-  if (indicator == nullptr) return {"", "as in " + std::string(table) + ".csv"};
-  if (table == "generations") return {std::string(indicator->unit), std::string(indicator->meaning)};
-  return {std::string(indicator->unit),
-          fmt::format("median over the run's last {} generations (where present) of: {}",
-                      kSummaryLastGenerations, indicator->meaning)};
-}
-
 // One table of the database, from CSV text: the columns it keeps, their specs and the strings
 // the specs point to (built in full before the specs, so that the views stay valid).
 struct SqlTable {
@@ -103,7 +68,7 @@ std::unique_ptr<SqlTable> MakeTable(std::string name, std::string meaning, const
   table->csv = &csv;
   for (std::size_t c = 0; c < csv.header.size(); ++c) {
     if (std::find(dropped.begin(), dropped.end(), csv.header[c]) != dropped.end()) continue;
-    const Described d = Describe(table->name, csv.header[c]);
+    const ColumnDescription d = DescribeSweepColumn(table->name, csv.header[c]);
     table->source.push_back(c);
     table->types.push_back(InferType(csv, c));
     table->names.push_back(csv.header[c]);

@@ -1,5 +1,6 @@
-// One figure of `medea plot` (sweep/sweep_plot.h) before it is drawn: the data gnuplot reads and
-// the script lines that draw it.
+// One figure (or one panel) of `medea plot` (sweep/sweep_plot.h) before it is drawn: the data
+// gnuplot reads and the script lines that draw it. The script refers to its data file as the
+// gnuplot variable `data`.
 #pragma once
 
 #include <string>
@@ -7,9 +8,10 @@
 namespace medea {
 
 struct PlotFigure {
-  std::string data;   // BASE.dat
+  std::string data;   // the data file's text
+  std::string title;  // what the figure shows, without quotes; empty: none
   std::string setup;  // labels, ranges
-  std::string plot;   // the plot command (drawn twice: PNG, then SVG by replot)
+  std::string plot;   // the plot command, drawn once per output format
 };
 
 }  // namespace medea

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 
+#include "sweep/csv_table.h"
+#include "sweep/plot_selection.h"
 #include "sweep/summary_consensus.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_layout.h"
@@ -92,17 +94,43 @@ PlotFigure Draw(const Levels& levels, const std::string& x_name, const std::stri
     }
     ++position;  // a gap between groups
   }
+  f.title = fmt::format("final positions of every robot: {} ({} runs)", y_name, runs);
   f.setup = fmt::format(
-      "set xlabel {}\nset ylabel {}\nset title {}\nset xtics ({}) scale 0\n"
+      "set xlabel {}\nset ylabel {}\nset xtics ({}) scale 0\n"
       "set xrange [-0.5:{}]\nset yrange [0:100]\nset cblabel 'share of the robots of the column'\n"
       "set palette rgbformulae 30,31,32\nset cbrange [0:*]\nunset key\nunset grid\n",
       Quote(x_name + (group_name.empty() ? "" : " / " + group_name)),
-      Quote(y_name + " (0..100)"),
-      Quote(fmt::format("final positions of every robot: {} ({} runs)", y_name, runs)), tics,
+      Quote(y_name + " (0..100)"), tics,
       std::max(0, position - 1) - 0.5);
   f.plot = fmt::format("plot data using 1:2:(0.5):({}):3 with boxxyerror fs solid 1.0 noborder "
                        "lc palette\n", bin_width / 2);
   return f;
+}
+
+// The runs of points.csv that --where keeps, as a collected table's columns (run_id, point_id,
+// the axes, seed) and their directory; refused when an axis that is neither --x nor --group
+// varies and is not pooled.
+Result<CsvTable> ChosenRuns(const PointsTable& points, const std::string& path, const PlotOptions& o,
+                            const std::string& x_name, const std::string& group_name) {
+  CsvTable table;
+  table.header = {"run_id", "point_id"};
+  table.header.insert(table.header.end(), points.parameters.begin(), points.parameters.end());
+  table.header.insert(table.header.end(), {"seed", "dir"});
+  for (const PointsRow& row : points.rows) {
+    std::vector<std::string> fields = {fmt::format("{}", row.run), fmt::format("{}", row.point)};
+    fields.insert(fields.end(), row.values.begin(), row.values.end());
+    fields.insert(fields.end(), {fmt::format("{}", row.seed), row.dir});
+    table.rows.push_back(std::move(fields));
+  }
+  Result<std::vector<WhereFilter>> where = ParseWhereFilters(o.where);
+  if (!where) return Error{where.error()};
+  Result<CsvTable> kept = FilterRows(table, path, *where);
+  if (!kept) return Error{kept.error()};
+  if (Result<Ok> pooled = CheckNothingPooled(*kept, points.parameters, {x_name, group_name}, o.pool, true);
+      !pooled) {
+    return Error{pooled.error()};
+  }
+  return kept;
 }
 
 }  // namespace
@@ -133,12 +161,14 @@ Result<PlotFigure> FinalPositionsFigure(const std::string& points_path, const Pl
     if (!g) return Error{g.error()};
     group = *g;
   }
+  Result<CsvTable> chosen = ChosenRuns(*points, points_path, o, x_name, group_name);
+  if (!chosen) return Error{chosen.error()};
   const std::size_t column = o.y == "orientation" ? 4 : 5;
   Levels levels;
   std::size_t runs = 0;
-  for (const PointsRow& row : points->rows) {
-    Bins& bins = levels[group ? row.values[*group] : ""][row.values[*x]];
-    Result<bool> added = AddRun(dir / row.dir, column, &bins);
+  for (const std::vector<std::string>& row : chosen->rows) {
+    Bins& bins = levels[group ? row[2 + *group] : ""][row[2 + *x]];
+    Result<bool> added = AddRun(dir / row.back(), column, &bins);
     if (!added) return Error{added.error()};
     runs += *added ? 1 : 0;
   }

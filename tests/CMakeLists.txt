@@ -69,7 +69,7 @@ medea_test(genealogy_tests
 # Sweeps: sweep files, points, run layout, the SLURM script, collect (tests/sweep/ and
 # tests/slurm/ hold the end-to-end checks).
 medea_test(sweep_tests
-  SOURCES sweep_test.cpp
+  SOURCES sweep_test.cpp plot_test.cpp
   LIBS medea_sweep)
 
 # Every numeric scenario key at its documented bounds, and seeded random scenarios within them

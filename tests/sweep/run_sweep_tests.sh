@@ -3,8 +3,10 @@
 #   - a sweep killed with SIGKILL after some runs finished, then resumed, gives the same merged
 #     tables as an uninterrupted sweep;
 #   - a point with an invalid parameter is reported, the other points complete, exit non-zero;
-#   - plots from a small collected table are valid PNG and SVG images of the expected size,
-#     the heat map of final positions included.
+#   - plots from a small collected table are valid PNG, SVG and PDF images of the expected size
+#     (the paper style's too), the heat map of final positions included; their data files' n
+#     match the tables; --where, --facet and --pool choose the runs, and an axis pooled
+#     silently is refused.
 #   tests/sweep/run_sweep_tests.sh PATH/TO/medea
 # Prints "N passed, M failed" and exits non-zero if anything failed.
 set -uo pipefail
@@ -225,6 +227,65 @@ check "final-positions on another table exits 2" test $? = 2
 check "final-positions on another table asks for points.csv" grep -q "expected a sweep's points.csv" "$tmp/bad.err"
 "$medea" plot "$tmp/whole/points.csv" --kind final-positions --y speed --out "$tmp/fig/bad" > /dev/null 2> "$tmp/bad.err"
 check "final-positions with another --y exits 2" test $? = 2
+
+# PDF besides PNG and SVG, or the one format --out names; the paper style's sizes.
+pdf_box() {  # prints the first page's MediaBox: "0 0 W H" in points
+  grep -a -o 'MediaBox \[[^]]*\]' "$1" | head -1 | tr -d '[]' | awk '{print $2, $3, $4, $5}'
+}
+check "every figure is also a PDF" test "$(head -c 5 "$tmp/fig/box.pdf")" = "%PDF-"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x robots.count --style paper \
+  --out "$tmp/fig/paper.pdf" > /dev/null 2>&1
+check "--out FILE.pdf writes the PDF alone" test -s "$tmp/fig/paper.pdf" -a ! -e "$tmp/fig/paper.png"
+check "a paper PDF is one column, 3.5 x 2.5 in" test "$(pdf_box "$tmp/fig/paper.pdf")" = "0 0 252 180"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x robots.count --style paper \
+  --out "$tmp/fig/paper.png" > /dev/null 2>&1
+check "a paper PNG is 3.5 x 2.5 in at 300 dpi" png_ok "$tmp/fig/paper.png" 1050 750
+check "a paper figure has no title (its caption is the paper's)" grep -q "^  # set title" "$tmp/fig/paper.gp"
+
+# n on the figure and in its data file, equal to the table's.
+summary_runs=$(( $(wc -l < "$tmp/whole/summary.csv") - 1 ))
+check "success: the data's runs add up to the summary's" \
+  test "$(awk '!/^#/ && NF { n += $4 } END { print n }' "$tmp/fig/success.dat")" = "$summary_runs"
+check "success: each rate lies in its Wilson interval, inside [0, 1]" \
+  awk '!/^#/ && NF { if (!(0 <= $5 && $5 <= $2 && $2 <= $6 && $6 <= 1)) exit 1 }' "$tmp/fig/success.dat"
+check "success: the legend gives n" grep -q "n = 1 run each" "$tmp/fig/success.gp"
+check "box: the data's n adds up to the summary's" \
+  test "$(awk '/^$/ { exit } !/^#/ { n += $8 } END { print n }' "$tmp/fig/box.dat")" = "$summary_runs"
+check "box: n above each box, and the runs as points" \
+  grep -q "sprintf('n=%d', \$8)) with labels.*title 'runs'" <(tr -d '\\\n' < "$tmp/fig/box.gp")
+check "over-generations: every run at generation 0" \
+  test "$(awk '!/^#/ && $1 == 0 { n += $5 } END { print n }' "$tmp/fig/active.dat")" = "$summary_runs"
+check "labels come from the data dictionary, with units" grep -q "set ylabel 'mean sigma'" "$tmp/fig/box.gp"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_list_size --x robots.count \
+  --out "$tmp/fig/list.svg" > /dev/null 2>&1
+check "an indicator's label has its unit" grep -qF "set ylabel 'mean list size [genomes]'" "$tmp/fig/list.gp"
+
+# Choosing rows: --where, --facet, and no pooling over an axis the figure does not show.
+"$medea" plot "$tmp/whole/table.csv" --kind over-generations --y active_robots \
+  --where robots.count=80 --group robots.count --out "$tmp/fig/where80" > /dev/null 2>&1
+check "--where keeps that setting's runs" \
+  test "$(awk '!/^#/ && $1 == 0 { n += $5 } END { print n }' "$tmp/fig/where80.dat")" = 4
+check "--where is said on the figure" grep -q "where robots.count=80" "$tmp/fig/where80.gp"
+colour_of() { grep -o "lc rgb '#[0-9a-f]*' title 'robots.count = 80" "$1" | cut -d"'" -f2; }
+check "a value has the same colour in every figure" test "$(colour_of "$tmp/fig/where80.gp")" = "$(colour_of "$tmp/fig/active.gp")"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x seed --out "$tmp/fig/pooled" > /dev/null 2> "$tmp/pooled.err"
+check "an axis that varies and is not shown is refused (exit 2)" test $? = 2
+check "the refusal names the axis and how to choose it" \
+  grep -q "the runs differ in robots.count (60, 80), which this figure does not show: choose one with --where robots.count=60" "$tmp/pooled.err"
+check "the refusal is one line" test "$(wc -l < "$tmp/pooled.err")" = 1
+check "and leaves no figure" test ! -e "$tmp/fig/pooled.png" -a ! -e "$tmp/fig/pooled.gp"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x seed --pool robots.count \
+  --out "$tmp/fig/pooled" > /dev/null 2>&1
+check "--pool pools on purpose and says so" grep -q "pooled over robots.count" "$tmp/fig/pooled.gp"
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x seed --facet robots.count \
+  --out "$tmp/fig/facet" > /dev/null 2>&1
+check "--facet draws one panel per value" test "$(grep -c '^  data = ' "$tmp/fig/facet.gp")" = 2
+check "each panel's data has its runs" \
+  test "$(awk '/^$/ { exit } !/^#/ { n += $8 } END { print n }' "$tmp/fig/facet.2.dat")" = 4
+check "a faceted PNG has the requested size" png_ok "$tmp/fig/facet.png" 800 500
+"$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x robots.count --where robots.count=70 \
+  --out "$tmp/fig/none" > /dev/null 2> "$tmp/none.err"
+check "--where that keeps nothing lists the values" grep -q "no row has it; robots.count takes 60, 80" "$tmp/none.err"
 PATH=/nonexistent "$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_sigma --x robots.count \
   --out "$tmp/fig/nognuplot" > /dev/null 2> "$tmp/nognuplot.err"
 check "plot without gnuplot exits 1" test $? = 1
