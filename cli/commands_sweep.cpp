@@ -11,6 +11,7 @@
 #include "cli/sweep_command.h"
 #include "sweep/sweep_collect.h"
 #include "sweep/sweep_plot.h"
+#include "sweep/sweep_status.h"
 
 namespace medea {
 
@@ -19,9 +20,18 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run every point x seed of a sweep file (docs/sweeps.md) as `medea run` processes on\n"
                "all cores, skipping complete runs (so it resumes); or submit them as a SLURM job\n"
-               "array (--slurm); or `medea sweep status DIR`: done, running, failed, missing.\n"
+               "array (--slurm). `medea sweep status DIR`: how far a sweep is.\n"
                "Exit 0 all complete, 1 if a run failed or it was interrupted, 2 on bad input.");
-  cmd->add_option("sweep", sweep->args, "SWEEP (a sweep file), or: status DIR")->required()->expected(1, 2);
+  cmd->add_option("sweep", sweep->sweep_file, "The sweep file (TOML, docs/sweeps.md)");
+  auto status_dir = std::make_shared<std::string>();
+  CLI::App* status = cmd->add_subcommand(
+      "status", "Count a sweep's runs that are done, running (with their hosts), failed (with\n"
+                "the reason) and missing, from its output directory; with --slurm, the job's\n"
+                "tasks in squeue too. Exit 0 all done, 1 otherwise, 2 if DIR is not a sweep's.");
+  status->add_option("dir", *status_dir, "The sweep's output directory (the sweep file's out)")->required();
+  status->callback([status_dir, &chosen] {
+    chosen = [status_dir] { return SweepStatusCommand(*status_dir, std::cout, std::cerr); };
+  });
   cmd->add_option("--jobs,-j", sweep->jobs, "Runs at a time (default: every core)")
       ->check(IntegerOf<unsigned>());
   cmd->add_option("--out", sweep->out_dir, "Output directory (default: the sweep file's out)");
@@ -33,14 +43,15 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
   SlurmOptions& slurm = sweep->slurm_options;
   cmd->add_option("--partition", slurm.partition, "SLURM partition (--slurm)");
   cmd->add_option("--time", slurm.time, "SLURM time limit per array task, e.g. 02:00:00 (--slurm)");
-  cmd->add_option("--cpus", slurm.cpus, "CPUs per array task; each runs that many runs at a time (--slurm)")
-      ->capture_default_str()->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--cpus", slurm.cpus, "CPUs per array task, 1 to 1024; each runs that many runs at a time (--slurm)")
+      ->capture_default_str()->check(CLI::Range(1u, 1024u).description(""));
   cmd->add_option("--max-running", slurm.max_running, "At most this many array tasks at once (--slurm)")
       ->check(IntegerOf<std::uint64_t>());
   cmd->add_option("--setup", slurm.setup,
                   "A shell line the batch script runs first, e.g. --setup 'module load gcc/12' (repeatable)");
   cmd->add_flag("--dry-run", sweep->dry_run, "With --slurm: write the batch script but do not submit it");
-  cmd->callback([sweep, &chosen] {
+  cmd->callback([sweep, status, &chosen] {
+    if (status->parsed()) return;  // its own callback chose
     chosen = [sweep] {
       sweep->terminal = isatty(STDERR_FILENO) != 0;
       return SweepCommand(*sweep, std::cout, std::cerr);

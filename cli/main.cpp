@@ -19,6 +19,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/help_text.h"
 #include "engine/simulation.h"
 
 int main(int argc, char** argv) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);
+  medea::UsePlainPlaceholders(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -82,14 +82,11 @@ int RunSweepHere(const SweepSpec& spec, const std::vector<SweepRun>& runs,
 }  // namespace
 
 int SweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.args.size() == 2 && options.args[0] == "status") {
-    return SweepStatusCommand(options.args[1], out, err);
-  }
-  if (options.args.size() != 1) {
-    err << "medea sweep: expected SWEEP (a sweep file) or status DIR\n";
+  if (options.sweep_file.empty()) {
+    err << "medea sweep: expected SWEEP (a sweep file), or: medea sweep status DIR\n";
     return 2;
   }
-  Result<SweepSpec> spec = LoadSweepFile(options.args[0]);
+  Result<SweepSpec> spec = LoadSweepFile(options.sweep_file);
   if (!spec) {
     err << "medea sweep: " << spec.error() << "\n";
     return 2;

@@ -1,5 +1,5 @@
 // `medea sweep`: runs a sweep file's runs on this machine's cores, or submits them as a SLURM
-// job array, or (`medea sweep status DIR`) tells what a sweep's output directory holds.
+// job array. (`medea sweep status DIR`, its subcommand, is sweep/sweep_status.h's.)
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@
 namespace medea {
 
 struct SweepCommandOptions {
-  std::vector<std::string> args;   // SWEEP, or "status" DIR
+  std::string sweep_file;
   std::string out_dir;             // overrides the sweep file's out
   unsigned jobs = 0;               // 0: every core
   std::optional<std::uint64_t> task;  // --task I (with --tasks K): one slice

@@ -18,6 +18,20 @@ run run --help
 check "medea run --help exits 0" code_is 0
 check "medea run --help describes --set" stdout_has "--set"
 
+# Help texts name values plainly (N, TEXT, the choices), never CLI11's types ("UINT:UINT=1").
+noisy=""
+for sub in run dump verify diff genealogy battle view frame export columns consensus genomes \
+           sweep "sweep status" collect plot; do
+  "$medea" $sub --help 2> /dev/null | grep -qE "UINT|INT:|FLOAT|\[[0-9.-]+ - [0-9.-]+\]" && noisy="$noisy $sub"
+done
+check "no help text shows CLI11's type names (noisy:$noisy)" test -z "$noisy"
+run run --help
+check "a default is shown in words" stdout_has "--seed N (default: 1)"
+run sweep status --help
+check "medea sweep status has its own help" stdout_has "Usage: $medea sweep status [OPTIONS] dir"
+run sweep status "$tmp/no-such-sweep"
+check "medea sweep status of a directory that is not a sweep's exits 2" code_is 2
+
 run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --out "$tmp/ok" --quiet
 check "a short run exits 0" code_is 0
 check "a short run writes indicators.csv with a header and 3 rows" \
