@@ -47,10 +47,13 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
       ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
-  cmd->add_flag("--quiet,-q", run->quiet, "Do not print a line per generation");
+  cmd->add_flag("--quiet,-q", run->quiet,
+                "Do not print a line per generation (a terminal keeps its progress line)");
+  auto no_progress = std::make_shared<bool>(false);
+  cmd->add_flag("--no-progress", *no_progress, "No progress line on a terminal either");
   cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
-  cmd->callback([run, no_log, cmd, &chosen] {
-    chosen = [run, no_log, cmd] {
+  cmd->callback([run, no_log, no_progress, cmd, &chosen] {
+    chosen = [run, no_log, no_progress, cmd] {
       if (run->resume_dir.empty() && run->scenario_path.empty()) {
         std::cerr << "medea run: a scenario file is required (or --resume DIR)\n";
         return 2;
@@ -63,7 +66,7 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
                      "or --no-log\n";
         return 2;
       }
-      run->progress = isatty(STDERR_FILENO) != 0 && !run->quiet;
+      run->progress = isatty(STDERR_FILENO) != 0 && !*no_progress;
       run->write_log = !*no_log;
       return RunCommand(*run, std::cout, std::cerr);
     };

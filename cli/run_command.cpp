@@ -38,6 +38,13 @@ void PrintGeneration(const RunProgress& progress, const RunCommandOptions& optio
   }
 }
 
+// What the columns of the lines per generation are, printed once above them.
+void PrintGenerationHeader(const RunCommandOptions& options, std::ostream& out) {
+  if (options.quiet) return;
+  fmt::print(out, "gen: generation; active: robots carrying a genome / robots; list: mean genomes "
+                  "received per active robot; sigma: mean mutation step of the genomes born (-: none)\n");
+}
+
 std::string OutcomeSentence(const RunSummary& summary) {
   if (!summary.extinction_time) {
     return fmt::format("survived, {} robots carry a genome at the end ({} active in the last "
@@ -123,6 +130,7 @@ int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   run.stop_signal = &g_stop_signal;
   std::string note;
   StopOnSignals stop;
+  PrintGenerationHeader(options, out);
   const RunResult result = ResumeInDirectory(run, &note);
   // One line per thing noted, each named as the command's messages are.
   for (std::size_t begin = 0, end; begin < note.size(); begin = end + 1) {
@@ -154,6 +162,7 @@ int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream
   };
   run.stop_signal = &g_stop_signal;
   StopOnSignals stop;
+  PrintGenerationHeader(options, out);
   const RunResult result = RunToDirectory(*spec, options.seed, run);
   return ReportRun(result, options, out, err);
 }

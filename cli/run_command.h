@@ -20,8 +20,9 @@ struct RunCommandOptions {
   std::optional<std::uint32_t> generations;  // --generations G
   std::uint32_t pose_every = 0;
   bool write_log = true;  // run.mlog in out_dir (--no-log turns it off)
-  bool quiet = false;
-  bool progress = false;  // status line with time left (on when stderr is a terminal)
+  bool quiet = false;     // no line per generation (nor their header)
+  bool progress = false;  // status line with time left (on when stderr is a terminal, unless
+                          // --no-progress; --quiet keeps it)
 };
 
 // Returns the process exit code: 0 on success, 2 on bad input, 1 on a failure while running.

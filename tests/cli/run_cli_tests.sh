@@ -27,6 +27,15 @@ done
 check "no help text shows CLI11's type names (noisy:$noisy)" test -z "$noisy"
 run run --help
 check "a default is shown in words" stdout_has "--seed N (default: 1)"
+# On a terminal (script(1) gives the run one): --quiet keeps the progress line, --no-progress
+# drops it.
+script -qc "'$medea' run scenarios/two_suns.toml --generations 2 --set robots.count=10 --out '$tmp/tty' --quiet" \
+  /dev/null > "$tmp/tty.out" 2>&1
+check "--quiet on a terminal keeps the progress line" grep -q "s elapsed, about" "$tmp/tty.out"
+check "--quiet on a terminal drops the lines per generation" bash -c "! grep -q '^gen ' '$tmp/tty.out'"
+script -qc "'$medea' run scenarios/two_suns.toml --generations 2 --set robots.count=10 --out '$tmp/tty' --quiet --no-progress" \
+  /dev/null > "$tmp/tty.out" 2>&1
+check "--no-progress drops the progress line" bash -c "! grep -q 'elapsed' '$tmp/tty.out'"
 run sweep status --help
 check "medea sweep status has its own help" stdout_has "Usage: $medea sweep status [OPTIONS] dir"
 run sweep status "$tmp/no-such-sweep"
@@ -34,6 +43,10 @@ check "medea sweep status of a directory that is not a sweep's exits 2" code_is 
 
 run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --out "$tmp/ok" --quiet
 check "a short run exits 0" code_is 0
+run run scenarios/two_suns.toml --generations 2 --set robots.count=10 --out "$tmp/header"
+check "the lines per generation start with a header naming their columns" \
+  test "$(head -1 "$tmp/stdout" | cut -d';' -f1)" = "gen: generation"
+check "then one line per generation" test "$(grep -c '^gen  ' "$tmp/stdout")" = 2
 check "a short run writes indicators.csv with a header and 3 rows" \
   test "$(wc -l < "$tmp/ok/indicators.csv")" = 4
 check "a short run writes the canonical scenario" grep -q 'count = 20' "$tmp/ok/scenario.toml"
