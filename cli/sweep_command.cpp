@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <ostream>
 #include <thread>
@@ -79,6 +80,25 @@ int RunSweepHere(const SweepSpec& spec, const std::vector<SweepRun>& runs,
   return result.failed > 0 || result.interrupted ? 1 : 0;
 }
 
+// A base scenario that cannot be opened is named as resolved, for a sweep file copied away from
+// its scenarios: "\"../x.toml\" (relative to the sweep file) is /abs/x.toml: cannot open: ...".
+std::string ScenarioError(const SweepSpec& spec, const std::string& error) {
+  const std::string prefix = spec.scenario_path + ": cannot open";
+  if (!error.starts_with(prefix) || std::filesystem::path(spec.scenario_as_written).is_absolute()) return error;
+  return fmt::format("\"{}\" (relative to the sweep file) is {}{}", spec.scenario_as_written,
+                     std::filesystem::absolute(spec.scenario_path).lexically_normal().string(),
+                     error.substr(spec.scenario_path.size()));
+}
+
+// Before anything runs: where the runs go, as an absolute path, and what it came from.
+void PrintOutDir(const SweepSpec& spec, const SweepCommandOptions& options, std::ostream& out) {
+  const std::string dir = std::filesystem::absolute(spec.out_dir).lexically_normal().string();
+  const std::string from = !options.out_dir.empty() ? "--out " + options.out_dir
+                                                    : fmt::format("out = \"{}\" in {}", spec.out_as_written, spec.path);
+  fmt::print(out, "sweep: output directory {} ({})\n", dir, from);
+  out.flush();
+}
+
 }  // namespace
 
 int SweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -95,13 +115,14 @@ int SweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ost
   // The base scenario must load; each point's values are checked by its own run, so that one
   // bad point is reported and the others still run.
   if (Result<ScenarioSpec> base = LoadScenarioFile(spec->scenario_path, {}); !base) {
-    err << "medea sweep: " << spec->path << ": scenario: " << base.error() << "\n";
+    err << "medea sweep: " << spec->path << ": scenario: " << ScenarioError(*spec, base.error()) << "\n";
     return 2;
   }
   if (options.task && (options.tasks == 0 || *options.task >= options.tasks)) {
     err << "medea sweep: --task " << *options.task << ": expected an integer from 0 to --tasks - 1\n";
     return 2;
   }
+  PrintOutDir(*spec, options, out);
   const std::vector<SweepRun> runs = ExpandRuns(*spec);
   if (Result<Ok> prepared = PrepareSweepDir(*spec, runs); !prepared) {
     err << "medea sweep: " << prepared.error() << "\n";

@@ -214,11 +214,13 @@ SweepSpec Convert(const toml::table& root, const std::string& path) {
   const toml::node* scenario = root.get("scenario");
   if (!scenario) throw SweepError(fmt::format("{}: scenario: expected the base scenario's path, got nothing", path));
   if (!scenario->is_string() || scenario->as_string()->get().empty()) Fail(path, *scenario, "scenario", "a path (a string)");
-  spec.scenario_path = Resolve(path, scenario->as_string()->get());
+  spec.scenario_as_written = scenario->as_string()->get();
+  spec.scenario_path = Resolve(path, spec.scenario_as_written);
   const toml::node* out = root.get("out");
   if (!out) throw SweepError(fmt::format("{}: out: expected the output directory, got nothing", path));
   if (!out->is_string() || out->as_string()->get().empty()) Fail(path, *out, "out", "a path (a string)");
-  spec.out_dir = Resolve(path, out->as_string()->get());
+  spec.out_as_written = out->as_string()->get();
+  spec.out_dir = Resolve(path, spec.out_as_written);
   if (const toml::node* g = root.get("generations")) {
     if (!g->is_integer() || g->as_integer()->get() < 1 ||
         g->as_integer()->get() > std::numeric_limits<std::uint32_t>::max()) {

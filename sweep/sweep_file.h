@@ -31,10 +31,12 @@ struct SweepAxis {
 struct SweepSpec {
   std::string path;           // the sweep file, as given
   std::string scenario_path;  // the base scenario, resolved relative to the sweep file
+  std::string scenario_as_written;  // the file's `scenario` value, for messages
   std::vector<SweepAxis> axes;
   std::vector<std::uint64_t> seeds;
   std::optional<std::uint32_t> generations;
   std::string out_dir;        // resolved relative to the sweep file
+  std::string out_as_written;  // the file's `out` value, for messages
 };
 
 // Parses sweep text; `path` names it in errors ("FILE:LINE: key: expected ..., got ...") and

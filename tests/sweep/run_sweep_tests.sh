@@ -174,6 +174,20 @@ check "status counts the failed runs" grep -q "4 runs: 2 done, 0 running, 2 fail
 "$medea" collect "$tmp/bad" > /dev/null 2> "$tmp/collect.err"
 check "collect leaves the failed runs out and says so" grep -q "2 of 4 runs are not complete" "$tmp/collect.err"
 
+# A sweep file copied away from its scenarios names the path it resolved; a relative out is
+# printed resolved before anything runs.
+mkdir -p "$tmp/copied"
+cp sweeps/tiny.toml "$tmp/copied/"
+(cd "$tmp" && "$medea" sweep copied/tiny.toml > "$tmp/copied.out" 2> "$tmp/copied.err")
+check "a copied sweep file whose scenario is missing exits 2" test $? = 2
+check "it names the scenario as written and as resolved" grep -qF \
+  "copied/tiny.toml: scenario: \"../scenarios/two_suns.toml\" (relative to the sweep file) is $tmp/scenarios/two_suns.toml: cannot open" "$tmp/copied.err"
+check "and runs nothing" test ! -e "$tmp/out"
+check "the output directory is printed resolved, first" \
+  test "$(head -1 "$tmp/whole.out")" = "sweep: output directory $tmp/whole (--out $tmp/whole)"
+check "out from the sweep file is printed resolved, with where it came from" \
+  grep -qF "sweep: output directory $tmp/resume (out = \"$tmp/resume\" in $tmp/resume.toml)" "$tmp/resumed.out"
+
 # Sweep file errors name the file, the line and the key.
 printf 'scenario = "x.toml"\nout = "o"\n[seeds]\ncount = 0\n' > "$tmp/err.toml"
 "$medea" sweep "$tmp/err.toml" > /dev/null 2> "$tmp/err.err"
