@@ -144,9 +144,16 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_flag("--mrca", genealogy->mrca,
                 "MRCA of the living genomes at every generation boundary, as CSV, and\n"
                 "the median generations back over the last 10 generations");
-  cmd->add_option("--out", genealogy->mrca_out, "File for the --mrca CSV (default: stdout)");
-  cmd->add_option("--at", genealogy->at, "MRCA of the genomes living at time T (a step is 1000)")
-      ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--out", genealogy->csv_out,
+                  "File for the --mrca or --lineage CSV (default: stdout, without the summary)");
+  CLI::Option* at = cmd->add_option("--at", genealogy->at,
+                                    "MRCA of the genomes living at time T (a step is 1000); printed "
+                                    "without the summary")
+                        ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--at-generation", genealogy->at_generation,
+                  "The same at the start of generation G (time G x lifetime: the --mrca row G)")
+      ->check(IntegerOf<std::uint32_t>())
+      ->excludes(at);
   cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root")
       ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--alife", genealogy->alife_out, "Write the ALife data standard phylogeny CSV");

@@ -131,6 +131,36 @@ bool CheckQueries(const GenealogyCommandOptions& options, const GenealogyTable& 
         << table.last_time << " (time units; a step is 1000, a generation " << lifetime << ")\n";
     return false;
   }
+  if (options.at_generation && Time{*options.at_generation} * lifetime > table.last_time) {
+    err << "medea genealogy: --at-generation " << *options.at_generation
+        << " is out of range: the log runs from generation 0 to " << table.last_time / lifetime
+        << " (generation G starts at time G x " << lifetime << ")\n";
+    return false;
+  }
+  return true;
+}
+
+// One answer per stream: --mrca and --lineage each write a CSV, --at a text.
+bool CheckStreams(const GenealogyCommandOptions& options, std::ostream& err) {
+  if (options.mrca && options.lineage) {
+    err << "medea genealogy: --mrca and --lineage each write a CSV: ask for one at a time "
+           "(--out FILE names its file)\n";
+    return false;
+  }
+  if (options.at && options.at_generation) {
+    err << "medea genealogy: give --at T or --at-generation G, not both\n";
+    return false;
+  }
+  const bool csv_on_stdout = (options.mrca || options.lineage) && options.csv_out.empty();
+  if (csv_on_stdout && (options.at || options.at_generation)) {
+    err << "medea genealogy: --at prints the MRCA at that time on stdout, where the "
+        << (options.mrca ? "--mrca" : "--lineage") << " CSV would go too: give --out FILE for the CSV\n";
+    return false;
+  }
+  if (!options.csv_out.empty() && !options.mrca && !options.lineage) {
+    err << "medea genealogy: --out is the file of the --mrca or --lineage CSV: ask for one of them\n";
+    return false;
+  }
   return true;
 }
 
@@ -145,14 +175,28 @@ bool ReportMrca(const GenealogyCommandOptions& options, const GenealogyTable& ta
                table.size(), SecondsSince(start));
   }
   const std::string csv = MrcaCsv(table, series);
-  if (options.mrca_out.empty()) {
+  if (options.csv_out.empty()) {
     out << csv;
     err << MedianLine(series);
     return true;
   }
-  if (!WriteFile(options.mrca_out, csv, err)) return false;
+  if (!WriteFile(options.csv_out, csv, err)) return false;
   out << MedianLine(series);
-  out << "wrote " << options.mrca_out << "\n";
+  out << "wrote " << options.csv_out << "\n";
+  return true;
+}
+
+// --lineage: the ancestors' CSV, on stdout or into --out.
+bool ReportLineage(const GenealogyCommandOptions& options, const GenealogyTable& table,
+                   GenomeRow row, Time lifetime, std::ostream& out, std::ostream& err) {
+  const std::string csv = LineageText(table, row, lifetime);
+  if (options.csv_out.empty()) {
+    out << csv;
+    return true;
+  }
+  if (!WriteFile(options.csv_out, csv, err)) return false;
+  out << "wrote " << options.csv_out << " (" << std::count(csv.begin(), csv.end(), '\n') - 1
+      << " genomes back to the root)\n";
   return true;
 }
 
@@ -181,6 +225,7 @@ bool WriteExports(const GenealogyCommandOptions& options, const GenealogyTable& 
 }  // namespace
 
 int GenealogyCommand(const GenealogyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (!CheckStreams(options, err)) return 2;
   const Clock::time_point start = Clock::now();
   Result<GenealogyLog> log = OpenGenealogyLog(options.log_path);
   if (!log) {
@@ -214,15 +259,17 @@ int GenealogyCommand(const GenealogyCommandOptions& options, std::ostream& out, 
   GenomeRow lineage_row = -1;
   if (!CheckQueries(options, table, lifetime, &lineage_row, err)) return 2;
 
-  const bool csv_to_stdout = options.mrca && options.mrca_out.empty();
-  if (!csv_to_stdout) out << SummaryText(table, Summarise(table, lifetime));
+  const std::optional<Time> at =
+      options.at_generation ? std::optional<Time>(Time{*options.at_generation} * lifetime) : options.at;
+  const bool answer_on_stdout = at || ((options.mrca || options.lineage) && options.csv_out.empty());
+  if (!answer_on_stdout) out << SummaryText(table, Summarise(table, lifetime));
   if (options.mrca && !ReportMrca(options, table, lifetime, out, err)) return 1;
-  if (options.at) {
+  if (at) {
     MrcaFinder finder;
-    const std::vector<GenomeRow> living = LivingAt(table, *options.at);
-    out << MrcaText(table, MrcaOf(table, living, *options.at, lifetime, &finder), lifetime);
+    const std::vector<GenomeRow> living = LivingAt(table, *at);
+    out << MrcaText(table, MrcaOf(table, living, *at, lifetime, &finder), lifetime);
   }
-  if (lineage_row >= 0) out << LineageText(table, lineage_row, lifetime);
+  if (lineage_row >= 0 && !ReportLineage(options, table, lineage_row, lifetime, out, err)) return 1;
   return WriteExports(options, table, relatedness.get(), out, err) ? 0 : 1;
 }
 

@@ -15,8 +15,9 @@ namespace medea {
 struct GenealogyCommandOptions {
   std::string log_path;
   bool mrca = false;                  // the MRCA series as CSV
-  std::string mrca_out;               // its file; empty: stdout (the summary is then not printed)
+  std::string csv_out;                // the file of --mrca's or --lineage's CSV; empty: stdout
   std::optional<std::int64_t> at;     // MRCA of the living genomes at this time
+  std::optional<std::uint32_t> at_generation;  // the same at this generation's start (G x L)
   std::optional<std::int64_t> lineage;  // ancestors of this genome id
   std::string alife_out;              // ALife standard phylogeny CSV
   bool extant = false;                //   pruned to the ancestors of the final population
@@ -27,6 +28,9 @@ struct GenealogyCommandOptions {
   bool timing = false;                // phase timings on err
 };
 
+// The summary of the genealogy goes to `out` unless a query's answer does: --at's MRCA, or
+// --mrca's or --lineage's CSV without --out. One query's answer per stream: two on `out`, or
+// --mrca with --lineage (one --out), is bad input.
 int GenealogyCommand(const GenealogyCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace medea

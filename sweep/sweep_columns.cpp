@@ -31,7 +31,11 @@ ColumnDescription DescribeSweepColumn(std::string_view table, const std::string&
   if (column == "dir") return {"", "the run's directory, relative to the sweep's"};
   if (table == "runs") return {"", "the swept scenario key " + column + " (docs/scenario_format.md)"};
   if (column == "outcome") return {"", "survived or extinct (outcome.csv)"};
-  if (column == "extinction_generation") return {"generations", "when it died out; missing if it survived"};
+  if (column == "extinction_generation") {
+    return {"generations",
+            "the generation whose lifetimes ended with no genome left (the run's last generation "
+            "with active robots, none of which received a genome); missing if it survived"};
+  }
   if (column == "robots_with_genome_at_end") return {"robots", "robots carrying a genome when the run ended"};
   if (column == "mrca_generations") {
     return {"generations", "mean depth of the final population minus its MRCA's; missing without an MRCA"};

@@ -64,12 +64,12 @@ TEST_CASE("genealogy --mrca writes the series and prints the median") {
   GenealogyCommandOptions options;
   options.log_path = f.path;
   options.mrca = true;
-  options.mrca_out = ReplayTempPath("mrca.csv");
+  options.csv_out = ReplayTempPath("mrca.csv");
   std::string out, err;
   REQUIRE(Run(options, &out, &err) == 0);
   CHECK(out.find("median generations to the MRCA over the last 4 generations: 1.00 (depth), 1.00 "
                  "(time / lifetime); 3 of them with an MRCA") != std::string::npos);
-  CHECK(ReadFile(options.mrca_out) ==
+  CHECK(ReadFile(options.csv_out) ==
         "generation,time,living,mrca,mrca_depth,mrca_time,depth_min,depth_max,generations_back,"
         "theoretical_generations_back\n"
         "0,0,2,,,,0,0,,\n"
@@ -78,21 +78,73 @@ TEST_CASE("genealogy --mrca writes the series and prints the median") {
         "3,300000,2,2,1,100000,2,2,1.0000,2.0000\n");
 }
 
-TEST_CASE("genealogy --at and --lineage") {
+constexpr char kMrcaAt150000[] =
+    "time 150000 (generation 1.50): 2 living genomes, depth 1 to 1\n"
+    "mrca: genome 0 (depth 0, born at time 0 in robot 0)\n"
+    "generations back: 1.00 (depth), 1.50 (time / lifetime)\n";
+constexpr char kLineageOf5[] =
+    "genome,parent,depth,robot,birth_time,generation,end_time,children,sigma\n"
+    "5,2,2,1,200000,2,,0,0.1\n"
+    "2,0,1,0,100000,1,200000,2,0.1\n"
+    "0,,0,0,0,0,100000,2,0.1\n";
+
+TEST_CASE("genealogy --at prints the MRCA at that time alone, without the summary") {
+  Fixture f;
+  GenealogyCommandOptions options;
+  options.log_path = f.path;
+  options.at = 150000;
+  std::string out, err;
+  REQUIRE(Run(options, &out, &err) == 0);
+  CHECK(out == kMrcaAt150000);
+}
+
+TEST_CASE("genealogy --at-generation G is --at G x lifetime, the --mrca row G") {
+  Fixture f;
+  GenealogyCommandOptions options;
+  options.log_path = f.path;
+  options.at_generation = 2;
+  std::string out, err;
+  REQUIRE(Run(options, &out, &err) == 0);
+  CHECK(out.rfind("time 200000 (generation 2.00): 2 living genomes, depth 2 to 2\n"
+                  "mrca: genome 2 (depth 1, born at time 100000 in robot 0)\n", 0) == 0);
+  options.at_generation = 4;
+  CHECK(Run(options, &out, &err) == 2);
+  CHECK(err == "medea genealogy: --at-generation 4 is out of range: the log runs from generation "
+               "0 to 3 (generation G starts at time G x 100000)\n");
+}
+
+TEST_CASE("genealogy --lineage: the CSV alone on stdout, or into --out") {
+  Fixture f;
+  GenealogyCommandOptions options;
+  options.log_path = f.path;
+  options.lineage = 5;
+  std::string out, err;
+  REQUIRE(Run(options, &out, &err) == 0);
+  CHECK(out == kLineageOf5);
+  options.csv_out = ReplayTempPath("lineage.csv");
+  REQUIRE(Run(options, &out, &err) == 0);
+  CHECK(ReadFile(options.csv_out) == kLineageOf5);
+  CHECK(out.find("genomes: 6\n") == 0);  // the summary, since stdout is free
+  CHECK(out.find("wrote " + options.csv_out + " (3 genomes back to the root)\n") != std::string::npos);
+}
+
+TEST_CASE("genealogy: one answer per stream") {
   Fixture f;
   GenealogyCommandOptions options;
   options.log_path = f.path;
   options.at = 150000;
   options.lineage = 5;
   std::string out, err;
+  CHECK(Run(options, &out, &err) == 2);
+  CHECK(err == "medea genealogy: --at prints the MRCA at that time on stdout, where the --lineage CSV "
+               "would go too: give --out FILE for the CSV\n");
+  options.csv_out = ReplayTempPath("lineage_at.csv");
   REQUIRE(Run(options, &out, &err) == 0);
-  CHECK(out.find("time 150000 (generation 1.50): 2 living genomes, depth 1 to 1\n"
-                 "mrca: genome 0 (depth 0, born at time 0 in robot 0)\n"
-                 "generations back: 1.00 (depth), 1.50 (time / lifetime)\n") != std::string::npos);
-  CHECK(out.find("genome,parent,depth,robot,birth_time,generation,end_time,children,sigma\n"
-                 "5,2,2,1,200000,2,,0,0.1\n"
-                 "2,0,1,0,100000,1,200000,2,0.1\n"
-                 "0,,0,0,0,0,100000,2,0.1\n") != std::string::npos);
+  CHECK(out.rfind(kMrcaAt150000, 0) == 0);
+  CHECK(ReadFile(options.csv_out) == kLineageOf5);
+  options.mrca = true;
+  CHECK(Run(options, &out, &err) == 2);
+  CHECK(err.find("--mrca and --lineage each write a CSV") != std::string::npos);
 }
 
 TEST_CASE("genealogy --relatedness: in-range distances from receptions, random pairs per boundary") {
@@ -145,7 +197,7 @@ TEST_CASE("genealogy of a real run: the exports are consistent with the summary"
   options.alife_out = ReplayTempPath("run_alife.csv");
   options.newick_out = ReplayTempPath("run.nwk");
   options.mrca = true;
-  options.mrca_out = ReplayTempPath("run_mrca.csv");
+  options.csv_out = ReplayTempPath("run_mrca.csv");
   std::string out, err;
   REQUIRE(Run(options, &out, &err) == 0);
   CHECK(out.find("genomes: ") == 0);

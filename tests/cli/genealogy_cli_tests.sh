@@ -68,6 +68,11 @@ check "--extant keeps fewer rows" test "$(wc -l < "$tmp/extant.csv")" -lt "$(wc 
 
 run genealogy "$log" --lineage 5
 check "--lineage lists the ancestors" stdout_has "genome,parent,depth,robot,birth_time"
+check "--lineage on stdout is the CSV alone" test "$(head -1 "$tmp/stdout")" = "genome,parent,depth,robot,birth_time,generation,end_time,children,sigma"
+run genealogy "$log" --lineage 5 --out "$tmp/lineage.csv"
+check "--lineage --out writes the CSV into the file" \
+  test "$(head -1 "$tmp/lineage.csv")" = "genome,parent,depth,robot,birth_time,generation,end_time,children,sigma"
+check "and prints the summary" stdout_has "genomes: "
 
 run genealogy "$log" --lineage 999999
 check "an unknown genome id exits 2" code_is 2
@@ -79,6 +84,11 @@ check "a time out of range says the range" stderr_has "is out of range: the log 
 
 run genealogy "$log" --at 300000
 check "--at prints the MRCA at that time" stdout_has "time 300000 (generation 6.00): 20 living genomes"
+check "--at prints no summary" test "$(head -c 5 "$tmp/stdout")" = "time "
+run genealogy "$log" --at-generation 6
+check "--at-generation G is time G x lifetime" stdout_has "time 300000 (generation 6.00): 20 living genomes"
+run genealogy "$log" --at-generation 6 --at 300000
+check "--at-generation with --at exits 2" code_is 2
 
 run genealogy "$tmp/missing.mlog"
 check "a missing log exits 2" code_is 2
