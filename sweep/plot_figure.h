@@ -9,7 +9,7 @@ namespace medea {
 
 struct PlotFigure {
   std::string data;   // the data file's text
-  std::string title;  // what the figure shows, without quotes; empty: none
+  std::string title;  // what the figure shows, without quotes; empty: whatever setup sets
   std::string setup;  // labels, ranges
   std::string plot;   // the plot command, drawn once per output format
 };

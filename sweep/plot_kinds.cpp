@@ -17,13 +17,6 @@
 namespace medea {
 namespace {
 
-bool ParseNumber(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(*value);
-}
-
 std::string Num(double v) { return fmt::format("{}", v); }
 
 std::string ColourOf(const PlotInput& in, const std::string& level) {
@@ -81,7 +74,7 @@ double Span(const CsvTable& table, std::size_t column) {
   const std::vector<std::string> levels = ColumnLevels(table, column);
   double low = 0;
   double high = 0;
-  if (levels.empty() || !ParseNumber(levels.front(), &low) || !ParseNumber(levels.back(), &high)) return 1;
+  if (levels.empty() || !ParseFiniteNumber(levels.front(), &low) || !ParseFiniteNumber(levels.back(), &high)) return 1;
   return high > low ? high - low : 1;
 }
 
@@ -106,7 +99,7 @@ Result<PlotFigure> OverGenerationsFigure(const PlotInput& in) {
     for (const auto& row : in.table.rows) {
       double xv = 0;
       double yv = 0;
-      if (InGroup(row, *c, groups[i]) && ParseNumber(row[c->x], &xv) && ParseNumber(row[c->y], &yv)) {
+      if (InGroup(row, *c, groups[i]) && ParseFiniteNumber(row[c->x], &xv) && ParseFiniteNumber(row[c->y], &yv)) {
         by_x[xv].push_back(yv);
       }
     }
@@ -148,7 +141,7 @@ Result<PlotFigure> SuccessFigure(const PlotInput& in) {
     std::map<double, std::pair<std::uint64_t, std::uint64_t>> by_x;  // survived, runs
     for (const auto& row : in.table.rows) {
       double xv = 0;
-      if (!InGroup(row, *c, groups[i]) || !ParseNumber(row[c->x], &xv)) continue;
+      if (!InGroup(row, *c, groups[i]) || !ParseFiniteNumber(row[c->x], &xv)) continue;
       by_x[xv].first += row[*outcome] == "survived" ? 1 : 0;
       by_x[xv].second += 1;
     }
@@ -194,7 +187,7 @@ Result<PlotFigure> BoxFigure(const PlotInput& in) {
     std::vector<double> ys;
     for (const auto& row : in.table.rows) {
       double yv = 0;
-      if (row[c->x] == levels[i] && ParseNumber(row[c->y], &yv)) ys.push_back(yv);
+      if (row[c->x] == levels[i] && ParseFiniteNumber(row[c->y], &yv)) ys.push_back(yv);
     }
     if (ys.empty()) continue;
     most = std::max(most, ys.size());

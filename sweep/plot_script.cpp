@@ -63,8 +63,9 @@ std::string Indented(const std::string& lines) {
 }
 
 // A paper's figure has a caption instead of a title: the script keeps it as a comment.
+// An empty title leaves the one the figure's setup may set.
 std::string TitleLine(const std::string& title, bool paper) {
-  if (title.empty()) return "unset title\n";
+  if (title.empty()) return "";
   const std::string line = fmt::format("set title {}\n", GnuplotQuoted(title));
   return paper ? "unset title\n# " + line : line;
 }

@@ -9,13 +9,6 @@
 namespace medea {
 namespace {
 
-bool ParseFinite(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(*value);
-}
-
 std::string Joined(const std::vector<std::string>& items, std::size_t at_most = 8) {
   std::string text;
   for (std::size_t i = 0; i < items.size() && i < at_most; ++i) text += (i ? ", " : "") + items[i];
@@ -28,6 +21,13 @@ bool Contains(const std::vector<std::string>& names, const std::string& name) {
 }
 
 }  // namespace
+
+bool ParseFiniteNumber(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(*value);
+}
 
 Result<WhereFilter> ParseWhere(const std::string& text) {
   const std::size_t eq = text.find('=');
@@ -50,7 +50,7 @@ Result<std::vector<WhereFilter>> ParseWhereFilters(const std::vector<std::string
 bool SameValue(const std::string& a, const std::string& b) {
   double x = 0;
   double y = 0;
-  if (ParseFinite(a, &x) && ParseFinite(b, &y)) return x == y;
+  if (ParseFiniteNumber(a, &x) && ParseFiniteNumber(b, &y)) return x == y;
   return a == b;
 }
 
@@ -61,7 +61,7 @@ std::vector<std::string> ColumnLevels(const CsvTable& table, std::size_t column)
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   double ignored = 0;
   const bool numeric = std::all_of(levels.begin(), levels.end(),
-                                   [&](const std::string& l) { return ParseFinite(l, &ignored); });
+                                   [&](const std::string& l) { return ParseFiniteNumber(l, &ignored); });
   if (numeric) {
     std::stable_sort(levels.begin(), levels.end(), [](const std::string& a, const std::string& b) {
       return std::strtod(a.c_str(), nullptr) < std::strtod(b.c_str(), nullptr);

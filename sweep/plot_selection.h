@@ -26,6 +26,9 @@ Result<WhereFilter> ParseWhere(const std::string& text);
 // Each of --where's values.
 Result<std::vector<WhereFilter>> ParseWhereFilters(const std::vector<std::string>& texts);
 
+// A finite number written as the whole of `text` (no trailing characters).
+bool ParseFiniteNumber(const std::string& text, double* value);
+
 // Text equality, or numeric equality when both parse as finite numbers.
 bool SameValue(const std::string& a, const std::string& b);
 

@@ -42,5 +42,6 @@ check "every block of docs/tutorial.md runs (last block: $(grep '^== ' "$tmp/err
 [ "$code" = 0 ] || tail -20 "$tmp/err" >&2
 check "the tutorial's run wrote its page" test -s "$tmp/work/out/tut/run/view.html"
 check "the tutorial's plot wrote its figure" test -s "$tmp/work/out/tiny/active.png"
+check "the tutorial's paper figure is a PDF" test "$(head -c 5 "$tmp/work/out/tiny/success.pdf")" = "%PDF-"
 
 report "tutorial"
