@@ -108,7 +108,12 @@ std::string GnuplotScript(const std::string& about, const std::string& title,
     const std::size_t rows = (panels.size() + columns - 1) / columns;
     body += fmt::format("{}set multiplot layout {},{}{}\n", paper ? "# title: " + title + "\n" : "", rows,
                         columns, paper ? "" : " title " + GnuplotQuoted(title));
-    for (const PlotPanel& panel : panels) body += PanelText(panel, false);  // the facets' names
+    // A value has one colour in every panel, so the first panel's legend serves them all, inside
+    // it: below each panel, the legends would squeeze the plots.
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+      body += k == 0 ? "set key inside top right opaque box\n" : "unset key\n";
+      body += PanelText(panels[k], false);  // the facets' names
+    }
     body += "unset multiplot\n";
   }
   std::string formats;
