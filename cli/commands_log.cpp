@@ -56,10 +56,13 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
       ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
-  cmd->add_flag("--quiet,-q", run->quiet, "Do not print a line per generation");
+  cmd->add_flag("--quiet,-q", run->quiet,
+                "Do not print a line per generation (a terminal keeps its progress line)");
+  auto no_progress = std::make_shared<bool>(false);
+  cmd->add_flag("--no-progress", *no_progress, "No progress line on a terminal either");
   cmd->add_flag("--no-log", *no_log, "Do not write the event log run.mlog");
-  cmd->callback([run, no_log, cmd, &chosen] {
-    chosen = [run, no_log, cmd] {
+  cmd->callback([run, no_log, no_progress, cmd, &chosen] {
+    chosen = [run, no_log, no_progress, cmd] {
       if (run->resume_dir.empty() && run->scenario_path.empty() && run->branch_from.empty()) {
         std::cerr << "medea run: a scenario file is required (or --resume DIR, or --from LOG)\n";
         return 2;
@@ -80,7 +83,7 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
                      "or --no-log\n";
         return 2;
       }
-      run->progress = isatty(STDERR_FILENO) != 0 && !run->quiet;
+      run->progress = isatty(STDERR_FILENO) != 0 && !*no_progress;
       run->write_log = !*no_log;
       return RunCommand(*run, std::cout, std::cerr);
     };
@@ -158,9 +161,16 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_flag("--mrca", genealogy->mrca,
                 "MRCA of the living genomes at every generation boundary, as CSV, and\n"
                 "the median generations back over the last 10 generations");
-  cmd->add_option("--out", genealogy->mrca_out, "File for the --mrca CSV (default: stdout)");
-  cmd->add_option("--at", genealogy->at, "MRCA of the genomes living at time T (a step is 1000)")
-      ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--out", genealogy->csv_out,
+                  "File for the --mrca or --lineage CSV (default: stdout, without the summary)");
+  CLI::Option* at = cmd->add_option("--at", genealogy->at,
+                                    "MRCA of the genomes living at time T (a step is 1000); printed "
+                                    "without the summary")
+                        ->check(IntegerOf<std::int64_t>());
+  cmd->add_option("--at-generation", genealogy->at_generation,
+                  "The same at the start of generation G (time G x lifetime: the --mrca row G)")
+      ->check(IntegerOf<std::uint32_t>())
+      ->excludes(at);
   cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root")
       ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--alife", genealogy->alife_out, "Write the ALife data standard phylogeny CSV");

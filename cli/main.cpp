@@ -21,6 +21,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/help_text.h"
 #include "engine/sensors.h"
 #include "engine/simulation.h"
 
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   medea::AddSweepCommand(app, chosen);
   medea::AddCollectCommand(app, chosen);
   medea::AddPlotCommand(app, chosen);
+  medea::UsePlainPlaceholders(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
