@@ -6,7 +6,8 @@ namespace medea {
 namespace {
 constexpr std::array<std::string_view, kEventKindCount> kNames = {
     "birth",  "reception", "selection", "inactive",    "restart", "death",
-    "revival", "harvest",  "environment", "checkpoint", "pose",      "lifetime"};
+    "revival", "harvest",  "environment", "checkpoint", "pose",      "lifetime",
+    "evaluation", "champion"};
 }  // namespace
 
 std::string_view EventKindName(int kind_index) {

@@ -22,6 +22,13 @@ enum class BirthCause : std::uint8_t {
   kSelection = 1,  // copied from a received genome and mutated; parent is that genome
   kRestart = 2,    // fresh random genome after too many inactive generations, no parent
   kInjected = 3,   // placed from outside (battle experiment); parent is the source genome
+  kChallenger = 4, // (1+1): the champion mutated; parent is the champion
+};
+
+// What a (1+1) evaluation ran.
+enum class EvaluationRole : std::uint8_t {
+  kChallenger = 0,  // a new genome, the champion mutated
+  kChampion = 1,    // the champion again (a re-evaluation): its fitness is overwritten
 };
 
 enum class SelectionKind : std::uint8_t { kRandom = 0, kKinTournament = 1 };
@@ -77,7 +84,8 @@ struct InactiveEvent {
   bool operator==(const InactiveEvent&) const = default;
 };
 
-// An inactive robot takes a fresh random genome; a BirthEvent of cause kRestart follows.
+// An inactive robot takes a fresh random genome; a BirthEvent of cause kRestart follows. In
+// (1+1)-RESTART-ONLINE: the champion's re-evaluations ran out (inactive_generations is 0).
 struct RestartEvent {
   Time time = 0;
   RobotId robot = 0;
@@ -150,11 +158,33 @@ struct LifetimeEvent {
   bool operator==(const LifetimeEvent&) const = default;
 };
 
+// (1+1): the end of one evaluation of one robot, after its LifetimeEvent.
+struct EvaluationEvent {
+  Time time = 0;
+  RobotId robot = 0;
+  GenomeId genome = kNoGenome;  // the genome evaluated
+  EvaluationRole role = EvaluationRole::kChallenger;
+  double fitness = 0.0;         // summed over the evaluation's steps after the recovery
+  std::uint32_t reevaluations = 0;  // the champion's re-evaluations so far, this one included
+  bool operator==(const EvaluationEvent&) const = default;
+};
+
+// (1+1): a challenger beat the champion and takes its place.
+struct ChampionEvent {
+  Time time = 0;
+  RobotId robot = 0;
+  GenomeId genome = kNoGenome;    // the new champion
+  GenomeId previous = kNoGenome;  // the champion it replaces
+  double fitness = 0.0;
+  bool operator==(const ChampionEvent&) const = default;
+};
+
 // Alternative order is part of the log contract (events/log_format.h maps each to a schema
 // union field): append new kinds at the end only.
 using Event = std::variant<BirthEvent, ReceptionEvent, SelectionEvent, InactiveEvent,
                            RestartEvent, DeathEvent, RevivalEvent, HarvestEvent,
-                           EnvironmentChangeEvent, CheckpointEvent, PoseEvent, LifetimeEvent>;
+                           EnvironmentChangeEvent, CheckpointEvent, PoseEvent, LifetimeEvent,
+                           EvaluationEvent, ChampionEvent>;
 
 inline constexpr int kEventKindCount = std::variant_size_v<Event>;
 

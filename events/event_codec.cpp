@@ -11,7 +11,8 @@ namespace {
 // either list that breaks this is caught here at compile time.
 static_assert(static_cast<int>(schema::Event::BIRTH) == 0);
 static_assert(static_cast<int>(schema::Event::POSE) == 10);
-static_assert(static_cast<int>(schema::Event::LIFETIME) == kEventKindCount - 1);
+static_assert(static_cast<int>(schema::Event::LIFETIME) == 11);
+static_assert(static_cast<int>(schema::Event::CHAMPION) == kEventKindCount - 1);
 
 template <typename E, typename S>
 S ToSchemaEnum(E value) {
@@ -118,6 +119,21 @@ void EncodeEvent(const Event& event, schema::Event::Builder out) {
           b.setCellsVisited(e.cells_visited);
           b.setEnergyHarvested(e.energy_harvested);
           b.setEnergyConsumed(e.energy_consumed);
+        } else if constexpr (std::is_same_v<T, EvaluationEvent>) {
+          auto b = out.initEvaluation();
+          b.setTime(e.time);
+          b.setRobot(e.robot);
+          b.setGenome(e.genome);
+          b.setRole(ToSchemaEnum<EvaluationRole, schema::EvaluationRole>(e.role));
+          b.setFitness(e.fitness);
+          b.setReevaluations(e.reevaluations);
+        } else if constexpr (std::is_same_v<T, ChampionEvent>) {
+          auto b = out.initChampion();
+          b.setTime(e.time);
+          b.setRobot(e.robot);
+          b.setGenome(e.genome);
+          b.setPrevious(e.previous);
+          b.setFitness(e.fitness);
         } else {
           static_assert(sizeof(T) == 0, "an event kind without an encoder");
         }
@@ -139,7 +155,7 @@ bool DecodeEvent(schema::Event::Reader in, Event* out, bool* known, std::string*
       e.parent = b.getParent();
       e.depth = b.getDepth();
       e.sigma = b.getSigma();
-      if (!FromSchemaEnum(b.getCause(), BirthCause::kInjected, &e.cause)) {
+      if (!FromSchemaEnum(b.getCause(), BirthCause::kChallenger, &e.cause)) {
         *error = fmt::format("unknown birth cause {}", static_cast<unsigned>(b.getCause()));
         return false;
       }
@@ -221,6 +237,24 @@ bool DecodeEvent(schema::Event::Reader in, Event* out, bool* known, std::string*
       *out = LifetimeEvent{b.getTime(),        b.getRobot(),           b.getGenome(),
                            b.getActiveSteps(), b.getCellsVisited(),    b.getEnergyHarvested(),
                            b.getEnergyConsumed()};
+      return true;
+    }
+    case schema::Event::EVALUATION: {
+      auto b = in.getEvaluation();
+      EvaluationEvent e{b.getTime(), b.getRobot(), b.getGenome()};
+      if (!FromSchemaEnum(b.getRole(), EvaluationRole::kChampion, &e.role)) {
+        *error = fmt::format("unknown evaluation role {}", static_cast<unsigned>(b.getRole()));
+        return false;
+      }
+      e.fitness = b.getFitness();
+      e.reevaluations = b.getReevaluations();
+      *out = e;
+      return true;
+    }
+    case schema::Event::CHAMPION: {
+      auto b = in.getChampion();
+      *out = ChampionEvent{b.getTime(), b.getRobot(), b.getGenome(), b.getPrevious(),
+                           b.getFitness()};
       return true;
     }
   }

@@ -32,6 +32,12 @@ enum BirthCause {
   selection @1;
   restart @2;
   injected @3;
+  challenger @4;   # since 1.2
+}
+
+enum EvaluationRole {
+  challenger @0;
+  champion @1;
 }
 
 enum SelectionKind {
@@ -138,6 +144,24 @@ struct Lifetime {
   energyConsumed @6 :Float64;
 }
 
+# Since 1.2: the (1+1) algorithms.
+struct Evaluation {
+  time @0 :Int64;
+  robot @1 :UInt32;
+  genome @2 :UInt64;
+  role @3 :EvaluationRole;
+  fitness @4 :Float64;
+  reevaluations @5 :UInt32;
+}
+
+struct Champion {
+  time @0 :Int64;
+  robot @1 :UInt32;
+  genome @2 :UInt64;
+  previous @3 :UInt64 = 0xffffffffffffffff;
+  fitness @4 :Float64;
+}
+
 # One event. The union ordinal of each member equals the index of its alternative in
 # medea::Event (events/event.h); both only grow, in step.
 struct Event {
@@ -154,6 +178,8 @@ struct Event {
     checkpoint @9 :Checkpoint;
     pose @10 :Pose;
     lifetime @11 :Lifetime;
+    evaluation @12 :Evaluation;   # since 1.2
+    champion @13 :Champion;       # since 1.2
   }
 }
 

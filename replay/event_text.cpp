@@ -13,6 +13,7 @@ std::string_view BirthCauseName(BirthCause cause) {
     case BirthCause::kSelection: return "selection";
     case BirthCause::kRestart: return "restart";
     case BirthCause::kInjected: return "injected";
+    case BirthCause::kChallenger: return "challenger";
   }
   return "unknown";
 }
@@ -21,6 +22,14 @@ std::string_view SelectionKindName(SelectionKind kind) {
   switch (kind) {
     case SelectionKind::kRandom: return "random";
     case SelectionKind::kKinTournament: return "kin_tournament";
+  }
+  return "unknown";
+}
+
+std::string_view EvaluationRoleName(EvaluationRole role) {
+  switch (role) {
+    case EvaluationRole::kChallenger: return "challenger";
+    case EvaluationRole::kChampion: return "champion";
   }
   return "unknown";
 }
@@ -102,6 +111,12 @@ std::string FormatEvent(const Event& event) {
                          "energy_harvested={} energy_consumed={}",
                          e.robot, G{e.genome}, e.active_steps, e.cells_visited,
                          e.energy_harvested, e.energy_consumed);
+        } else if constexpr (std::is_same_v<T, EvaluationEvent>) {
+          fmt::format_to(it, " robot={} genome={} role={} fitness={} reevaluations={}", e.robot,
+                         G{e.genome}, EvaluationRoleName(e.role), e.fitness, e.reevaluations);
+        } else if constexpr (std::is_same_v<T, ChampionEvent>) {
+          fmt::format_to(it, " robot={} genome={} previous={} fitness={}", e.robot, G{e.genome},
+                         G{e.previous}, e.fitness);
         } else {
           static_assert(sizeof(T) == 0, "an event kind without a text form");
         }

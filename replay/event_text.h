@@ -28,7 +28,8 @@ std::string FormatHeader(const LogHeader& header);
 
 // The lower-case names of the events' enums, as the text form writes them.
 std::string_view BirthCauseName(BirthCause cause);          // initial, selection, ...
-std::string_view SelectionKindName(SelectionKind kind);     // random, kin_tournament
+std::string_view SelectionKindName(SelectionKind kind);
+std::string_view EvaluationRoleName(EvaluationRole role);     // random, kin_tournament
 std::string_view EnvironmentChangeKindName(EnvironmentChangeKind kind);  // sun_move, ...
 
 // The variant index of the kind named as EventKindName names it ("birth", ...), if any.

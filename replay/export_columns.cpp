@@ -118,6 +118,23 @@ constexpr ColumnSpec kLifetimes[] = {
     {"energy_consumed", kR, kEnergy, "energy spent"},
 };
 
+constexpr ColumnSpec kEvaluations[] = {
+    {"robot", kI, "", "the robot whose (1+1) evaluation ended", kIndexed},
+    {"genome", kI, "", "the genome evaluated", kIndexed},
+    {"role", kS, "", "champion (a re-evaluation, whose fitness replaces the champion's) or challenger"},
+    {"fitness", kR, "", "sum over the steps after the recovery of |translation| x (1 - |rotation|) x "
+     "the smallest proximity reading, each in [0, 1]"},
+    {"reevaluations", kI, "evaluations", "the champion's re-evaluations since it won or the restart, "
+     "this one included"},
+};
+
+constexpr ColumnSpec kChampions[] = {
+    {"robot", kI, "", "the robot whose challenger beat its champion", kIndexed},
+    {"genome", kI, "", "the new champion (the challenger)", kIndexed},
+    {"previous", kI, "", "the champion it replaces"},
+    {"fitness", kR, "", "the new champion's fitness"},
+};
+
 constexpr ColumnSpec kIndicators[] = {
     {"generation", kI, "generations",
      "0-based; generation k covers times [kL, (k+1)L) for a lifetime of L time units", kIndexed},
@@ -187,7 +204,9 @@ constexpr std::array<TableSpec, kExportTableCount> kTables = {{
     {"selections", "The end of a robot's generation with genomes to choose from", true,
      kSelections},
     {"inactivity", "The end of a robot's generation with an empty genome list", true, kInactivity},
-    {"restarts", "An inactive robot takes a fresh random genome", true, kRestarts},
+    {"restarts", "A robot takes a fresh random genome: inactive too long (mEDEA), or its "
+     "champion's re-evaluations ran out ((1+1)-RESTART-ONLINE, inactive_generations 0)", true,
+     kRestarts},
     {"deaths", "A robot's energy reached 0 and its genome is lost", true, kDeaths},
     {"revivals", "A dead or exhausted robot is refilled", true, kRevivals},
     {"harvests", "A robot takes energy from a food item", true, kHarvests},
@@ -196,6 +215,9 @@ constexpr std::array<TableSpec, kExportTableCount> kTables = {{
     {"checkpoints", "A digest of the full state, every generation", true, kCheckpoints},
     {"poses", "A robot's position and heading, every pose_every steps", true, kPoses},
     {"lifetimes", "What a robot did during a lifetime that ended", true, kLifetimes},
+    {"evaluations", "The end of a robot's (1+1) evaluation: what ran and its fitness", true,
+     kEvaluations},
+    {"champions", "A (1+1) challenger beats its champion and replaces it", true, kChampions},
     {"indicators", "One row per generation: the run directory's indicators.csv, from the log",
      false, kIndicators},
     {"run", "One row: the log's header and its scenario", false, kRun},

@@ -32,11 +32,11 @@ struct ColumnSpec {
 // Event variant's alternatives, so that an event's table is its variant index.
 enum class ExportTable : std::size_t {
   kBirths, kReceptions, kSelections, kInactivity, kRestarts, kDeaths, kRevivals, kHarvests,
-  kEnvironmentChanges, kCheckpoints, kPoses, kLifetimes,
+  kEnvironmentChanges, kCheckpoints, kPoses, kLifetimes, kEvaluations, kChampions,
   kIndicators, kRun, kWeightNames, kColumns,
 };
-inline constexpr std::size_t kExportTableCount = 16;
-static_assert(static_cast<std::size_t>(ExportTable::kLifetimes) + 1 == kEventKindCount,
+inline constexpr std::size_t kExportTableCount = 18;
+static_assert(static_cast<std::size_t>(ExportTable::kChampions) + 1 == kEventKindCount,
               "one export table per event kind, in variant order");
 
 struct TableSpec {

@@ -70,6 +70,8 @@ class EventRows {
     return std::holds_alternative<SelectionEvent>(event) ||
            std::holds_alternative<InactiveEvent>(event) ||
            std::holds_alternative<LifetimeEvent>(event) ||
+           std::holds_alternative<EvaluationEvent>(event) ||
+           std::holds_alternative<ChampionEvent>(event) ||
            std::holds_alternative<CheckpointEvent>(event);
   }
 
@@ -133,6 +135,15 @@ class EventRows {
     Emit(event, {Count(e.robot), GenomeCell(e.genome), Count(e.active_steps),
                  Count(e.cells_visited), Cell::Real(e.energy_harvested),
                  Cell::Real(e.energy_consumed)});
+  }
+
+  void WriteOwn(const Event& event, const EvaluationEvent& e) {
+    Emit(event, {Count(e.robot), GenomeCell(e.genome), Cell::Text(EvaluationRoleName(e.role)),
+                 Cell::Real(e.fitness), Count(e.reevaluations)});
+  }
+  void WriteOwn(const Event& event, const ChampionEvent& e) {
+    Emit(event, {Count(e.robot), GenomeCell(e.genome), GenomeCell(e.previous),
+                 Cell::Real(e.fitness)});
   }
 
   Time lifetime_;

@@ -38,9 +38,12 @@ add_library(medea_engine STATIC
   engine/food_field.cpp
   engine/food_rules.cpp
   engine/genome_list.cpp
+  engine/medea_adaptation.cpp
   engine/model_state.cpp
   engine/motion.cpp
   engine/neighbour_snapshot.cpp
+  engine/one_plus_one.cpp
+  engine/one_plus_one_table.cpp
   engine/robot_table.cpp
   engine/sensors.cpp
   engine/simulation.cpp

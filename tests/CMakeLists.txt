@@ -37,6 +37,7 @@ medea_test(engine_tests
     behaviour_test.cpp
     energy_test.cpp
     energy_rules_test.cpp
+    one_plus_one_test.cpp
   LIBS medea_engine medea_scenario medea_replay)
 # sensors_test checks which kernels are offered, which this option restricts.
 if(MEDEA_SENSING_4_LANES_ONLY)

@@ -83,6 +83,20 @@ TEST_CASE("a stopped run, resumed, ends as the uninterrupted run") {
   }
 }
 
+TEST_CASE("a stopped (1+1) run, resumed, ends as the uninterrupted run") {
+  // The champions, their fitness, the evaluation under way and the algorithm's streams are in
+  // the snapshot: stopped mid-run (between snapshots too), the run goes on to the same files.
+  const ScenarioSpec spec =
+      testing::SmallOnePlusOne(AlgorithmKind::kOnePlusOneRestartOnline, 12, 4);
+  const std::string whole = RunWhole(spec, "whole-one-plus-one");
+  for (const std::uint32_t at : {4u, 7u}) {
+    const std::string dir = RunStopped(spec, "stopped-one-plus-one" + std::to_string(at), at);
+    const RunResult resumed = Resume(dir);
+    REQUIRE(resumed.ok());
+    RequireSameFiles(whole, dir);
+  }
+}
+
 TEST_CASE("a damaged snapshot is passed over for the one before it, with a note") {
   const ScenarioSpec spec = Scenario();
   const std::string whole = RunWhole(spec, "whole-damaged");

@@ -46,6 +46,27 @@ inline std::vector<ObstacleSegment> ObstacleMap() {
   return out;
 }
 
+// A (1+1) scenario in code, as the parser makes it from scenarios/one_plus_one_*.toml: a few
+// robots in the obstacles map, short evaluations, the evaluation as the period, no radio.
+inline ScenarioSpec SmallOnePlusOne(AlgorithmKind kind, std::uint32_t evaluations,
+                                    std::uint32_t snapshot_every = 0) {
+  ScenarioSpec spec;
+  spec.name = "test_one_plus_one";
+  spec.algorithm = kind;
+  spec.robot_count = 4;
+  spec.obstacles = ObstacleMap();
+  spec.hidden = 0;
+  spec.inputs = {InputGroup::kProximity};
+  spec.one_plus_one.evaluation_steps = 40;
+  spec.one_plus_one.recovery_steps = 5;
+  spec.one_plus_one.max_reevaluations = 2;
+  spec.lifetime = spec.one_plus_one.evaluation_steps;
+  spec.radio_radius = 0.0;
+  spec.generations = evaluations;
+  spec.snapshot_every = snapshot_every;
+  return spec;
+}
+
 inline std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

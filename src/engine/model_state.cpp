@@ -54,6 +54,20 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
       d.AddDoubles(list.weights(i));
     }
   }
+  // Only in a (1+1) run, so that mEDEA digests stay what they were before there was a choice.
+  const OnePlusOneTable& o = state.one_plus_one;
+  for (RobotId r = 0; r < o.count; ++r) {
+    d.Add(o.champion[r]);
+    d.Add(o.champion_depth[r]);
+    d.AddDouble(o.champion_fitness[r]);
+    d.AddDoubles(o.ChampionWeights(r));
+    d.Add(o.reevaluations[r]);
+    d.Add(o.evaluating_champion[r]);
+    d.AddDouble(o.fitness[r]);
+    d.Add(o.choice_rng[r].counter());
+    d.Add(o.mutation_rng[r].counter());
+    d.Add(o.genome_rng[r].counter());
+  }
   for (FoodId item = 0; item < state.food.size(); ++item) {
     d.Add(state.food.available(item));
     if (!state.food.available(item)) d.Add(static_cast<std::uint64_t>(state.regrow_at[item]));

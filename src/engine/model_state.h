@@ -14,6 +14,7 @@
 #include "engine/coverage_map.h"
 #include "engine/event_queue.h"
 #include "engine/food_field.h"
+#include "engine/one_plus_one_table.h"
 #include "engine/robot_table.h"
 #include "numeric/random_stream.h"
 
@@ -27,6 +28,7 @@ struct ModelState {
   // Two columns of the table are not state: heading_cos and heading_sin follow heading
   // (RobotTable::SetHeading), and outputs hold the step under way only.
   RobotTable robots;
+  OnePlusOneTable one_plus_one;  // the (1+1) algorithms only: empty in a mEDEA run
   FoodField food;
   std::vector<Time> regrow_at;  // per item: when it comes back (meaningful while away)
   CoverageMap coverage;         // the cells each robot visited in its lifetime

@@ -32,7 +32,10 @@ bool IsRobotRank(EventRank rank) {
 }  // namespace
 
 Simulation::Simulation(World world, const RunOptions& options, EventSink* sink)
-    : world_(std::move(world)), options_(options), sink_(sink) {}
+    : world_(std::move(world)), options_(options), sink_(sink) {
+  adaptation_ = MakeAdaptation(world_, this, this);
+  observes_steps_ = adaptation_->ObservesSteps();
+}
 
 Result<std::unique_ptr<Simulation>> Simulation::Create(World world, const RunOptions& options,
                                                        EventSink* sink) {
@@ -187,6 +190,7 @@ void Simulation::Allocate() {
   first_sums_.assign(std::size_t{n} * std::max(shape.hidden, shape.outputs), 0.0);
   second_sums_.assign(std::size_t{n} * shape.outputs, 0.0);
   broadcasting_.assign(n, 0);
+  adaptation_->Prepare();
 }
 
 // Energy: a run with a free run first keeps the food away and the energy out of play until the
@@ -216,7 +220,7 @@ void Simulation::GiveFirstGenomes() {
   RobotTable& robots = state_.robots;
   for (RobotId id = 0; id < robots.count; ++id) {
     if (options_.initial_genomes.empty()) {
-      GiveRandomGenome(id, 0, BirthCause::kInitial);
+      adaptation_->Start(id);
       continue;
     }
     const InjectedGenome& g = options_.initial_genomes[id];

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "engine/adaptation.h"
 #include "engine/model_state.h"
 #include "engine/motion.h"
 #include "engine/sensors.h"
@@ -49,7 +50,7 @@ struct RunOptions {
   GenomeId first_genome_id = 0;
 };
 
-class Simulation {
+class Simulation final : private AdaptationHost {
  public:
   // REQUIRES: sink outlives the simulation (it may be null: events are then dropped).
   static Result<std::unique_ptr<Simulation>> Create(World world, const RunOptions& options,
@@ -90,7 +91,13 @@ class Simulation {
   void RebuildSpeedCaches();
 
  private:
+  friend class MedeaAdaptation;  // mEDEA's rules are the lifetimes' code below
+
   Simulation(World world, const RunOptions& options, EventSink* sink);
+  // AdaptationHost: what the adaptation algorithm may reach.
+  ModelState& model() override { return state_; }
+  const World& compiled_world() const override { return world_; }
+  std::uint64_t seed() const override { return options_.seed; }
   // Handles every event before (time, rank) in the queue's order. Returns !Done().
   bool RunBefore(Time time, EventRank rank);
   // Checks what a decoded state refers to: robots, food items, suns and senders that exist.
@@ -107,7 +114,7 @@ class Simulation {
   void GiveFirstGenomes();
   void ScheduleFirstEvents();
 
-  void Emit(const Event& event) {
+  void Emit(const Event& event) override {
     if (sink_ != nullptr) sink_->Record(event);
   }
   void Schedule(Time time, EventRank rank, std::uint32_t entity, std::uint32_t token = 0);
@@ -132,11 +139,11 @@ class Simulation {
   // Lifetimes: generation ends, selection, death, revival (simulation_lifetimes.cpp).
   void HandleGenerationEnds(const std::vector<ScheduledEvent>& batch);
   void EndGeneration(RobotId r, Time time);
-  void EndLifetime(RobotId r, Time time);
+  void EndLifetime(RobotId r, Time time) override;
   std::size_t Select(RobotId r, SelectionKind* method);
   void GiveRandomGenome(RobotId r, Time time, BirthCause cause);
-  void EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause);
-  void SetActive(RobotId r, bool active);
+  void EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause) override;
+  void SetActive(RobotId r, bool active) override;
   void Die(RobotId r, Time time);
   void Revive(RobotId r, Time time);  // refills a robot that died, which becomes silent a while
   void ClearList(RobotId r);
@@ -148,6 +155,8 @@ class Simulation {
 
   ModelState state_;
   SpeedCaches caches_;
+  std::unique_ptr<Adaptation> adaptation_;  // the algorithm the scenario names
+  bool observes_steps_ = false;              // adaptation_->ObservesSteps()
 
   // Scratch, reused to keep the hot path free of allocation. Between two times it holds
   // nothing the next time reads.

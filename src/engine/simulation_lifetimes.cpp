@@ -39,7 +39,7 @@ void Simulation::HandleGenerationEnds(const std::vector<ScheduledEvent>& batch) 
   for (const ScheduledEvent& e : batch) {
     const RobotId r = e.entity;
     if (e.token != state_.robots.epoch[r]) continue;  // the clock restarted since: a stale end
-    EndGeneration(r, e.time);
+    adaptation_->EndPeriod(r, e.time);
     Schedule(e.time + std::int64_t{world_.spec().lifetime} * state_.robots.period[r],
              EventRank::kGenerationEnd, r, state_.robots.epoch[r]);
   }

@@ -98,6 +98,11 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     std::memcpy(state_.robots.outputs.data() + std::size_t{thinking_[i]} * shape.outputs,
                 outputs + i * shape.outputs, shape.outputs * sizeof(double));
   }
+  if (observes_steps_) {
+    for (std::size_t i = 0; i < thinkers; ++i) {
+      adaptation_->ObserveStep(thinking_[i], inputs_.data() + i * n_in, outputs + i * shape.outputs);
+    }
+  }
   TurnRobots(world_, state_.robots, thinking_.data(), thinkers, outputs + kRotationOutput,
              shape.outputs, &turn_scratch_);
   // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,

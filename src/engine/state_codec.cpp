@@ -166,6 +166,24 @@ void TransferRobots(Io& io, RobotTable& r) {
   for (GenomeList& list : r.lists) TransferList(io, list, r.weight_count, weights);
 }
 
+// Written only in a (1+1) run (its table is sized by the world on both sides), so that mEDEA
+// snapshots stay what they were.
+template <typename Io>
+void TransferOnePlusOne(Io& io, OnePlusOneTable& o) {
+  if (o.count == 0) return;
+  io.Count(o.count, o.count);
+  Column(io, o.champion);
+  Column(io, o.champion_depth);
+  Column(io, o.champion_fitness);
+  Column(io, o.champion_weights);
+  Column(io, o.reevaluations);
+  Column(io, o.evaluating_champion);
+  Column(io, o.fitness);
+  for (RandomStream& s : o.choice_rng) TransferStream(io, s);
+  for (RandomStream& s : o.mutation_rng) TransferStream(io, s);
+  for (RandomStream& s : o.genome_rng) TransferStream(io, s);
+}
+
 template <typename Io>
 void TransferFood(Io& io, FoodField& food, std::vector<Time>& regrow_at) {
   io.Count(food.size(), food.size());
@@ -209,6 +227,7 @@ void Transfer(Io& io, ModelState& s) {
   TransferStream(io, s.step_order_rng);
   TransferQueue(io, s.queue);
   TransferRobots(io, s.robots);
+  TransferOnePlusOne(io, s.one_plus_one);
   TransferFood(io, s.food, s.regrow_at);
   TransferCoverage(io, s.coverage, s.robots.count);
 }

@@ -27,6 +27,9 @@ enum class RandomPurpose : std::uint32_t {
   kEnvironment = 9,     // environment schedules (entity: 0)
   kBattle = 10,         // post-mortem battle setup (entity: battle index)
   kRelatedness = 11,    // random pairs for the relatedness indicator (entity: generation)
+  kReevaluationCoin = 12,     // (1+1): re-evaluate the champion or not (entity: robot)
+  kChallengerMutation = 13,   // (1+1): a challenger's Gaussian noise (entity: robot)
+  kOnePlusOneGenome = 14,     // (1+1): initial and restart genomes, N(0, sigma) (entity: robot)
 };
 
 // Philox4x32-10: a bijection of a 128-bit counter under a 64-bit key.

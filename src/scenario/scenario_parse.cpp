@@ -452,6 +452,63 @@ void ReadMedea(const TableReader& medea, ScenarioSpec& spec) {
       "restart_after_inactive_generations", spec.restart_after_inactive_generations);
 }
 
+void ReadOnePlusOne(const TableReader& table, ScenarioSpec& spec) {
+  table.CheckKeys({"evaluation_steps", "recovery_steps", "p_reevaluate", "max_reevaluations",
+                   "sigma_initial", "sigma_min", "sigma_max", "weight_bound"});
+  OnePlusOneSpec& o = spec.one_plus_one;
+  o.evaluation_steps = table.Count("evaluation_steps", o.evaluation_steps);
+  o.recovery_steps = table.Count("recovery_steps", o.recovery_steps);
+  if (o.recovery_steps >= o.evaluation_steps) {
+    table.Fail(table.Get("recovery_steps"), "recovery_steps",
+               fmt::format("an integer < one_plus_one.evaluation_steps ({})", o.evaluation_steps));
+  }
+  o.p_reevaluate = table.Number("p_reevaluate", o.p_reevaluate);
+  o.max_reevaluations = table.Count("max_reevaluations", o.max_reevaluations);
+  o.sigma_initial = table.Number("sigma_initial", o.sigma_initial);
+  o.sigma_min = table.Number("sigma_min", o.sigma_min);
+  o.sigma_max = table.Number("sigma_max", o.sigma_max);
+  CheckOrder(table, "sigma_min", o.sigma_min, "sigma_max", o.sigma_max);
+  o.weight_bound = table.Number("weight_bound", o.weight_bound);
+  // The evaluation is the robot's period: what a generation is to mEDEA. No radio.
+  spec.lifetime = o.evaluation_steps;
+  spec.radio_radius = 0.0;
+}
+
+// A table that belongs to another algorithm than the scenario's: an error at its first key.
+void RefuseTable(const TableReader& top, std::string_view key, const ScenarioSpec& spec) {
+  const toml::node* node = top.Get(key);
+  if (node == nullptr) return;
+  const std::string expected =
+      fmt::format("no [{}] table, because algorithm.kind is {}", key,
+                  TomlStringText(AlgorithmKindName(spec.algorithm)));
+  const toml::table* table = node->as_table();
+  if (table == nullptr || table->empty()) top.Fail(node, key, expected);
+  const auto& [first_key, first_node] = *table->begin();
+  const TableReader reader = top.Table(key);
+  const toml::source_region& source = first_key.source().path ? first_key.source() : first_node.source();
+  throw ScenarioError(fmt::format("{}: {}: expected {}, got {}", Where(source),
+                                  reader.KeyPath(first_key.str()), expected,
+                                  Describe(first_node)));
+}
+
+// [algorithm], then the table of the algorithm chosen; the other's is refused.
+void ReadAlgorithm(const TableReader& top, ScenarioSpec& spec) {
+  const TableReader algorithm = top.Table("algorithm");
+  algorithm.CheckKeys({"kind"});
+  spec.algorithm = algorithm.Choice(
+      "kind", spec.algorithm,
+      {AlgorithmKind::kMedea, AlgorithmKind::kOnePlusOneOnline,
+       AlgorithmKind::kOnePlusOneRestartOnline},
+      AlgorithmKindName);
+  if (spec.algorithm == AlgorithmKind::kMedea) {
+    RefuseTable(top, "one_plus_one", spec);
+    ReadMedea(top.Table("medea"), spec);
+  } else {
+    RefuseTable(top, "medea", spec);
+    ReadOnePlusOne(top.Table("one_plus_one"), spec);
+  }
+}
+
 void ReadClock(const TableReader& clock, ScenarioSpec& spec) {
   clock.CheckKeys({"mode", "period_drift"});
   spec.generation_mode = clock.Choice(
@@ -650,11 +707,32 @@ void CheckFoodAndEnergy(const ScenarioTables& t, const ScenarioSpec& spec) {
   }
 }
 
+// What the (1+1) algorithms need of the rest: the proximity sensors (the fitness reads them), no
+// energy (a robot never dies) and the common clock (every evaluation lasts the same).
+void CheckOnePlusOne(const TableReader& top, const ScenarioSpec& spec) {
+  if (spec.algorithm == AlgorithmKind::kMedea) return;
+  const std::string because =
+      fmt::format("because algorithm.kind is {}", TomlStringText(AlgorithmKindName(spec.algorithm)));
+  const TableReader controller = top.Table("controller");
+  if (!UsesInput(spec, InputGroup::kProximity)) {
+    controller.Fail(controller.Get("inputs"), "inputs",
+                    fmt::format("a list containing \"proximity\", {} (its fitness reads them)", because));
+  }
+  const TableReader energy = top.Table("energy");
+  if (spec.energy_enabled) {
+    energy.Fail(energy.Get("enabled"), "enabled", fmt::format("false, {}", because));
+  }
+  const TableReader clock = top.Table("clock");
+  if (spec.generation_mode != GenerationMode::kSynchronous) {
+    clock.Fail(clock.Get("mode"), "mode", fmt::format("\"synchronous\", {}", because));
+  }
+}
+
 ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
                           std::string_view name) {
   const TableReader top(&root, "", "the top level", name);
-  top.CheckKeys({"name", "world", "robots", "controller", "medea", "clock", "sun", "food",
-                 "energy", "pressure", "run"});
+  top.CheckKeys({"name", "world", "robots", "controller", "algorithm", "medea", "one_plus_one",
+                 "clock", "sun", "food", "energy", "pressure", "run"});
   ScenarioSpec spec;
   spec.name = top.String("name", spec.name);
   ReadWorld(top.Table("world"), source, name, spec);
@@ -662,7 +740,7 @@ ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
   const ScenarioTables tables{top.Table("controller"), top.Table("food"), top.Table("energy"),
                               top.Table("pressure")};
   ReadController(tables.controller, spec);
-  ReadMedea(top.Table("medea"), spec);
+  ReadAlgorithm(top, spec);
   ReadClock(top.Table("clock"), spec);
   const TableReader sun = top.Table("sun");
   ReadSun(sun, spec);
@@ -672,6 +750,7 @@ ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
   ReadPressure(tables.pressure, spec);
   ReadRun(top.Table("run"), spec);
   CheckFoodAndEnergy(tables, spec);
+  CheckOnePlusOne(top, spec);
   return spec;
 }
 

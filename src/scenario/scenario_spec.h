@@ -26,6 +26,27 @@ struct ObstacleSegment {
 };
 
 enum class GenerationMode { kSynchronous, kAsynchronous };
+
+// The adaptation algorithm every robot runs (docs/model.md, "Adaptation algorithms").
+enum class AlgorithmKind {
+  kMedea,                   // mEDEA: genomes spread by radio, no fitness
+  kOnePlusOneOnline,        // (1+1)-ONLINE: each robot alone, a champion and its challengers
+  kOnePlusOneRestartOnline, // (1+1)-RESTART-ONLINE: the same, restarting when re-evaluations run out
+};
+
+// [one_plus_one]: the parameters of both (1+1) algorithms, with the values of the author's own
+// (1+1)-ONLINE code.
+struct OnePlusOneSpec {
+  std::uint32_t evaluation_steps = 150;  // steps of one evaluation, recovery included
+  std::uint32_t recovery_steps = 15;     // its first steps, run but not counted in the fitness
+  double p_reevaluate = 0.2;             // chance that an evaluation re-runs the champion
+  std::uint32_t max_reevaluations = 10;  // RESTART-ONLINE: re-evaluations before a restart
+  double sigma_initial = 1.0;  // initial weights are N(0, sigma_initial); the first sigma
+  double sigma_min = 0.0001;   // sigma after a new champion or a restart
+  double sigma_max = 4.0;      // sigma doubles after each failed challenger, up to this
+  double weight_bound = 4.0;   // weights are clamped to [-weight_bound, weight_bound]
+  bool operator==(const OnePlusOneSpec&) const = default;
+};
 enum class SelectionMethod { kRandom, kKinTournament };
 
 // Controller input groups, in the order they appear in the input vector.
@@ -86,7 +107,12 @@ struct ScenarioSpec {
   std::uint32_t hidden = 5;  // 0: perceptron, no hidden layer
   std::vector<InputGroup> inputs = {InputGroup::kProximity, InputGroup::kSun};
 
-  // [medea]
+  // [algorithm]
+  AlgorithmKind algorithm = AlgorithmKind::kMedea;
+  // [one_plus_one] (the (1+1) algorithms only)
+  OnePlusOneSpec one_plus_one;
+
+  // [medea] (mEDEA only; a (1+1) run has lifetime = one_plus_one.evaluation_steps and no radio)
   std::uint32_t lifetime = 400;  // steps per generation
   double radio_radius = 32.0;    // centre-to-centre communication radius, px
   double sigma_initial = 0.1;

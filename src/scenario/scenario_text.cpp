@@ -92,6 +92,23 @@ void AppendMedea(std::string& out, const ScenarioSpec& spec) {
                 spec.restart_after_inactive_generations);
 }
 
+// Written only for the (1+1) algorithms, in place of [medea], so that the text (and hash) of
+// every mEDEA scenario stays what it was before there was a choice.
+void AppendOnePlusOne(std::string& out, const ScenarioSpec& spec) {
+  const OnePlusOneSpec& o = spec.one_plus_one;
+  AppendTableHeader(out, "[algorithm]");
+  AppendName(out, "kind", AlgorithmKindName(spec.algorithm));
+  AppendTableHeader(out, "[one_plus_one]");
+  AppendInteger(out, "evaluation_steps", o.evaluation_steps);
+  AppendInteger(out, "recovery_steps", o.recovery_steps);
+  AppendFloat(out, "p_reevaluate", o.p_reevaluate);
+  AppendInteger(out, "max_reevaluations", o.max_reevaluations);
+  AppendFloat(out, "sigma_initial", o.sigma_initial);
+  AppendFloat(out, "sigma_min", o.sigma_min);
+  AppendFloat(out, "sigma_max", o.sigma_max);
+  AppendFloat(out, "weight_bound", o.weight_bound);
+}
+
 void AppendClock(std::string& out, const ScenarioSpec& spec) {
   AppendTableHeader(out, "[clock]");
   AppendName(out, "mode", GenerationModeName(spec.generation_mode));
@@ -166,7 +183,11 @@ std::string CanonicalScenarioText(const ScenarioSpec& spec) {
   AppendWorld(out, spec);
   AppendRobots(out, spec);
   AppendController(out, spec);
-  AppendMedea(out, spec);
+  if (spec.algorithm == AlgorithmKind::kMedea) {
+    AppendMedea(out, spec);
+  } else {
+    AppendOnePlusOne(out, spec);
+  }
   AppendClock(out, spec);
   AppendSun(out, spec);
   AppendFood(out, spec);
@@ -197,6 +218,15 @@ std::string_view SelectionMethodName(SelectionMethod method) {
   switch (method) {
     case SelectionMethod::kRandom: return "random";
     case SelectionMethod::kKinTournament: return "kin_tournament";
+  }
+  return "?";
+}
+
+std::string_view AlgorithmKindName(AlgorithmKind kind) {
+  switch (kind) {
+    case AlgorithmKind::kMedea: return "medea";
+    case AlgorithmKind::kOnePlusOneOnline: return "one_plus_one_online";
+    case AlgorithmKind::kOnePlusOneRestartOnline: return "one_plus_one_restart_online";
   }
   return "?";
 }

@@ -28,6 +28,7 @@ std::uint64_t ScenarioTextHash(std::string_view canonical_text);
 // The spellings of the enums in scenario files; the parser accepts exactly these.
 std::string_view GenerationModeName(GenerationMode mode);
 std::string_view SelectionMethodName(SelectionMethod method);
+std::string_view AlgorithmKindName(AlgorithmKind kind);
 std::string_view InputGroupName(InputGroup group);
 std::string_view RegrowRuleName(RegrowRule rule);
 std::string_view HarvestModeName(HarvestMode mode);
