@@ -19,10 +19,10 @@ namespace medea {
 
 enum class BirthCause : std::uint8_t {
   kInitial = 0,    // random genome at time 0, no parent
-  kSelection = 1,  // copied from a received genome and mutated; parent is that genome
+  kSelection = 1,  // copied from a received genome and mutated; parent is that genome. In
+                   //   (1+1): a challenger, the champion mutated; parent is the champion
   kRestart = 2,    // fresh random genome after too many inactive generations, no parent
   kInjected = 3,   // placed from outside (battle experiment); parent is the source genome
-  kChallenger = 4, // (1+1): the champion mutated; parent is the champion
 };
 
 // What a (1+1) evaluation ran.

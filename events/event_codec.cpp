@@ -155,7 +155,7 @@ bool DecodeEvent(schema::Event::Reader in, Event* out, bool* known, std::string*
       e.parent = b.getParent();
       e.depth = b.getDepth();
       e.sigma = b.getSigma();
-      if (!FromSchemaEnum(b.getCause(), BirthCause::kChallenger, &e.cause)) {
+      if (!FromSchemaEnum(b.getCause(), BirthCause::kInjected, &e.cause)) {
         *error = fmt::format("unknown birth cause {}", static_cast<unsigned>(b.getCause()));
         return false;
       }

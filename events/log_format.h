@@ -50,7 +50,7 @@ inline constexpr std::array<std::uint8_t, 8> kMagic = {0x8A, 'm', 'e', 'd', 'e',
 // A reader accepts any minor of its own major (newer minors only add fields, event kinds and
 // frame tags, which it skips) and refuses any other major.
 inline constexpr std::uint16_t kFormatMajor = 1;
-inline constexpr std::uint16_t kFormatMinor = 1;
+inline constexpr std::uint16_t kFormatMinor = 2;
 
 inline constexpr std::size_t kMagicSize = 8;
 inline constexpr std::size_t kFileHeaderFixedSize = 20;  // magic, major, minor, length, crc

@@ -32,7 +32,6 @@ enum BirthCause {
   selection @1;
   restart @2;
   injected @3;
-  challenger @4;   # since 1.2
 }
 
 enum EvaluationRole {

@@ -13,7 +13,6 @@ std::string_view BirthCauseName(BirthCause cause) {
     case BirthCause::kSelection: return "selection";
     case BirthCause::kRestart: return "restart";
     case BirthCause::kInjected: return "injected";
-    case BirthCause::kChallenger: return "challenger";
   }
   return "unknown";
 }

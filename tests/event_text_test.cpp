@@ -48,6 +48,12 @@ TEST_CASE("FormatEvent prints every kind in its pinned form", "[text]") {
   CHECK(FormatEvent(LifetimeEvent{400000, 3, 105, 400, 97, 150.5, 400.0}) ==
         "t=400000 lifetime robot=3 genome=105 active_steps=400 cells_visited=97 "
         "energy_harvested=150.5 energy_consumed=400");
+  CHECK(FormatEvent(EvaluationEvent{150000, 2, 31, EvaluationRole::kChampion, 12.5, 3}) ==
+        "t=150000 evaluation robot=2 genome=31 role=champion fitness=12.5 reevaluations=3");
+  CHECK(FormatEvent(EvaluationEvent{150000, 3, 32, EvaluationRole::kChallenger, 0.0, 0}) ==
+        "t=150000 evaluation robot=3 genome=32 role=challenger fitness=0 reevaluations=0");
+  CHECK(FormatEvent(ChampionEvent{150000, 3, 32, 30, 0.25}) ==
+        "t=150000 champion robot=3 genome=32 previous=30 fitness=0.25");
 }
 
 TEST_CASE("FormatEvent writes doubles exactly, in shortest round-trip form", "[text]") {
@@ -68,7 +74,7 @@ TEST_CASE("FormatHeader writes one key per line and indents the scenario", "[tex
   header.seed = 42;
   header.pose_every = 10;
   CHECK(FormatHeader(header) ==
-        "# format: 1.1\n"
+        "# format: 1.2\n"
         "# engine: 0.1.0\n"
         "# seed: 42\n"
         "# scenario_hash: 0x0000000000abcdef\n"

@@ -76,6 +76,10 @@ std::vector<Event> EveryKind() {
       CheckpointEvent{2400001, 0, 0},
       LifetimeEvent{2400002, 12, 105, 400, 34048, 1e-300, -kInf},
       LifetimeEvent{2400003, 13, kNoGenome, 0, 1, 0.0, 0.0},
+      EvaluationEvent{2400004, 14, 106, EvaluationRole::kChampion, 134.999, ~std::uint32_t{0}},
+      EvaluationEvent{2400004, 15, kNoGenome - 1, EvaluationRole::kChallenger, -0.0, 0},
+      ChampionEvent{2400005, 15, 107, kNoGenome, kDenorm},
+      ChampionEvent{2400005, 16, 108, 106, kInf},
   };
 }
 

@@ -53,7 +53,7 @@ Counts CheckRun(const ScenarioSpec& spec, const std::vector<Event>& events) {
       running[b->robot] = b->genome;
       REQUIRE(b->weights.size() == 18);
       for (double w : b->weights) REQUIRE(std::abs(w) <= o.weight_bound);
-      if (b->cause == BirthCause::kChallenger) {
+      if (b->cause == BirthCause::kSelection) {
         REQUIRE(b->parent == champion[b->robot].genome);  // the genealogy sees the champion
         continue;
       }

@@ -51,7 +51,7 @@ TEST_CASE("dump prints every event, or those of the kinds and times asked for", 
   std::ostringstream some;
   REQUIRE(DumpLog(path, options, some).ok());
   const std::string text = some.str();
-  CHECK(text.starts_with("# format: 1.1\n"));
+  CHECK(text.starts_with("# format: 1.2\n"));
   std::string filtered;
   for (const Event& e : events) {
     const Time t = EventTime(e);

@@ -106,7 +106,7 @@ void OnePlusOne::BearChallenger(RobotId r, Time time) {
   for (std::size_t m = 0; m < child.size(); ++m) child[m] = Bounded(champion[m] + sigma * rng.Normal());
   robots.depth[r] = o.champion_depth[r] + 1;
   o.evaluating_champion[r] = 0;
-  host_->EmitBirth(r, time, o.champion[r], BirthCause::kChallenger);
+  host_->EmitBirth(r, time, o.champion[r], BirthCause::kSelection);
 }
 
 void OnePlusOne::Restart(RobotId r, Time time) {

@@ -10,6 +10,10 @@
 // |translation| x (1 - |rotation|) x (the smallest proximity reading), from the controller's
 // outputs (after tanh, so each term is in [0, 1]) and inputs of the step.
 //
+// Births: the first champion is of cause kInitial, a restart's of kRestart (both without
+// parent), a challenger of kSelection with the champion as its parent, so that the genealogy
+// reads a (1+1) run as it reads a mEDEA one. A re-evaluation runs the champion again: no birth.
+//
 // Draws: the re-evaluation coin, the challengers' noise and the random genomes come from three
 // per-robot streams of their own (kReevaluationCoin, kChallengerMutation, kOnePlusOneGenome).
 #pragma once

@@ -54,7 +54,7 @@ constexpr NumericKey kKeys[] = {
     Integer("medea.restart_after_inactive_generations", 0),
     Integer("one_plus_one.evaluation_steps", 1),
     Integer("one_plus_one.recovery_steps", 0),
-    Number("one_plus_one.p_reevaluate", 0, true, 1),
+    Number("one_plus_one.p_reevaluate", 0, true, 1, false),
     Integer("one_plus_one.max_reevaluations", 0),
     Magnitude("one_plus_one.sigma_initial", false),
     Magnitude("one_plus_one.sigma_min", false),

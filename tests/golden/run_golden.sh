@@ -26,6 +26,8 @@ cases=(
   "two_suns_async_20x10 scenarios/golden/two_suns_async_20x10.toml --seed 7 --pose-every 100"
   "commons_30x8 scenarios/golden/commons_30x8.toml --seed 3"
   "free_run_30x6 scenarios/golden/free_run_30x6.toml --seed 2"
+  "one_plus_one_online_4x40 scenarios/golden/one_plus_one_online_4x40.toml --seed 4"
+  "one_plus_one_restart_4x40 scenarios/golden/one_plus_one_restart_4x40.toml --seed 4"
 )
 
 ok() { passed=$((passed + 1)); }
