@@ -23,3 +23,8 @@ add_executable(bench_snapshot bench_snapshot.cpp)
 medea_target_defaults(bench_snapshot)
 target_compile_definitions(bench_snapshot PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_snapshot PRIVATE medea_runs)
+
+add_executable(bench_one_plus_one bench_one_plus_one.cpp)
+medea_target_defaults(bench_one_plus_one)
+target_compile_definitions(bench_one_plus_one PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_one_plus_one PRIVATE medea_engine medea_scenario)

@@ -167,6 +167,15 @@ constexpr ColumnSpec kIndicators[] = {
      "lifetimes"},
     {"energy_from_harvests", kR, kEnergy, "energy the window's harvests gave (what robots kept)"},
     {"energy_from_revivals", kR, kEnergy, "energy the window's revivals gave"},
+    {"champion_fitness_mean", kR, "",
+     "(1+1): mean over robots of its champion's fitness after its evaluation in the window; "
+     "missing in a mEDEA run"},
+    {"champion_fitness_best", kR, "", "(1+1): the largest of the same; missing in a mEDEA run"},
+    {"challenger_fitness_mean", kR, "",
+     "(1+1): mean fitness of the window's challengers; missing without challengers"},
+    {"distinct_champions", kR, "genomes",
+     "(1+1): genomes that were champion so far, over all robots (first champions, restarts, "
+     "challengers that won); missing in a mEDEA run"},
 };
 
 constexpr ColumnSpec kRun[] = {

@@ -163,7 +163,9 @@ void WriteIndicatorRow(const GenerationRow& r, Tables* tables) {
       Cell::Real(r.energy_consumed), Cell::Real(r.energy_balance),
       Cell::Real(r.altruism_cost_mean), Cell::Real(r.altruism_cost_median),
       Cell::Real(r.area_covered), Cell::Real(r.energy_from_harvests),
-      Cell::Real(r.energy_from_revivals)};
+      Cell::Real(r.energy_from_revivals), Cell::Real(r.champion_fitness_mean),
+      Cell::Real(r.champion_fitness_best), Cell::Real(r.challenger_fitness_mean),
+      Cell::Real(r.distinct_champions)};
   tables->Row(ExportTable::kIndicators, cells);
 }
 

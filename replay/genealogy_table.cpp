@@ -92,8 +92,47 @@ void GenealogyTableBuilder::End(GenomeId genome, Time time) {
   table_.end_time[r] = time;
 }
 
+void GenealogyTableBuilder::EndLoser(RobotId robot) {
+  if (robot >= loser_.size() || loser_[robot] == kNoGenome) return;
+  End(loser_[robot], loser_time_[robot]);
+  loser_[robot] = kNoGenome;
+}
+
+void GenealogyTableBuilder::RecordOnePlusOne(const Event& event) {
+  const auto grow = [this](RobotId robot) {
+    if (champion_.size() <= robot) {
+      champion_.resize(robot + std::size_t{1}, kNoGenome);
+      loser_.resize(robot + std::size_t{1}, kNoGenome);
+      loser_time_.resize(robot + std::size_t{1}, 0);
+    }
+  };
+  if (const auto* b = std::get_if<BirthEvent>(&event)) {
+    grow(b->robot);
+    EndLoser(b->robot);
+    if (b->parent == kNoGenome) champion_[b->robot] = b->genome;
+  } else if (const auto* e = std::get_if<EvaluationEvent>(&event)) {
+    one_plus_one_ = true;
+    grow(e->robot);
+    if (e->role == EvaluationRole::kChallenger) {
+      loser_[e->robot] = e->genome;
+      loser_time_[e->robot] = e->time;
+    }
+  } else if (const auto* c = std::get_if<ChampionEvent>(&event)) {
+    grow(c->robot);
+    if (loser_[c->robot] == c->genome) loser_[c->robot] = kNoGenome;
+    End(c->previous, c->time);
+    champion_[c->robot] = c->genome;
+  } else if (const auto* r = std::get_if<RestartEvent>(&event)) {
+    if (!one_plus_one_ || r->robot >= champion_.size()) return;  // mEDEA: ends by inactivity
+    EndLoser(r->robot);
+    End(champion_[r->robot], r->time);
+    champion_[r->robot] = kNoGenome;
+  }
+}
+
 void GenealogyTableBuilder::Record(const Event& event) {
   table_.last_time = std::max(table_.last_time, EventTime(event));
+  RecordOnePlusOne(event);
   if (const auto* b = std::get_if<BirthEvent>(&event)) {
     const std::int64_t id = IdOf(b->genome);
     if (id < 0) return Fail(fmt::format("a birth at time {} has no genome id", b->time));
@@ -123,6 +162,7 @@ void GenealogyTableBuilder::Record(const Event& event) {
 }
 
 Result<GenealogyTable> GenealogyTableBuilder::Finish() {
+  for (RobotId robot = 0; robot < loser_.size(); ++robot) EndLoser(robot);
   if (!error_.empty()) return Error{error_};
   return std::move(table_);
 }

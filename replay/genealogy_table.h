@@ -82,9 +82,17 @@ class GenealogyTableBuilder final : public EventSink {
  private:
   void End(GenomeId genome, Time time);
   void Fail(std::string message);
+  // (1+1) runs: a challenger ends at its evaluation unless a champion event follows; a champion
+  // ends when a challenger replaces it or the robot restarts.
+  void RecordOnePlusOne(const Event& event);
+  void EndLoser(RobotId robot);
 
   GenealogyTable table_;
   std::string error_;
+  bool one_plus_one_ = false;          // an evaluation event was seen
+  std::vector<GenomeId> champion_;     // per robot: its champion (a root, or a winner)
+  std::vector<GenomeId> loser_;        // per robot: a challenger evaluated, not (yet) a winner
+  std::vector<Time> loser_time_;
 };
 
 // A log opened for a genealogy pass, with its header's scenario parsed: analyses need its

@@ -69,6 +69,20 @@ GenerationRow IndicatorTracker::MakeRow(std::int64_t generation, Accumulator& ac
       acc.covered_lifetimes == 0 ? kMissing : acc.covered_sum / acc.covered_lifetimes;
   row.energy_from_harvests = acc.harvest_gains;
   row.energy_from_revivals = acc.revival_gains;
+  row.champion_fitness_mean = kMissing;
+  row.champion_fitness_best = kMissing;
+  row.challenger_fitness_mean =
+      acc.challengers == 0 ? kMissing : acc.challenger_sum / acc.challengers;
+  row.distinct_champions = acc.evaluations == 0 ? kMissing : static_cast<double>(champions_so_far_);
+  double sum = 0.0;
+  std::uint32_t robots = 0;
+  for (double f : acc.champion_fitness) {
+    if (std::isnan(f)) continue;
+    sum += f;
+    row.champion_fitness_best = robots == 0 ? f : std::max(row.champion_fitness_best, f);
+    ++robots;
+  }
+  if (robots > 0) row.champion_fitness_mean = sum / robots;
   return row;
 }
 
@@ -79,6 +93,7 @@ void IndicatorTracker::FlushThrough(std::int64_t generation) {
       acc = std::move(open_.front());
       open_.erase(open_.begin());
     }
+    champions_so_far_ += acc.new_champions;
     const GenerationRow row = MakeRow(next_row_, acc);
     ++next_row_;
     if (on_row_) on_row_(row);
@@ -112,9 +127,17 @@ void IndicatorTracker::Record(const Event& event) {
             acc.covered_sum += e.cells_visited / coverage_cells_;
           }
         } else if constexpr (std::is_same_v<E, BirthEvent>) {
-          At(StartWindow(t)).sigmas.push_back(e.sigma);
+          Accumulator& acc = At(StartWindow(t));
+          acc.sigmas.push_back(e.sigma);
+          // A root genome is a robot's first champion in a (1+1) run (counted only there).
+          if (e.parent == kNoGenome) ++acc.new_champions;
         } else if constexpr (std::is_same_v<E, RestartEvent>) {
           ++At(StartWindow(t)).restarts;
+          if (e.robot < champion_fitness_.size()) champion_fitness_[e.robot] = 0.0;
+        } else if constexpr (std::is_same_v<E, EvaluationEvent>) {
+          RecordEvaluation(e);
+        } else if constexpr (std::is_same_v<E, ChampionEvent>) {
+          RecordChampion(e);
         } else if constexpr (std::is_same_v<E, ReceptionEvent>) {
           ++At(StartWindow(t)).receptions;
         } else if constexpr (std::is_same_v<E, HarvestEvent>) {
@@ -134,6 +157,35 @@ void IndicatorTracker::Record(const Event& event) {
       event);
 }
 
+void IndicatorTracker::RecordEvaluation(const EvaluationEvent& e) {
+  Accumulator& acc = At(EndWindow(e.time));
+  ++acc.evaluations;
+  ++acc.active;  // a (1+1) robot is always active, and has no selection or inactivity events
+  if (champion_fitness_.size() <= e.robot) champion_fitness_.resize(e.robot + std::size_t{1}, 0.0);
+  if (acc.champion_fitness.size() <= e.robot) {
+    acc.champion_fitness.resize(e.robot + std::size_t{1}, kMissing);
+  }
+  if (e.role == EvaluationRole::kChampion) {
+    champion_fitness_[e.robot] = e.fitness;  // a re-evaluation overwrites
+  } else {
+    ++acc.challengers;
+    acc.challenger_sum += e.fitness;
+  }
+  acc.champion_fitness[e.robot] = champion_fitness_[e.robot];
+}
+
+// Follows the challenger's EvaluationEvent at the same time.
+void IndicatorTracker::RecordChampion(const ChampionEvent& e) {
+  Accumulator& acc = At(EndWindow(e.time));
+  ++acc.new_champions;
+  if (champion_fitness_.size() <= e.robot) champion_fitness_.resize(e.robot + std::size_t{1}, 0.0);
+  if (acc.champion_fitness.size() <= e.robot) {
+    acc.champion_fitness.resize(e.robot + std::size_t{1}, kMissing);
+  }
+  champion_fitness_[e.robot] = e.fitness;
+  acc.champion_fitness[e.robot] = e.fitness;
+}
+
 void IndicatorTracker::Finish() {
   // The last window with a lifetime end is the last complete generation; births at the very
   // end belong to a generation that never ran and make no row.
@@ -149,18 +201,21 @@ std::string IndicatorCsvHeader() {
   return "generation,end_time,active_robots,mean_list_size,mean_sigma,sigma_q1,sigma_median,"
          "sigma_q3,births,restarts,inactive,deaths,revivals,receptions,harvests,energy_harvested,"
          "energy_consumed,energy_balance,altruism_cost_mean,altruism_cost_median,area_covered,"
-         "energy_from_harvests,energy_from_revivals";
+         "energy_from_harvests,energy_from_revivals,champion_fitness_mean,champion_fitness_best,"
+         "challenger_fitness_mean,distinct_champions";
 }
 
 std::string IndicatorCsvRow(const GenerationRow& row) {
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                      row.generation, row.end_time, row.active_robots, Field(row.mean_list_size),
                      Field(row.mean_sigma), Field(row.sigma_q1), Field(row.sigma_median),
                      Field(row.sigma_q3), row.births, row.restarts, row.inactive, row.deaths,
                      row.revivals, row.receptions, row.harvests, row.energy_harvested,
                      row.energy_consumed, row.energy_balance, Field(row.altruism_cost_mean),
                      Field(row.altruism_cost_median), Field(row.area_covered),
-                     row.energy_from_harvests, row.energy_from_revivals);
+                     row.energy_from_harvests, row.energy_from_revivals,
+                     Field(row.champion_fitness_mean), Field(row.champion_fitness_best),
+                     Field(row.challenger_fitness_mean), Field(row.distinct_champions));
 }
 
 }  // namespace medea

@@ -6,6 +6,9 @@
 //    ended then, which in asynchronous mode may have started in the previous window;
 //  - births, receptions, harvests, deaths and revivals at times in [kG, (k+1)G), and the energy
 //    those harvests and revivals gave (the energy budget of the window, by the time it came in).
+// In a (1+1) run a generation is a window of evaluations (one per robot): evaluation and champion
+// events at times in (kG, (k+1)G] give its champion and challenger fitness; restarts count where
+// they start, as births do. The (1+1) columns are missing in a mEDEA run (no evaluation).
 // A row is complete at the checkpoint at (k+1)G or at the first event after it.
 //
 // A mean or quantile over nothing (no active robot, no birth, no harvest) is missing: NaN here,
@@ -50,6 +53,11 @@ struct GenerationRow {
                                       // (missing without active lifetimes)
   double energy_from_harvests = 0.0;  // gained by this window's harvests
   double energy_from_revivals = 0.0;  // given by this window's revivals (their revival level)
+  // (1+1) only (missing without evaluations in the window):
+  double champion_fitness_mean = 0.0;  // over robots: its champion's fitness after its evaluation
+  double champion_fitness_best = 0.0;  // the largest of the same
+  double challenger_fitness_mean = 0.0;  // over the window's challenger evaluations
+  double distinct_champions = 0.0;  // genomes that were champion so far: initial, winners, restarts
 };
 
 class IndicatorTracker final : public EventSink {
@@ -81,7 +89,14 @@ class IndicatorTracker final : public EventSink {
     double revival_gains = 0.0;
     std::uint32_t covered_lifetimes = 0;
     double covered_sum = 0.0;
+    std::uint32_t evaluations = 0;
+    std::vector<double> champion_fitness;  // per robot, NaN: no evaluation in the window
+    std::uint32_t challengers = 0;
+    double challenger_sum = 0.0;
+    std::uint32_t new_champions = 0;  // initial and restart births (first champions), winners
   };
+  void RecordEvaluation(const EvaluationEvent& e);
+  void RecordChampion(const ChampionEvent& e);
 
   Accumulator& At(std::int64_t generation);
   void FlushThrough(std::int64_t generation);  // emits rows up to and including `generation`
@@ -93,6 +108,8 @@ class IndicatorTracker final : public EventSink {
   double coverage_cells_;
   RowCallback on_row_;
   std::int64_t next_row_ = 0;          // first generation not emitted yet
+  std::vector<double> champion_fitness_;  // (1+1): each robot's champion's fitness now
+  std::uint64_t champions_so_far_ = 0;    // (1+1): new_champions of the rows emitted
   std::vector<Accumulator> open_;      // open_[i] is generation next_row_ + i
 };
 

@@ -94,7 +94,8 @@ TEST_CASE("EventKindFromName inverts EventKindName", "[text]") {
   }
   CHECK(EventKindFromName("birth") == 0);
   CHECK(EventKindFromName("pose") == 10);
-  CHECK(EventKindFromName("lifetime") == kEventKindCount - 1);
+  CHECK(EventKindFromName("lifetime") == 11);
+  CHECK(EventKindFromName("champion") == kEventKindCount - 1);
   CHECK_FALSE(EventKindFromName("Birth").has_value());
   CHECK_FALSE(EventKindFromName("").has_value());
   CHECK_FALSE(EventKindFromName("unknown").has_value());

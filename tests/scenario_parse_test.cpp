@@ -207,7 +207,8 @@ TEST_CASE("every shipped scenario file parses and round-trips through its canoni
   for (const char* expected :
        {"scenarios/two_suns.toml", "scenarios/free_run_then_energy.toml", "scenarios/commons.toml",
         "scenarios/commons_fixed_cost.toml", "scenarios/commons_kin_tournament.toml",
-        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml"}) {
+        "scenarios/commons_increasing_pressure.toml", "scenarios/commons_global_radio.toml",
+        "scenarios/one_plus_one_online.toml", "scenarios/one_plus_one_restart.toml"}) {
     CHECK(std::find(paths.begin(), paths.end(), expected) != paths.end());
   }
   for (const std::string& path : paths) {
@@ -364,6 +365,37 @@ TEST_CASE("an empty file is an error: the default inputs need a sun") {
         "controller.inputs contains \"sun\", got nothing");
 }
 
+TEST_CASE("the algorithm: an unknown kind lists the known ones, another's key is refused") {
+  const std::string kOnePlusOne =
+      "[controller]\nhidden = 0\ninputs = [\"proximity\"]\n"
+      "[algorithm]\nkind = \"one_plus_one_online\"\n";
+  CHECK(ErrorOf(kSun + "[algorithm]\nkind = \"one_plus_two\"\n") ==
+        "dir/test.toml:4: algorithm.kind: expected one of \"medea\", \"one_plus_one_online\", "
+        "\"one_plus_one_restart_online\", got \"one_plus_two\"");
+  CHECK(ErrorOf(kOnePlusOne + "[medea]\nradio_radius = 32.0\n") ==
+        "dir/test.toml:7: medea.radio_radius: expected no [medea] table, because algorithm.kind "
+        "is \"one_plus_one_online\", got 32.0");
+  CHECK(ErrorOf(kSun + "[one_plus_one]\np_reevaluate = 0.5\n") ==
+        "dir/test.toml:4: one_plus_one.p_reevaluate: expected no [one_plus_one] table, because "
+        "algorithm.kind is \"medea\", got 0.5");
+  CHECK(ErrorOf(kOnePlusOne, {"one_plus_one.recovery_steps=150"}) ==
+        "--set: one_plus_one.recovery_steps: expected an integer < "
+        "one_plus_one.evaluation_steps (150), got 150");
+  const std::string certain = ErrorOf(kOnePlusOne + "[one_plus_one]\np_reevaluate = 1.0\n");
+  INFO(certain);
+  CHECK(certain.starts_with("dir/test.toml:7: one_plus_one.p_reevaluate: expected a number in [0, "));
+  CHECK(ErrorOf(kOnePlusOne + "[energy]\nenabled = true\n") ==
+        "dir/test.toml:7: energy.enabled: expected false, because algorithm.kind is "
+        "\"one_plus_one_online\", got true");
+  CHECK(ErrorOf(kOnePlusOne + "[clock]\nmode = \"asynchronous\"\n") ==
+        "dir/test.toml:7: clock.mode: expected \"synchronous\", because algorithm.kind is "
+        "\"one_plus_one_online\", got \"asynchronous\"");
+  const ScenarioSpec spec = SpecOf(kOnePlusOne + "[one_plus_one]\nevaluation_steps = 60\n");
+  CHECK(spec.algorithm == AlgorithmKind::kOnePlusOneOnline);
+  CHECK(spec.lifetime == 60);
+  CHECK(spec.radio_radius == 0.0);
+}
+
 TEST_CASE("errors name file, line, key and expectation") {
   SECTION("unknown key lists the valid keys of its table") {
     CHECK(ErrorOf(kSun + "[medea]\nradios = 3\n") ==
@@ -375,8 +407,8 @@ TEST_CASE("errors name file, line, key and expectation") {
   SECTION("unknown top-level table") {
     CHECK(ErrorOf(kSun + "[robot]\ncount = 3\n") ==
           "dir/test.toml:3: robot: expected a key of the top level (one of name, world, robots, "
-          "controller, medea, clock, sun, food, energy, pressure, run), got unknown key "
-          "\"robot\"");
+          "controller, algorithm, medea, one_plus_one, clock, sun, food, energy, pressure, run), "
+          "got unknown key \"robot\"");
   }
   SECTION("unknown key in an obstacle") {
     CHECK(ErrorOf(kSun + "[[world.obstacle]]\na = [1, 2]\nb = [3, 4]\nthick = 2\n") ==

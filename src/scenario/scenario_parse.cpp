@@ -483,12 +483,13 @@ void RefuseTable(const TableReader& top, std::string_view key, const ScenarioSpe
                   TomlStringText(AlgorithmKindName(spec.algorithm)));
   const toml::table* table = node->as_table();
   if (table == nullptr || table->empty()) top.Fail(node, key, expected);
-  const auto& [first_key, first_node] = *table->begin();
-  const TableReader reader = top.Table(key);
-  const toml::source_region& source = first_key.source().path ? first_key.source() : first_node.source();
-  throw ScenarioError(fmt::format("{}: {}: expected {}, got {}", Where(source),
-                                  reader.KeyPath(first_key.str()), expected,
-                                  Describe(first_node)));
+  for (auto&& [first_key, first_node] : *table) {
+    const toml::source_region& source =
+        first_key.source().path ? first_key.source() : first_node.source();
+    throw ScenarioError(fmt::format("{}: {}.{}: expected {}, got {}", Where(source),
+                                    top.KeyPath(key), first_key.str(), expected,
+                                    Describe(first_node)));
+  }
 }
 
 // [algorithm], then the table of the algorithm chosen; the other's is refused.

@@ -16,7 +16,8 @@ TABLE_OF_KIND = {
     "birth": "births", "reception": "receptions", "selection": "selections",
     "inactive": "inactivity", "restart": "restarts", "death": "deaths", "revival": "revivals",
     "harvest": "harvests", "environment": "environment_changes", "checkpoint": "checkpoints",
-    "pose": "poses", "lifetime": "lifetimes",
+    "pose": "poses", "lifetime": "lifetimes", "evaluation": "evaluations",
+    "champion": "champions",
 }
 
 failures = []

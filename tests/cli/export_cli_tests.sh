@@ -18,20 +18,23 @@ python=/usr/bin/python3
 # The kinds `medea dump` counts, one "KIND COUNT" line each.
 dump_counts() {
   for kind in birth reception selection inactive restart death revival harvest environment \
-    checkpoint pose lifetime; do
+    checkpoint pose lifetime evaluation champion; do
     echo "$kind $("$medea" dump --kinds "$kind" "$1" | wc -l)"
   done
 }
 
-# Every event kind between them: commons (harvests, deaths, revivals, inactivity) and a
-# two_suns whose sun moves every 2 generations, with poses.
+# Every event kind between them: commons (harvests, deaths, revivals, inactivity), a
+# two_suns whose sun moves every 2 generations, with poses, and a (1+1)-RESTART-ONLINE run
+# (evaluations, champions, restarts).
+"$medea" run scenarios/one_plus_one_restart.toml --generations 30 --seed 3 --set robots.count=3 \
+  --set one_plus_one.max_reevaluations=1 --out "$tmp/opo" --quiet > /dev/null
 "$medea" run scenarios/commons.toml --generations 8 --seed 2 --set robots.count=40 \
   --out "$tmp/commons" --quiet > /dev/null
 "$medea" run scenarios/two_suns.toml --generations 6 --set robots.count=20 \
   --set sun.switch_every_generations=2 --set medea.lifetime=50 --pose-every 25 \
   --out "$tmp/suns" --quiet > /dev/null
 
-for name in commons suns; do
+for name in commons suns opo; do
   log="$tmp/$name/run.mlog"
   db="$tmp/$name.sqlite"
   run export "$log" --out "$db" --csv "$tmp/$name.csv"
@@ -48,6 +51,22 @@ check "the commons log has harvests, deaths and revivals" \
   awk '$1 ~ /harvest|death|revival/ && $2 == 0 { exit 1 }' "$tmp/commons.counts"
 check "the two_suns log has environment changes and poses" \
   awk '$1 ~ /environment|pose/ && $2 == 0 { exit 1 }' "$tmp/suns.counts"
+
+check "the (1+1) log has evaluations, champions and restarts" \
+  awk '$1 ~ /evaluation|champion|restart/ && $2 == 0 { exit 1 }' "$tmp/opo.counts"
+opo() { sqlite3 -batch -noheader "$tmp/opo.sqlite" "$1"; }
+check "sqlite3: one evaluation per robot and evaluation" \
+  test "$(opo "SELECT count(*) FROM evaluations")" = 90
+check "sqlite3: every challenger's parent was a champion (a root or a winner)" \
+  test "$(opo "SELECT count(*) FROM births WHERE cause = 'selection' AND parent NOT IN
+    (SELECT genome FROM champions UNION SELECT genome FROM births WHERE parent IS NULL)")" = 0
+check "sqlite3: a champion's fitness is its challenger evaluation's" \
+  test "$(opo "SELECT count(*) FROM champions c JOIN evaluations e USING (genome)
+    WHERE e.role = 'challenger' AND e.fitness = c.fitness")" = "$(opo "SELECT count(*) FROM champions")"
+check "sqlite3: (1+1) indicators: best >= mean, distinct champions never fall" \
+  test "$(opo "SELECT count(*) FROM indicators a JOIN indicators b ON b.generation = a.generation + 1
+    WHERE a.champion_fitness_best < a.champion_fitness_mean
+       OR b.distinct_champions < a.distinct_champions")" = 0
 
 db="$tmp/commons.sqlite"
 sql() { sqlite3 -batch -noheader "$db" "$1"; }

@@ -49,8 +49,8 @@ check "robots_with_genome_at_end is the last checkpoint's active_robots" \
   test -n "$at_end" -a "$at_end" = "$last_checkpoint"
 check "the run prints both counts at the end" \
   stdout_has "robots carry a genome at the end ($last_row active in the last generation)"
-check "the new energy budget columns close the indicators header" \
-  grep -q ',area_covered,energy_from_harvests,energy_from_revivals$' "$tmp/commons/indicators.csv"
+check "the energy budget columns, then the (1+1) ones, close the indicators header" \
+  grep -q ',area_covered,energy_from_harvests,energy_from_revivals,champion_fitness_mean,champion_fitness_best,challenger_fitness_mean,distinct_champions$' "$tmp/commons/indicators.csv"
 
 run run scenarios/two_suns.toml --generations 2 --set robots.count=20 --out "$tmp/again" --quiet
 check "the same seed gives identical indicators" \
