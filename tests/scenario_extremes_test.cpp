@@ -29,13 +29,31 @@ namespace {
 
 const std::string kSource = MEDEA_SOURCE_DIR;
 
-// The bases the keys are tried on: with energy and food (asynchronous, obstacles), and without
-// (two suns, asynchronous clocks with drift).
-const std::vector<std::string> kBases = {kSource + "/scenarios/golden/commons_30x8.toml",
-                                         kSource + "/scenarios/golden/two_suns_async_20x10.toml"};
+// The bases the keys are tried on: with energy and food (asynchronous, obstacles), without
+// (two suns, asynchronous clocks with drift), and (1+1)-RESTART-ONLINE (obstacles, no radio).
+const std::vector<std::string> kBases = {
+    kSource + "/scenarios/golden/commons_30x8.toml",
+    kSource + "/scenarios/golden/two_suns_async_20x10.toml",
+    kSource + "/scenarios/golden/one_plus_one_restart_4x40.toml"};
 
-// Few robots and short generations, so that a brief run crosses a generation's end.
-const std::vector<std::string> kShort = {"robots.count=6", "medea.lifetime=12", "run.generations=2"};
+bool IsOnePlusOne(const std::string& base) { return base.find("one_plus_one") != std::string::npos; }
+
+// A key of the other algorithm's table is refused by design ([medea] in a (1+1) scenario,
+// [one_plus_one] in a mEDEA one): it is tried on the bases of its own algorithm.
+bool KeyFits(const std::string& base, const NumericKey& key) {
+  if (key.path.starts_with("medea.")) return !IsOnePlusOne(base);
+  if (key.path.starts_with("one_plus_one.")) return IsOnePlusOne(base);
+  return true;
+}
+
+// Few robots and short generations (evaluations), so that a brief run crosses a period's end.
+std::vector<std::string> Short(const std::string& base) {
+  if (IsOnePlusOne(base)) {
+    return {"robots.count=6", "one_plus_one.evaluation_steps=12", "one_plus_one.recovery_steps=2",
+            "run.generations=2"};
+  }
+  return {"robots.count=6", "medea.lifetime=12", "run.generations=2"};
+}
 constexpr std::int64_t kStepsPerRun = 30;
 
 // "key=value" in TOML for --set. The obstacle key stands for each obstacle's thickness: it is
@@ -110,8 +128,9 @@ TEST_CASE("every numeric key runs briefly or is refused at its minimum and maxim
   std::uint64_t ran = 0;
   for (const std::string& base : kBases) {
     for (const NumericKey& key : ScenarioNumericKeys()) {
+      if (!KeyFits(base, key)) continue;
       for (const double value : {key.Lowest(), key.Highest()}) {
-        std::vector<std::string> overrides = kShort;
+        std::vector<std::string> overrides = Short(base);
         overrides.push_back(Override(key, value));
         INFO(base << Joined(overrides));
         ran += TryScenario(base, overrides, 1) == Outcome::kRan ? 1 : 0;
@@ -184,6 +203,8 @@ double WithinBudget(const NumericKey& key, double value) {
   if (key.path == "food.count") return std::min(value, 5000.0);
   if (key.path == "controller.hidden") return std::min(value, 50.0);
   if (key.path == "world.width" || key.path == "world.height") return std::min(value, 4000.0);
+  // Near 1, a RESTART-ONLINE robot out of re-evaluations restarts about 1 / (1 - p) times in a row.
+  if (key.path == "one_plus_one.p_reevaluate") return std::min(value, 0.9);
   return value;
 }
 
@@ -194,12 +215,12 @@ TEST_CASE("seeded random scenarios within the documented ranges run briefly or a
   std::mt19937_64 rng(16);
   int ran = 0;
   for (int i = 0; i < count; ++i) {
+    const std::string& base = kBases[rng() % kBases.size()];
     std::vector<std::string> overrides;
     for (const NumericKey& key : ScenarioNumericKeys()) {
-      if (rng() % 8 != 0) continue;
+      if (rng() % 8 != 0 || !KeyFits(base, key)) continue;
       overrides.push_back(Override(key, WithinBudget(key, DrawWithin(key, rng))));
     }
-    const std::string& base = kBases[rng() % kBases.size()];
     INFO("scenario " << i << ": " << base << Joined(overrides));
     ran += TryScenario(base, overrides, rng()) == Outcome::kRan ? 1 : 0;
   }
