@@ -1,8 +1,10 @@
-// The frozen log of format 1.0 (golden/format-1.0/every_kind.mlog) must keep loading in every
-// later version, with every field as it was written. It holds one event of each kind with
-// unusual values; tests/golden/run_golden.sh also dumps it against its stored text form.
+// The frozen logs of format 1.0 and 1.2 (golden/format-X.Y/every_kind.mlog) must keep loading in
+// every later version, with every field as it was written. Each holds one event of each kind of
+// its version with unusual values; tests/golden/run_golden.sh also dumps them against their
+// stored text form.
 //
-// To recreate it (only ever for a new format version, into a new golden/format-X.Y folder):
+// To write the current version's (only ever for a new format version, into a new
+// golden/format-X.Y folder, after adding its kinds to FrozenEvents):
 //   MEDEA_WRITE_FROZEN=PATH build/tests/log_frozen_tests
 #include <catch2/catch.hpp>
 
@@ -25,7 +27,8 @@ LogHeader FrozenHeader() {
   return header;
 }
 
-std::vector<Event> FrozenEvents() {
+// The events of the format 1.0 log.
+std::vector<Event> FrozenEvents10() {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   return {
       BirthEvent{0, 0, 0, kNoGenome, 0, 0.1, BirthCause::kInitial, {0.5, -0.25, -0.0, 1e-300}},
@@ -51,6 +54,17 @@ std::vector<Event> FrozenEvents() {
   };
 }
 
+// The events of the format 1.2 log: 1.0's, then the (1+1) kinds of 1.2.
+std::vector<Event> FrozenEvents() {
+  std::vector<Event> events = FrozenEvents10();
+  events.push_back(EvaluationEvent{2550000, 1, 109, EvaluationRole::kChallenger, 67.25, 3});
+  events.push_back(EvaluationEvent{2550000, 2, 105, EvaluationRole::kChampion, 0.0, 4294967295u});
+  events.push_back(ChampionEvent{2550000, 1, 109, 106, 67.25});
+  events.push_back(ChampionEvent{2550000, 0, 110, kNoGenome, 1e-300});
+  events.push_back(CheckpointEvent{2550000, 1, 3});
+  return events;
+}
+
 TEST_CASE("the frozen format 1.0 log still loads with every field intact", "[log][golden]") {
   if (const char* out = std::getenv("MEDEA_WRITE_FROZEN")) {
     auto writer = LogWriter::Create(out, FrozenHeader());
@@ -67,6 +81,22 @@ TEST_CASE("the frozen format 1.0 log still loads with every field intact", "[log
     LogHeader h = FrozenHeader();
     h.format_major = 1;
     h.format_minor = 0;
+    return h;
+  }());
+  CHECK(log->events == FrozenEvents10());
+  CHECK(log->status.skipped_unknown == 0);
+}
+
+TEST_CASE("the frozen format 1.2 log still loads with every field intact", "[log][golden]") {
+  auto log = ReadLog(std::string(MEDEA_SOURCE_DIR) + "/golden/format-1.2/every_kind.mlog");
+  REQUIRE(log.ok());
+  CHECK(log->status.end == LogEnd::kComplete);
+  CHECK(log->header.format_major == 1);
+  CHECK(log->header.format_minor == 2);
+  CHECK(log->header == [] {
+    LogHeader h = FrozenHeader();
+    h.format_major = 1;
+    h.format_minor = 2;
     return h;
   }());
   CHECK(log->events == FrozenEvents());
