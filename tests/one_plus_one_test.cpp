@@ -9,6 +9,7 @@
 
 #include "engine/simulation.h"
 #include "events/event_sink.h"
+#include "replay/indicators.h"
 #include "scenario/scenario_text.h"
 #include "test_scenarios.h"
 
@@ -143,4 +144,40 @@ TEST_CASE("(1+1): the shipped scenarios parse to the author's values, and round-
     REQUIRE(again.ok());
     CHECK(*again == *spec);
   }
+}
+
+TEST_CASE("(1+1) indicators: champion fitness after each evaluation, challengers, distinct champions") {
+  // Two robots, evaluations of 10 steps (G = 10000): robot 0's challenger wins in window 0, robot
+  // 1 re-evaluates its champion; in window 1 robot 1 restarts and its challenger loses.
+  const Time g = 10000;
+  std::vector<GenerationRow> rows;
+  IndicatorTracker tracker(g, 100, [&](const GenerationRow& row) { rows.push_back(row); });
+  const std::vector<Event> events = {
+      BirthEvent{0, 0, 0, kNoGenome, 0, 1.0, BirthCause::kInitial, {}},
+      BirthEvent{0, 0, 1, 0, 1, 1.0, BirthCause::kSelection, {}},
+      BirthEvent{0, 1, 2, kNoGenome, 0, 1.0, BirthCause::kInitial, {}},
+      EvaluationEvent{g, 0, 1, EvaluationRole::kChallenger, 3.0, 0},
+      ChampionEvent{g, 0, 1, 0, 3.0},
+      EvaluationEvent{g, 1, 2, EvaluationRole::kChampion, 2.0, 1},
+      RestartEvent{g, 1, 0},
+      BirthEvent{g, 1, 3, kNoGenome, 0, 0.0001, BirthCause::kRestart, {}},
+      BirthEvent{g, 1, 4, 3, 1, 0.0001, BirthCause::kSelection, {}},
+      CheckpointEvent{g, 0, 2},
+      EvaluationEvent{2 * g, 0, 1, EvaluationRole::kChampion, 2.5, 1},
+      EvaluationEvent{2 * g, 1, 4, EvaluationRole::kChallenger, 0.0, 0},
+      CheckpointEvent{2 * g, 0, 2},
+  };
+  for (const Event& e : events) tracker.Record(e);
+  tracker.Finish();
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].active_robots == 2);
+  CHECK(rows[0].champion_fitness_mean == 2.5);  // (3 + 2) / 2
+  CHECK(rows[0].champion_fitness_best == 3.0);
+  CHECK(rows[0].challenger_fitness_mean == 3.0);
+  CHECK(rows[0].distinct_champions == 3.0);  // two first champions and one winner
+  CHECK(rows[1].restarts == 1);
+  CHECK(rows[1].champion_fitness_mean == 1.25);  // robot 0 re-evaluated 2.5, robot 1 restarted: 0
+  CHECK(rows[1].champion_fitness_best == 2.5);
+  CHECK(rows[1].challenger_fitness_mean == 0.0);
+  CHECK(rows[1].distinct_champions == 4.0);  // and the restart's
 }
