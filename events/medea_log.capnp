@@ -38,6 +38,11 @@ enum BirthCause {
   injected @3;
 }
 
+enum EvaluationRole {
+  challenger @0;
+  champion @1;
+}
+
 enum SelectionKind {
   random @0;
   kinTournament @1;
@@ -142,6 +147,24 @@ struct Lifetime {
   energyConsumed @6 :Float64;
 }
 
+# Since 1.2: the (1+1) algorithms.
+struct Evaluation {
+  time @0 :Int64;
+  robot @1 :UInt32;
+  genome @2 :UInt64;
+  role @3 :EvaluationRole;
+  fitness @4 :Float64;
+  reevaluations @5 :UInt32;
+}
+
+struct Champion {
+  time @0 :Int64;
+  robot @1 :UInt32;
+  genome @2 :UInt64;
+  previous @3 :UInt64 = 0xffffffffffffffff;
+  fitness @4 :Float64;
+}
+
 # One event. The union ordinal of each member equals the index of its alternative in
 # medea::Event (events/event.h); both only grow, in step.
 struct Event {
@@ -158,6 +181,8 @@ struct Event {
     checkpoint @9 :Checkpoint;
     pose @10 :Pose;
     lifetime @11 :Lifetime;
+    evaluation @12 :Evaluation;   # since 1.2
+    champion @13 :Champion;       # since 1.2
   }
 }
 

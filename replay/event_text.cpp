@@ -25,6 +25,14 @@ std::string_view SelectionKindName(SelectionKind kind) {
   return "unknown";
 }
 
+std::string_view EvaluationRoleName(EvaluationRole role) {
+  switch (role) {
+    case EvaluationRole::kChallenger: return "challenger";
+    case EvaluationRole::kChampion: return "champion";
+  }
+  return "unknown";
+}
+
 std::string_view EnvironmentChangeKindName(EnvironmentChangeKind kind) {
   switch (kind) {
     case EnvironmentChangeKind::kSunMove: return "sun_move";
@@ -102,6 +110,12 @@ std::string FormatEvent(const Event& event) {
                          "energy_harvested={} energy_consumed={}",
                          e.robot, G{e.genome}, e.active_steps, e.cells_visited,
                          e.energy_harvested, e.energy_consumed);
+        } else if constexpr (std::is_same_v<T, EvaluationEvent>) {
+          fmt::format_to(it, " robot={} genome={} role={} fitness={} reevaluations={}", e.robot,
+                         G{e.genome}, EvaluationRoleName(e.role), e.fitness, e.reevaluations);
+        } else if constexpr (std::is_same_v<T, ChampionEvent>) {
+          fmt::format_to(it, " robot={} genome={} previous={} fitness={}", e.robot, G{e.genome},
+                         G{e.previous}, e.fitness);
         } else {
           static_assert(sizeof(T) == 0, "an event kind without a text form");
         }

@@ -70,6 +70,8 @@ class EventRows {
     return std::holds_alternative<SelectionEvent>(event) ||
            std::holds_alternative<InactiveEvent>(event) ||
            std::holds_alternative<LifetimeEvent>(event) ||
+           std::holds_alternative<EvaluationEvent>(event) ||
+           std::holds_alternative<ChampionEvent>(event) ||
            std::holds_alternative<CheckpointEvent>(event);
   }
 
@@ -135,6 +137,15 @@ class EventRows {
                  Cell::Real(e.energy_consumed)});
   }
 
+  void WriteOwn(const Event& event, const EvaluationEvent& e) {
+    Emit(event, {Count(e.robot), GenomeCell(e.genome), Cell::Text(EvaluationRoleName(e.role)),
+                 Cell::Real(e.fitness), Count(e.reevaluations)});
+  }
+  void WriteOwn(const Event& event, const ChampionEvent& e) {
+    Emit(event, {Count(e.robot), GenomeCell(e.genome), GenomeCell(e.previous),
+                 Cell::Real(e.fitness)});
+  }
+
   Time lifetime_;
   Tables* tables_;
   std::array<Cell, 16> cells_;
@@ -152,7 +163,9 @@ void WriteIndicatorRow(const GenerationRow& r, Tables* tables) {
       Cell::Real(r.energy_consumed), Cell::Real(r.energy_balance),
       Cell::Real(r.altruism_cost_mean), Cell::Real(r.altruism_cost_median),
       Cell::Real(r.area_covered), Cell::Real(r.energy_from_harvests),
-      Cell::Real(r.energy_from_revivals)};
+      Cell::Real(r.energy_from_revivals), Cell::Real(r.champion_fitness_mean),
+      Cell::Real(r.champion_fitness_best), Cell::Real(r.challenger_fitness_mean),
+      Cell::Real(r.distinct_champions)};
   tables->Row(ExportTable::kIndicators, cells);
 }
 

@@ -29,6 +29,9 @@ enum class RandomPurpose : std::uint32_t {
   kRelatedness = 11,    // random pairs for the relatedness indicator (entity: generation)
   kRadioDropout = 12,   // radio dropouts (stateless, keyed by the robot's step; entity: robot)
   kSunSample = 13,      // the step phase of stale sun samples (stateless; entity: robot)
+  kReevaluationCoin = 14,     // (1+1): re-evaluate the champion or not (entity: robot)
+  kChallengerMutation = 15,   // (1+1): a challenger's Gaussian noise (entity: robot)
+  kOnePlusOneGenome = 16,     // (1+1): initial and restart genomes, N(0, sigma) (entity: robot)
 };
 
 // Philox4x32-10: a bijection of a 128-bit counter under a 64-bit key.

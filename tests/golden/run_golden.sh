@@ -28,6 +28,8 @@ cases=(
   "free_run_30x6 scenarios/golden/free_run_30x6.toml --seed 2"
   "two_suns_real_4 scenarios/two_suns_real.toml --seed 1 --generations 4 --set sun.switch_every_generations=2"
   "two_suns_real_r10_4 scenarios/two_suns_real_r10.toml --seed 2 --generations 4 --set sun.switch_every_generations=2"
+  "one_plus_one_online_4x40 scenarios/golden/one_plus_one_online_4x40.toml --seed 4"
+  "one_plus_one_restart_4x40 scenarios/golden/one_plus_one_restart_4x40.toml --seed 4"
 )
 
 ok() { passed=$((passed + 1)); }
