@@ -1,7 +1,8 @@
 // Plain placeholders in `medea ... --help`: CLI11 shows an option's value as its type and its
 // checks' names ("--seed UINT:UINT=1", "--cpus UINT:UINT in [1 - 1024]=1"), which says more
 // about the parser than about the flag. This shows "--seed N (default: 1)", "--out TEXT",
-// "--kind {box,...}" instead; an option's help text states its range. Included by main.cpp
+// "--kind {box,...}", "(not with --resume)", "(with --from)" instead; an option's help text
+// states its range. Included by main.cpp
 // only (CLI11 is slow to compile).
 #pragma once
 
@@ -29,6 +30,7 @@ inline void UsePlainPlaceholders(CLI::App& app) {
     if (option->get_expected_max() == CLI::detail::expected_max_vector_size) text += " ...";
     if (option->get_required() && !option->get_positional()) text += " REQUIRED";
     for (const CLI::Option* other : option->get_excludes()) text += " (not with " + other->get_name() + ")";
+    for (const CLI::Option* other : option->get_needs()) text += " (with " + other->get_name() + ")";
     option->option_text(text);
   }
   for (CLI::App* sub : app.get_subcommands(std::function<bool(CLI::App*)>{})) UsePlainPlaceholders(*sub);
