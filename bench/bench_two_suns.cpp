@@ -52,7 +52,6 @@ int main(int argc, char** argv) {
   }
   ScenarioSpec spec = bench::LoadShippedScenario(scenario, overrides);
   const std::uint32_t robots = spec.robot_count;
-  std::printf("sensing kernel: %s\n", SensingKernelName(SensingKernels().front()));
   spec.generations = static_cast<std::uint32_t>((steps + spec.lifetime - 1) / spec.lifetime);
   double pooled_steps = 0, pooled_seconds = 0;
   for (int n = 0; n < seeds; ++n) {

@@ -161,6 +161,7 @@ int BranchCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   run.stop_signal = &g_stop_signal;
   std::string note;
   StopOnSignals stop;
+  PrintGenerationHeader(options, out);
   const RunResult result = BranchToDirectory(branch, run, &note);
   PrintNote(note, err);
   return ReportRun(result, options, out, err);
