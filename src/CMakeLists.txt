@@ -31,6 +31,7 @@ medea_target_defaults(medea_scenario)
 target_link_libraries(medea_scenario PUBLIC medea_common tomlplusplus::tomlplusplus fmt::fmt)
 
 add_library(medea_engine STATIC
+  engine/adaptation.cpp
   engine/capsule_grid.cpp
   engine/controller.cpp
   engine/coverage_map.cpp

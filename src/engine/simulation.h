@@ -1,4 +1,5 @@
-// Simulation: one run of mEDEA from a compiled World and a seed (docs/model.md).
+// Simulation: one run from a compiled World and a seed (docs/model.md): the world, the robots'
+// steps and the events, with the adaptation algorithm the scenario names (engine/adaptation.h).
 //
 // Why a run is deterministic:
 //  - every decision is driven by the event queue's total order (engine/event_queue.h);
