@@ -1,6 +1,5 @@
 // Benchmark (issue 2): two_suns with 100 robots, radio radius 32, for 60,000 steps (150
-// generations of 400), on one core, without a sink. Prints robot-steps per second, and the
-// sensing kernel that ran.
+// generations of 400), on one core, without a sink. Prints robot-steps per second.
 //
 //   build/bench/bench_two_suns [--scenario NAME] [--robots N] [--radius R] [--steps S] [--seed S]
 //                              [--repeat K] [--seeds N]
@@ -23,7 +22,6 @@
 #include <vector>
 
 #include "bench/bench_common.h"
-#include "engine/sensors.h"
 
 using namespace medea;
 
@@ -52,7 +50,6 @@ int main(int argc, char** argv) {
   }
   ScenarioSpec spec = bench::LoadShippedScenario(scenario, overrides);
   const std::uint32_t robots = spec.robot_count;
-  std::printf("sensing kernel: %s\n", SensingKernelName(SensingKernels().front()));
   spec.generations = static_cast<std::uint32_t>((steps + spec.lifetime - 1) / spec.lifetime);
   double pooled_steps = 0, pooled_seconds = 0;
   for (int n = 0; n < seeds; ++n) {
