@@ -1,6 +1,5 @@
 // Benchmark (issue 2): two_suns with 100 robots, radio radius 32, for 60,000 steps (150
-// generations of 400), on one core, without a sink. Prints robot-steps per second, and the
-// sensing kernel that ran.
+// generations of 400), on one core, without a sink. Prints robot-steps per second.
 //
 //   build/bench/bench_two_suns [--scenario NAME] [--robots N] [--radius R] [--steps S] [--seed S]
 //                              [--repeat K] [--seeds N]
@@ -23,7 +22,6 @@
 #include <vector>
 
 #include "bench/bench_common.h"
-#include "engine/sensors.h"
 
 using namespace medea;
 
