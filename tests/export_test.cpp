@@ -61,7 +61,7 @@ TEST_CASE("a mean over nothing is missing in the indicators and empty in their C
   CHECK(std::isnan(rows[0].altruism_cost_mean));
   CHECK(std::isnan(rows[0].area_covered));
   CHECK(rows[0].energy_harvested == 0.0);  // a sum over nothing is 0
-  CHECK(IndicatorCsvRow(rows[0]) == "0,10000,0,,,,,,0,0,1,0,0,0,0,0,0,0,,,,0,0");
+  CHECK(IndicatorCsvRow(rows[0]) == "0,10000,0,,,,,,0,0,1,0,0,0,0,0,0,0,,,,0,0,,,,");
 }
 
 TEST_CASE("export writes a CSV per table: missing values empty, multi-line text quoted") {

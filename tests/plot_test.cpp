@@ -52,7 +52,7 @@ TEST_CASE("the axes of a collected table are the columns between point_id and se
   CHECK(TableAxes(CsvTable{{"generation", "active_robots"}, {}}).empty());
 }
 
-TEST_CASE("--where keeps the matching rows, numbers compared as numbers") {
+TEST_CASE("plot --where keeps the matching rows, numbers compared as numbers") {
   Result<std::vector<WhereFilter>> where = ParseWhereFilters({"medea.radio_radius=16", "robots.count=20"});
   REQUIRE(where);
   Result<CsvTable> kept = FilterRows(Summary(), "summary.csv", *where);
@@ -62,7 +62,7 @@ TEST_CASE("--where keeps the matching rows, numbers compared as numbers") {
   CHECK(kept->rows[1][0] == "1");
 }
 
-TEST_CASE("--where that keeps nothing or names no column is refused") {
+TEST_CASE("plot --where that keeps nothing or names no column is refused") {
   Result<CsvTable> none = FilterRows(Summary(), "summary.csv", {{"medea.radio_radius", "32"}});
   REQUIRE_FALSE(none);
   CHECK(none.error() == "--where medea.radio_radius=32: no row has it; medea.radio_radius takes 16.0, 64.0");
@@ -88,7 +88,7 @@ TEST_CASE("an axis that varies and is not shown is refused, naming it and the wa
   CHECK(CheckNothingPooled(*one, axes, {"robots.count"}, {}, true));  // it no longer varies
 }
 
-TEST_CASE("--facet splits the rows by value, in numeric order") {
+TEST_CASE("plot --facet splits the rows by value, in numeric order") {
   const auto parts = SplitByColumn(Summary(), 2);
   REQUIRE(parts.size() == 2);
   CHECK(parts[0].first == "20");
@@ -110,7 +110,7 @@ TEST_CASE("a value keeps its colour whatever the other values, and one figure's 
   CHECK(distinct.size() == static_cast<std::size_t>(kPaletteSize));
 }
 
-TEST_CASE("--out names the formats by its extension") {
+TEST_CASE("plot --out names the formats by its extension") {
   const PlotOutput all = ParsePlotOut("/tmp/fig/success");
   CHECK(all.base == "/tmp/fig/success");
   CHECK(all.formats == std::vector<std::string>{"png", "svg", "pdf"});
