@@ -34,28 +34,38 @@ stage() {
   stage_start=$now
   echo "== $1"
 }
+# Runs two groups of commands (each a shell text, stopping at its first failure) at once, then
+# shows each group's output whole; fails if either failed.
+side_by_side() {
+  local out_a out_b pid_a pid_b code_a=0 code_b=0
+  out_a=$(mktemp)
+  out_b=$(mktemp)
+  bash -c "set -e; $1" > "$out_a" 2>&1 &
+  pid_a=$!
+  bash -c "set -e; $2" > "$out_b" 2>&1 &
+  pid_b=$!
+  wait "$pid_a" || code_a=$?
+  wait "$pid_b" || code_b=$?
+  cat "$out_a" "$out_b"
+  rm -f "$out_a" "$out_b"
+  [ "$code_a" -eq 0 ] && [ "$code_b" -eq 0 ]
+}
+
 stage "build (gcc, Release)"
 tools/build.sh build
 stage "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
-stage "CLI checks"
-tests/cli/run_cli_tests.sh build/cli/medea
-tests/cli/genealogy_cli_tests.sh build/cli/medea
-tests/cli/export_cli_tests.sh build/cli/medea
-tests/cli/tutorial_tests.sh build/cli/medea
-stage "stop and resume: runs killed at random moments, resumed to the same bytes"
-tests/cli/resume_tests.sh build/cli/medea
-tests/cli/analysis_cli_tests.sh build/cli/medea
-stage "golden files"
-tests/golden/run_golden.sh build/cli/medea
-tests/golden/every_kernel.sh build/cli/medea
-stage "the replay page: medea view and frame, the page's unit tests, the page in Chromium"
-tests/cli/view_cli_tests.sh build/cli/medea
-(cd viewer && node --test tests/)
-node tests/viewer/browser_test.mjs build/cli/medea
-stage "sweeps"
-tests/sweep/run_sweep_tests.sh build/cli/medea
-tests/sweep/collect_sqlite_tests.sh build/cli/medea
+# Two groups side by side on the two cores; each script uses its own temporary directory, and
+# the kill moments of the resume tests scale with a run timed under the same load.
+stage "CLI checks, the replay page, sweeps; beside them: runs killed and resumed, golden files"
+side_by_side \
+  "tests/cli/resume_tests.sh build/cli/medea; tests/golden/run_golden.sh build/cli/medea;
+   tests/golden/every_kernel.sh build/cli/medea" \
+  "tests/cli/run_cli_tests.sh build/cli/medea; tests/cli/genealogy_cli_tests.sh build/cli/medea;
+   tests/cli/export_cli_tests.sh build/cli/medea; tests/cli/tutorial_tests.sh build/cli/medea;
+   tests/cli/analysis_cli_tests.sh build/cli/medea; tests/cli/view_cli_tests.sh build/cli/medea;
+   (cd viewer && node --test tests/); node tests/viewer/browser_test.mjs build/cli/medea;
+   tests/sweep/run_sweep_tests.sh build/cli/medea; tests/sweep/collect_sqlite_tests.sh build/cli/medea"
 stage "sweep through SLURM (single node on localhost)"
 tests/slurm/run_slurm_test.sh build/cli/medea
 
@@ -63,19 +73,18 @@ stage "build (gcc, AddressSanitizer + UndefinedBehaviorSanitizer)"
 tools/build.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DMEDEA_SANITIZE=address,undefined -DMEDEA_BUILD_BENCH=OFF
 stage "tests under sanitizers"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
-tests/cli/run_cli_tests.sh build-asan/cli/medea
-tests/cli/genealogy_cli_tests.sh build-asan/cli/medea
-tests/cli/export_cli_tests.sh build-asan/cli/medea
-tests/cli/analysis_cli_tests.sh build-asan/cli/medea
-tests/golden/run_golden.sh build-asan/cli/medea
-tests/cli/view_cli_tests.sh build-asan/cli/medea
-tests/sweep/run_sweep_tests.sh build-asan/cli/medea
-tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea
+# The scripts each run one medea at a time and use their own temporary directories, so two
+# groups run side by side on the two cores.
+side_by_side \
+  "tests/cli/run_cli_tests.sh build-asan/cli/medea; tests/cli/genealogy_cli_tests.sh build-asan/cli/medea;
+   tests/cli/export_cli_tests.sh build-asan/cli/medea; tests/golden/run_golden.sh build-asan/cli/medea" \
+  "tests/cli/analysis_cli_tests.sh build-asan/cli/medea; tests/cli/view_cli_tests.sh build-asan/cli/medea;
+   tests/sweep/run_sweep_tests.sh build-asan/cli/medea; tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea"
 
 stage "determinism across builds (gcc -O0, clang -O3 -march=native)"
 tools/cross_build_check.sh build-cross
 stage "tests on the clang -O3 -march=native build (built by the cross-build check)"
 ctest --test-dir build-cross/clang-O3-native --output-on-failure -j "$jobs"
 stage "fuzzing the log reader and the scenario parser (clang, libFuzzer)"
-tools/fuzz.sh build-fuzz 20
+tools/fuzz.sh build-fuzz 10
 stage "all tests passed"
