@@ -30,7 +30,9 @@ std::string ReadText(const std::filesystem::path& path) {
 // Why the directory's run cannot be resumed, or an empty string.
 std::string Refusal(const std::filesystem::path& dir, const LogIndex& index) {
   const LogHeader& header = index.header;
-  if (index.status.end == LogEnd::kComplete) {
+  // A log with its trailer but no outcome.csv beside it: killed in the last moments, after the
+  // log was closed. It goes on from its last snapshot like any other, to the same files.
+  if (index.status.end == LogEnd::kComplete && std::filesystem::exists(dir / kRunOutcomeName)) {
     return fmt::format("the run in {} is complete: nothing to resume", dir.string());
   }
   if (header.is_branch()) {

@@ -111,6 +111,20 @@ TEST_CASE("a stopped (1+1) run, resumed, ends as the uninterrupted run") {
   }
 }
 
+TEST_CASE("a run killed after its log was closed, before outcome.csv, resumes to the same files") {
+  const ScenarioSpec spec = Scenario();
+  const std::string whole = RunWhole(spec, "whole-closed");
+  const std::string dir = RunWhole(spec, "closed");
+  fs::remove(dir + "/" + kRunOutcomeName);  // the log has its trailer; outcome.csv is not there
+  std::string note;
+  REQUIRE(Resume(dir, &note).ok());
+  RequireSameFiles(whole, dir);
+  // Complete with outcome.csv, it is refused.
+  const RunResult again = Resume(dir);
+  REQUIRE_FALSE(again.ok());
+  CHECK_THAT(again.error().message, Catch::Contains("is complete: nothing to resume"));
+}
+
 TEST_CASE("a damaged snapshot is passed over for the one before it, with a note") {
   const ScenarioSpec spec = Scenario();
   const std::string whole = RunWhole(spec, "whole-damaged");
