@@ -130,13 +130,20 @@ void PrintNote(const std::string& note, std::ostream& err) {
   }
 }
 
-int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+// A run into `dir` that prints its generations and stops on SIGINT or SIGTERM.
+RunDirectoryOptions Reporting(const std::string& dir, const RunCommandOptions& options,
+                              std::ostream& out, std::ostream& err) {
   RunDirectoryOptions run;
-  run.out_dir = options.resume_dir;
-  run.on_generation = [&](const RunProgress& progress) {
+  run.out_dir = dir;
+  run.on_generation = [&options, &out, &err](const RunProgress& progress) {
     PrintGeneration(progress, options, out, err);
   };
   run.stop_signal = &g_stop_signal;
+  return run;
+}
+
+int ResumeCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  const RunDirectoryOptions run = Reporting(options.resume_dir, options, out, err);
   std::string note;
   StopOnSignals stop;
   PrintGenerationHeader(options, out);
@@ -153,12 +160,7 @@ int BranchCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
   if (options.generations) {
     branch.overrides.push_back(fmt::format("run.generations={}", *options.generations));
   }
-  RunDirectoryOptions run;
-  run.out_dir = options.out_dir;
-  run.on_generation = [&](const RunProgress& progress) {
-    PrintGeneration(progress, options, out, err);
-  };
-  run.stop_signal = &g_stop_signal;
+  const RunDirectoryOptions run = Reporting(options.out_dir, options, out, err);
   std::string note;
   StopOnSignals stop;
   PrintGenerationHeader(options, out);
