@@ -10,6 +10,9 @@ function(medea_test name)
   # The tests' own code gains nothing from link-time optimisation, and GCC 12 reports false
   # string-overflow warnings on Catch2 message building when it is inlined at link time.
   set_property(TARGET ${name} PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
+  # Nor from -O3: at -O1 they compile in half the time, and the libraries they test keep the
+  # build's level (results never depend on it: README.md, "Determinism contract").
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
   catch_discover_tests(${name})
 endfunction()
 

@@ -11,10 +11,10 @@
 #     (node --test viewer/tests) and the page in headless Chromium (tests/viewer/browser_test.mjs);
 #  4. sweeps end to end (tests/sweep: kill and resume, a failing point, plots) on both builds,
 #     and a sweep through a real single-node SLURM on localhost (tests/slurm);
-#  5. determinism across builds: gcc -O0 (4-lane sensing kernel) and clang -O3 -march=native
-#     (the AVX-512 or AVX2 kernel where the CPU has one) write identical logs
-#     and identical consensus and genomes --pca outputs (cross_build_check.sh), and every
-#     Catch2 test again on that clang build, so that both
+#  5. determinism across builds: gcc -O0 (the sanitizer build, forced to the 4-lane sensing
+#     kernel) and clang -O3 -march=native (the AVX-512 or AVX2 kernel where the CPU has one)
+#     write identical logs and identical consensus and genomes --pca outputs
+#     (cross_build_check.sh), and every Catch2 test runs again on that clang build, so that both
 #     compilers' builds are tested;
 #  6. a short libFuzzer session on every reader of outside bytes (tools/fuzz.sh).
 set -euo pipefail
@@ -82,7 +82,7 @@ side_by_side \
    tests/sweep/run_sweep_tests.sh build-asan/cli/medea; tests/sweep/collect_sqlite_tests.sh build-asan/cli/medea"
 
 stage "determinism across builds (gcc -O0, clang -O3 -march=native)"
-tools/cross_build_check.sh build-cross
+tools/cross_build_check.sh build-cross build-asan/cli/medea
 stage "tests on the clang -O3 -march=native build (built by the cross-build check)"
 ctest --test-dir build-cross/clang-O3-native --output-on-failure -j "$jobs"
 stage "fuzzing the log reader and the scenario parser (clang, libFuzzer)"
