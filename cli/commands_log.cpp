@@ -53,7 +53,8 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
                   "repeatable; values use TOML syntax, bare words are strings");
   cmd->add_option("--generations", run->generations, "Number of generations (overrides run.generations)")
       ->check(IntegerOf<std::uint32_t>());
-  cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
+  cmd->add_option("--pose-every", run->pose_every,
+                  "Record robot poses every K steps and at the run's end (0: off)")
       ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", run->quiet,

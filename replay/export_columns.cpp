@@ -102,7 +102,7 @@ constexpr ColumnSpec kCheckpoints[] = {
 };
 
 constexpr ColumnSpec kPoses[] = {
-    {"robot", kI, "", "the robot sampled (every pose_every steps; empty without --pose-every)",
+    {"robot", kI, "", "the robot sampled (every pose_every steps and at the run's end)",
      kIndexed},
     {"x", kR, "px", "its centre, from the arena's left edge"},
     {"y", kR, "px", "its centre, from the arena's top edge"},
@@ -222,7 +222,7 @@ constexpr std::array<TableSpec, kExportTableCount> kTables = {{
     {"environment_changes", "The sun moves, the setup switches or the pressure changes", true,
      kEnvironmentChanges},
     {"checkpoints", "A digest of the full state, every generation", true, kCheckpoints},
-    {"poses", "A robot's position and heading, every pose_every steps", true, kPoses},
+    {"poses", "A robot's position and heading, every pose_every steps and at the run's end", true, kPoses},
     {"lifetimes", "What a robot did during a lifetime that ended", true, kLifetimes},
     {"evaluations", "The end of a robot's (1+1) evaluation: what ran and its fitness", true,
      kEvaluations},

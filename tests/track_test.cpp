@@ -99,7 +99,15 @@ TEST_CASE("sun distances are those of the log's own pose events", "[track]") {
   REQUIRE(report.sun_distance.size() == samples * log.spec.robot_count);
   std::map<std::pair<std::uint64_t, RobotId>, const SunDistanceRow*> rows;
   for (const SunDistanceRow& row : report.sun_distance) rows[{row.step, row.robot}] = &row;
-  const std::vector<PoseEvent> poses = EventsOf<PoseEvent>(log.events);
+  // The run's last moment adds every robot's pose after its last step, which has no row.
+  const Time end = static_cast<Time>(Steps(log.spec)) * kStep;
+  std::vector<PoseEvent> poses;
+  std::size_t at_end = 0;
+  for (const PoseEvent& pose : EventsOf<PoseEvent>(log.events)) {
+    if (pose.time < end) poses.push_back(pose);
+    at_end += pose.time == end ? 1 : 0;
+  }
+  CHECK(at_end == log.spec.robot_count);
   REQUIRE(poses.size() == report.sun_distance.size());
   for (const PoseEvent& pose : poses) {
     const std::uint64_t step = static_cast<std::uint64_t>(pose.time / kStep);

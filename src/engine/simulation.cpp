@@ -191,6 +191,7 @@ void Simulation::Allocate() {
   first_sums_.assign(std::size_t{n} * std::max(shape.hidden, shape.outputs), 0.0);
   second_sums_.assign(std::size_t{n} * shape.outputs, 0.0);
   broadcasting_.assign(n, 0);
+  pose_time_.assign(n, -1);
   adaptation_->Prepare();
 }
 
@@ -288,7 +289,7 @@ bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
     // The run ends at end_time after the generations that end there and the last checkpoint:
     // nothing starts at end_time, and a change of the world then would change nothing.
     if (top.time > end || (top.time == end && top.rank >= EventRank::kRobotStep)) {
-      state_.done = true;
+      EndRun(end);
       break;
     }
     if (top.time > limit || (top.time == limit && top.rank >= limit_rank)) return true;
@@ -299,9 +300,32 @@ bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
     state_.queue.PopBatch(&batch_);
     state_.now = batch_.front().time;
     Dispatch(batch_);
+    // A run that stops at extinction ends within this batch, at its time.
+    if (state_.done) EmitFinalPoses(state_.now);
   }
-  if (state_.queue.Empty()) state_.done = true;
+  if (!state_.done && state_.queue.Empty()) EndRun(state_.now);
   return !state_.done;
+}
+
+void Simulation::EndRun(Time time) {
+  state_.done = true;
+  EmitFinalPoses(time);
+}
+
+void Simulation::EmitPose(RobotId r, Time time) {
+  const RobotTable& robots = state_.robots;
+  Emit(PoseEvent{time, r, robots.position[r].x, robots.position[r].y, robots.heading[r]});
+  pose_time_[r] = time;
+}
+
+// The run's last moment gets a pose of every robot, so that where the run ended can be read from
+// the log itself even when it ends between two samples. A robot sampled at that very time (in
+// the step batch of a run that stopped at extinction) already has its pose.
+void Simulation::EmitFinalPoses(Time time) {
+  if (options_.pose_every == 0) return;
+  for (RobotId r = 0; r < state_.robots.count; ++r) {
+    if (pose_time_[r] != time) EmitPose(r, time);
+  }
 }
 
 void Simulation::Dispatch(const std::vector<ScheduledEvent>& batch) {

@@ -42,7 +42,8 @@ struct InjectedGenome {
 
 struct RunOptions {
   std::uint64_t seed = 1;
-  std::uint32_t pose_every = 0;  // emit every robot's pose every k of its steps; 0: never
+  // Emit every robot's pose every k of its steps, and at the run's last moment; 0: never.
+  std::uint32_t pose_every = 0;
   // When not empty: one genome per robot (robot i gets initial_genomes[i]) instead of random
   // initial genomes; births of cause kInjected.
   std::vector<InjectedGenome> initial_genomes;
@@ -104,6 +105,10 @@ class Simulation final : private AdaptationHost {
   std::uint64_t seed() const override { return options_.seed; }
   // Handles every event before (time, rank) in the queue's order. Returns !Done().
   bool RunBefore(Time time, EventRank rank);
+  // Marks the run done at `time`, its last moment (simulation.cpp).
+  void EndRun(Time time);
+  void EmitPose(RobotId r, Time time);
+  void EmitFinalPoses(Time time);
   // Checks what a decoded state refers to: robots, food items, suns and senders that exist.
   Result<Ok> CheckRestored() const;
 
@@ -168,6 +173,8 @@ class Simulation final : private AdaptationHost {
   std::vector<RobotId> order_;
   std::vector<RobotId> step_order_;        // the last step batch, in the order robots moved
   std::vector<std::uint8_t> broadcasting_;  // robot has a pending Broadcast at the current time
+  std::vector<Time> pose_time_;             // time of each robot's last pose; only the current
+                                            // time's entries are ever read
   std::vector<RobotId> receivers_;
   // Scratch of HandleSteps: the robots that think in this step, in batch order, and their
   // inputs and layers' sums (then activations), robot after robot.

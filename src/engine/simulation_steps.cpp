@@ -142,7 +142,7 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   for (const ScheduledEvent& e : batch) {
     const RobotId r = e.entity;
     if (options_.pose_every != 0 && state_.robots.steps[r] % options_.pose_every == 0) {
-      Emit(PoseEvent{time, r, state_.robots.position[r].x, state_.robots.position[r].y, state_.robots.heading[r]});
+      EmitPose(r, time);
     }
     ++state_.robots.steps[r];
     Schedule(time + state_.robots.period[r], EventRank::kRobotStep, r);
