@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "replay/export_columns.h"
+#include "scenario/scenario_keys.h"
 #include "sweep/sweep_collect.h"
 
 namespace medea {
@@ -29,6 +30,10 @@ ColumnDescription DescribeSweepColumn(std::string_view table, const std::string&
   if (column == "point_id") return {"", "the number of the run's grid point in points.csv"};
   if (column == "seed") return {"", "the run's random seed"};
   if (column == "dir") return {"", "the run's directory, relative to the sweep's"};
+  if (const NumericKey* key = FindNumericKey(column)) {
+    return {std::string(key->unit),
+            "the swept scenario key " + column + " (docs/scenario_format.md)"};
+  }
   if (table == "runs") return {"", "the swept scenario key " + column + " (docs/scenario_format.md)"};
   if (column == "outcome") return {"", "survived or extinct (outcome.csv)"};
   if (column == "extinction_generation") {
@@ -52,7 +57,11 @@ ColumnDescription DescribeSweepColumn(std::string_view table, const std::string&
 }
 
 std::string SweepColumnLabel(const std::string& column) {
-  if (column.find('.') != std::string::npos) return column;
+  if (column.find('.') != std::string::npos) {
+    const NumericKey* key = FindNumericKey(column);
+    if (key == nullptr || key->unit.empty()) return column;
+    return fmt::format("{} [{}]", column, key->unit);
+  }
   std::string words = column;
   for (char& c : words) c = c == '_' ? ' ' : c;
   const std::string unit = ShortUnit(DescribeSweepColumn("summary", column).unit);

@@ -20,8 +20,9 @@ ColumnDescription DescribeSweepColumn(std::string_view table, const std::string&
 
 // An axis label for a column of table.csv or summary.csv: its words (underscores as spaces) and
 // its unit in brackets unless the words already name it, e.g. "altruism cost median [energy]",
-// "mean list size [genomes]", "active robots". A
-// scenario key (an axis of the sweep) stays as it is written, e.g. "robots.count".
+// "mean list size [genomes]", "active robots". A scenario key (an axis of the sweep) stays as it
+// is written, with the unit of its numeric key (src/scenario/scenario_keys.h), e.g.
+// "medea.radio_radius [px]", "robots.count [robots]", "medea.alpha".
 std::string SweepColumnLabel(const std::string& column);
 
 }  // namespace medea

@@ -22,7 +22,7 @@ medea_test(geometry_tests
   LIBS medea_geometry)
 
 medea_test(scenario_tests
-  SOURCES scenario_parse_test.cpp
+  SOURCES scenario_parse_test.cpp scenario_keys_doc_test.cpp
   LIBS medea_scenario)
 
 medea_test(engine_tests

@@ -126,7 +126,13 @@ TEST_CASE("axis labels come from the data dictionary, with units") {
   CHECK(SweepColumnLabel("altruism_cost_median") == "altruism cost median [energy]");
   CHECK(SweepColumnLabel("mean_sigma") == "mean sigma");
   CHECK(SweepColumnLabel("generation") == "generation");
-  CHECK(SweepColumnLabel("robots.count") == "robots.count");
+  // A sweep axis: the scenario key as written, with its unit from the scenario key table.
+  CHECK(SweepColumnLabel("robots.count") == "robots.count [robots]");
+  CHECK(SweepColumnLabel("medea.radio_radius") == "medea.radio_radius [px]");
+  CHECK(SweepColumnLabel("robots.v_max") == "robots.v_max [px/step]");
+  CHECK(SweepColumnLabel("medea.alpha") == "medea.alpha");
+  CHECK(SweepColumnLabel("medea.selection") == "medea.selection");
+  CHECK(DescribeSweepColumn("runs", "medea.radio_radius").unit == "px");
 }
 
 }  // namespace

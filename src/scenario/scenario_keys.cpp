@@ -21,76 +21,81 @@ constexpr double kMaxMagnitude = 1e9;
 // A step number: 1e15 steps is 1e18 time units, well inside int64.
 constexpr double kMaxStep = 1e15;
 
-constexpr NumericKey Number(std::string_view path, double min, bool min_inclusive, double max,
-                            bool max_inclusive = true) {
-  return NumericKey{path, KeyType::kNumber, min, min_inclusive, max, max_inclusive};
+constexpr NumericKey Number(std::string_view path, std::string_view unit, double min,
+                            bool min_inclusive, double max, bool max_inclusive = true) {
+  return NumericKey{path, KeyType::kNumber, min, min_inclusive, max, max_inclusive, unit};
 }
-constexpr NumericKey Length(std::string_view path) { return Number(path, 0, false, kMaxLength); }
-constexpr NumericKey Length0(std::string_view path) { return Number(path, 0, true, kMaxLength); }
-constexpr NumericKey Magnitude(std::string_view path, bool zero_allowed) {
-  return Number(path, 0, zero_allowed, kMaxMagnitude);
+constexpr NumericKey Length(std::string_view path, std::string_view unit) {
+  return Number(path, unit, 0, false, kMaxLength);
 }
-constexpr NumericKey Integer(std::string_view path, double min, double max = kMaxCount) {
-  return NumericKey{path, KeyType::kInteger, min, true, max, true};
+constexpr NumericKey Length0(std::string_view path, std::string_view unit) {
+  return Number(path, unit, 0, true, kMaxLength);
+}
+constexpr NumericKey Magnitude(std::string_view path, std::string_view unit, bool zero_allowed) {
+  return Number(path, unit, 0, zero_allowed, kMaxMagnitude);
+}
+constexpr NumericKey Integer(std::string_view path, std::string_view unit, double min,
+                             double max = kMaxCount) {
+  return NumericKey{path, KeyType::kInteger, min, true, max, true, unit};
 }
 
 constexpr NumericKey kKeys[] = {
-    Length("world.width"),
-    Length("world.height"),
-    Length("world.obstacle.thickness"),
-    Integer("robots.count", 1, 100000),
-    Length("robots.radius"),
-    Length("robots.sensor_range"),
-    Length("robots.v_max"),
-    Number("robots.w_max_deg", 0, false, 180),
-    Integer("controller.hidden", 0, 10000),
-    Integer("medea.lifetime", 1),
-    Number("medea.radio_radius", 0, true, kMaxRadio),
-    Magnitude("medea.sigma_initial", false),
-    Magnitude("medea.sigma_min", false),
-    Magnitude("medea.sigma_max", false),
-    Number("medea.alpha", 0, true, 1, false),
-    Integer("medea.tournament_size", 1),
-    Integer("medea.max_list_size", 0),
-    Integer("medea.restart_after_inactive_generations", 0),
-    Integer("one_plus_one.evaluation_steps", 1),
-    Integer("one_plus_one.recovery_steps", 0),
-    Number("one_plus_one.p_reevaluate", 0, true, 1, false),
-    Integer("one_plus_one.max_reevaluations", 0),
-    Magnitude("one_plus_one.sigma_initial", false),
-    Magnitude("one_plus_one.sigma_min", false),
-    Magnitude("one_plus_one.sigma_max", false),
-    Magnitude("one_plus_one.weight_bound", false),
-    Number("clock.period_drift", 0, true, 0.5, false),
-    Number("clock.seconds_per_step", 0, true, 3600),
-    Integer("sun.switch_every_generations", 0),
-    Integer("food.count", 0, 1000000),
-    Length("food.radius"),
-    Magnitude("food.value", false),
-    Integer("food.regrow_delay", 1),
-    Integer("food.regrow_threshold", 0),
-    Number("food.regrow_slope", -kMaxMagnitude, true, kMaxMagnitude),
-    Number("food.regrow_offset", -kMaxMagnitude, true, kMaxMagnitude),
-    Integer("food.lag_max", 1),
-    Integer("energy.from_generation", 0),
-    Magnitude("energy.max", false),
-    Magnitude("energy.initial", false),
-    Magnitude("energy.per_step", true),
-    Magnitude("energy.revival", false),
-    Magnitude("energy.fixed_cost", true),
-    Integer("energy.maturity_steps", 0),
-    NumericKey{"pressure.start_step", KeyType::kStep, 0, true, kMaxStep, true},
-    Integer("pressure.every", 1),
-    Integer("pressure.increment", 0),
-    Length0("reality_gap.binary_proximity_below"),
-    Number("reality_gap.dropout_per_minute", 0, true, kMaxMagnitude),
-    Number("reality_gap.dropout_contact_factor", 1, true, kMaxMagnitude),
-    Integer("reality_gap.dropout_steps", 1),
-    Integer("reality_gap.sun_update_every", 0),
-    Integer("reality_gap.sun_delay", 0),
-    Integer("run.generations", 1),
-    Integer("run.checkpoint_every", 0),
-    Integer("run.snapshot_every", 0),
+    Length("world.width", "px"),
+    Length("world.height", "px"),
+    Length("world.obstacle.thickness", "px"),
+    Integer("robots.count", "robots", 1, 100000),
+    Length("robots.radius", "px"),
+    Length("robots.sensor_range", "px"),
+    Length("robots.v_max", "px/step"),
+    Number("robots.w_max_deg", "deg/step", 0, false, 180),
+    Integer("controller.hidden", "neurons", 0, 10000),
+    Integer("medea.lifetime", "steps", 1),
+    Number("medea.radio_radius", "px", 0, true, kMaxRadio),
+    Magnitude("medea.sigma_initial", "", false),
+    Magnitude("medea.sigma_min", "", false),
+    Magnitude("medea.sigma_max", "", false),
+    Number("medea.alpha", "", 0, true, 1, false),
+    Integer("medea.tournament_size", "genomes", 1),
+    Integer("medea.max_list_size", "genomes", 0),
+    Integer("medea.restart_after_inactive_generations", "generations", 0),
+    Integer("one_plus_one.evaluation_steps", "steps", 1),
+    Integer("one_plus_one.recovery_steps", "steps", 0),
+    Number("one_plus_one.p_reevaluate", "", 0, true, 1, false),
+    Integer("one_plus_one.max_reevaluations", "", 0),
+    Magnitude("one_plus_one.sigma_initial", "", false),
+    Magnitude("one_plus_one.sigma_min", "", false),
+    Magnitude("one_plus_one.sigma_max", "", false),
+    Magnitude("one_plus_one.weight_bound", "", false),
+    Number("clock.period_drift", "", 0, true, 0.5, false),
+    Number("clock.seconds_per_step", "s", 0, true, 3600),
+    Integer("sun.switch_every_generations", "generations", 0),
+    Integer("food.count", "items", 0, 1000000),
+    Length("food.radius", "px"),
+    Magnitude("food.value", "energy", false),
+    Integer("food.regrow_delay", "steps", 1),
+    Integer("food.regrow_threshold", "robots", 0),
+    Number("food.regrow_slope", "steps/robot", -kMaxMagnitude, true, kMaxMagnitude),
+    Number("food.regrow_offset", "steps", -kMaxMagnitude, true, kMaxMagnitude),
+    Integer("food.lag_max", "steps", 1),
+    Integer("energy.from_generation", "generations", 0),
+    Magnitude("energy.max", "energy", false),
+    Magnitude("energy.initial", "energy", false),
+    Magnitude("energy.per_step", "energy/step", true),
+    Magnitude("energy.revival", "energy", false),
+    Magnitude("energy.fixed_cost", "energy", true),
+    Integer("energy.maturity_steps", "steps", 0),
+    NumericKey{"pressure.start_step", KeyType::kStep, 0, true, kMaxStep, true, "steps"},
+    Integer("pressure.every", "steps", 1),
+    Integer("pressure.increment", "steps", 0),
+    Length0("reality_gap.binary_proximity_below", "px"),
+    Number("reality_gap.dropout_per_minute", "per minute", 0, true, kMaxMagnitude),
+    Number("reality_gap.dropout_contact_factor", "", 1, true, kMaxMagnitude),
+    Integer("reality_gap.dropout_steps", "steps", 1),
+    Integer("reality_gap.sun_update_every", "steps", 0),
+    Integer("reality_gap.sun_delay", "steps", 0),
+    Integer("run.generations", "generations", 1),
+    Integer("run.checkpoint_every", "steps", 0),
+    Integer("run.snapshot_every", "generations", 0),
 };
 
 // The nearest values inside an exclusive bound: a millionth of the range's scale.
@@ -126,10 +131,15 @@ double NumericKey::Highest() const {
 
 std::span<const NumericKey> ScenarioNumericKeys() { return kKeys; }
 
-const NumericKey& NumericKeyOf(std::string_view path) {
+const NumericKey* FindNumericKey(std::string_view path) {
   for (const NumericKey& key : kKeys) {
-    if (key.path == path) return key;
+    if (key.path == path) return &key;
   }
+  return nullptr;
+}
+
+const NumericKey& NumericKeyOf(std::string_view path) {
+  if (const NumericKey* key = FindNumericKey(path)) return *key;
   throw std::logic_error(fmt::format("scenario key {} is not in the table of numeric keys", path));
 }
 

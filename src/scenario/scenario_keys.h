@@ -1,6 +1,7 @@
-// The numeric keys of a scenario file and the values each accepts: the one table that the
-// parser checks values against and that docs/scenario_format.md documents. Tests walk it to run
-// every key at its bounds, so a key added here is tried at its bounds without a new test.
+// The numeric keys of a scenario file, the values each accepts and their units: the one table
+// that the parser checks values against and that docs/scenario_format.md documents. Tests walk
+// it to run every key at its bounds, so a key added here is tried at its bounds without a new
+// test.
 //
 // Every bound is finite: a value without a natural limit (a length, an energy, a sigma) is
 // capped well beyond any meaningful experiment, so that the engine's arithmetic (times in
@@ -26,6 +27,9 @@ struct NumericKey {
   bool min_inclusive = true;
   double max = 0;
   bool max_inclusive = true;
+  // What a value counts: "px", "steps", "robots", "px/step", "per minute", "s", ...; empty for
+  // a pure number (a sigma, a probability, a factor). Axis labels and the docs show it.
+  std::string_view unit;
 
   bool Contains(double x) const;
   // How an error states the range: "a number in (0, 180]", "an integer >= 1".
@@ -37,6 +41,9 @@ struct NumericKey {
 
 // Every numeric key of a scenario, in the order of docs/scenario_format.md.
 std::span<const NumericKey> ScenarioNumericKeys();
+
+// The entry of `path`, or null when no numeric key has that path.
+const NumericKey* FindNumericKey(std::string_view path);
 
 // The entry of `path`; a path missing from the table is a programming error (std::logic_error),
 // so that the parser cannot read a numeric key the table does not bound.

@@ -264,7 +264,8 @@ check "success SVG is 640 x 480" svg_ok "$tmp/fig/success.svg" 640 480
 check "box PNG is 1000 x 600" png_ok "$tmp/fig/box.png" 1000 600
 check "box SVG is 1000 x 600" svg_ok "$tmp/fig/box.svg" 1000 600
 check "the gnuplot script is kept beside the figure" grep -q "set terminal pngcairo" "$tmp/fig/box.gp"
-check "the figure has axis labels" grep -q "set xlabel 'robots.count'" "$tmp/fig/box.gp"
+check "the figure has axis labels, a sweep axis with its unit" \
+  grep -qF "set xlabel 'robots.count [robots]'" "$tmp/fig/box.gp"
 # The heat map of final positions, from the final_positions.csv that collect wrote per run.
 check "collect writes each run's final positions" \
   test "$(find "$tmp/whole/runs" -name final_positions.csv | wc -l)" = 8
@@ -312,6 +313,11 @@ check "labels come from the data dictionary, with units" grep -q "set ylabel 'me
 "$medea" plot "$tmp/whole/summary.csv" --kind box --y mean_list_size --x robots.count \
   --out "$tmp/fig/list.svg" > /dev/null 2>&1
 check "an indicator's label has its unit" grep -qF "set ylabel 'mean list size [genomes]'" "$tmp/fig/list.gp"
+# The failing sweep's completed point is enough for an axis in px.
+"$medea" plot "$tmp/bad/summary.csv" --kind box --y mean_sigma --x medea.radio_radius \
+  --out "$tmp/fig/radius.svg" > /dev/null 2>&1
+check "a sweep axis's label has the unit of its scenario key" \
+  grep -qF "set xlabel 'medea.radio_radius [px]'" "$tmp/fig/radius.gp"
 
 # Choosing rows: --where, --facet, and no pooling over an axis the figure does not show.
 "$medea" plot "$tmp/whole/table.csv" --kind over-generations --y active_robots \
