@@ -21,6 +21,9 @@ packages=(
   # medea genomes --pca: the eigensolver of the genomes' covariance (replay/genome_space.cpp);
   # tests/cli/analysis_cli_tests.sh reads its and medea consensus's tables with pandas
   libeigen3-dev
+  # R reads our exports (RSQLite for the databases, read.csv for the CSVs): the tutorial's R
+  # block runs in tests/cli/tutorial_tests.sh so that it cannot rot
+  r-base-core r-cran-rsqlite
 )
 # node and npm: Debian's, unless a node is already installed (its own npm comes with it).
 command -v node > /dev/null || packages+=(nodejs npm)
