@@ -50,6 +50,7 @@ target_link_libraries(medea_genome_space PUBLIC medea_common PRIVATE Eigen3::Eig
 add_library(medea_analysis STATIC
   consensus.cpp
   consensus_run.cpp
+  genome_clusters.cpp
   genome_space_run.cpp
   swarm_sampler.cpp
   track.cpp
@@ -60,7 +61,8 @@ target_link_libraries(medea_analysis
   PUBLIC medea_replayer medea_replay medea_engine medea_genome_space fmt::fmt)
 
 # The replay page and stills (medea view, medea frame): a re-run recorded frame by frame, with
-# the viewer's page (viewer/, bundled by the build) compiled in.
+# the viewer's page (viewer/, bundled by the build) compiled in, and genome clusters from the
+# analyses.
 set(MEDEA_PAGE_TEMPLATE_CPP ${CMAKE_CURRENT_BINARY_DIR}/viewer_page_template.cpp)
 add_custom_command(
   OUTPUT ${MEDEA_PAGE_TEMPLATE_CPP}
@@ -82,7 +84,7 @@ add_library(medea_view STATIC
 )
 medea_target_defaults(medea_view)
 target_link_libraries(medea_view
-  PUBLIC medea_replayer medea_genealogy medea_replay medea_engine fmt::fmt
+  PUBLIC medea_analysis medea_replayer medea_genealogy medea_replay medea_engine fmt::fmt
   PRIVATE ZLIB::ZLIB)
 
 # medea export: a log's events as tidy tables in SQLite (Debian's libsqlite3) and CSV, with the

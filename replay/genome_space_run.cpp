@@ -11,29 +11,7 @@
 namespace medea {
 namespace {
 
-struct Samples {
-  std::vector<LivingGenome> living;
-  PointSet genomes;
-  std::vector<std::uint32_t> generations;  // sampled, in order
-};
-
-void SampleGenomes(std::uint32_t generation, const Simulation& sim, Samples* samples) {
-  const RobotTable& robots = sim.robots();
-  const ScenarioSpec& spec = sim.world().spec();
-  const bool sun = !spec.sun_positions.empty();
-  const Vec2 sun_at = sun ? spec.sun_positions[sim.sun_index()] : Vec2{};
-  samples->generations.push_back(generation);
-  for (RobotId r = 0; r < robots.count; ++r) {
-    if (!robots.active[r]) continue;
-    const double distance =
-        sun ? Length(robots.position[r] - sun_at) : std::numeric_limits<double>::quiet_NaN();
-    samples->living.push_back({generation, robots.genome[r], r, distance});
-    const double* w = robots.weights.data() + std::size_t{r} * robots.weight_count;
-    samples->genomes.values.insert(samples->genomes.values.end(), w, w + robots.weight_count);
-  }
-}
-
-std::vector<CentroidRow> CentroidRows(const Samples& samples) {
+std::vector<CentroidRow> CentroidRows(const LivingGenomes& samples) {
   std::vector<CentroidRow> rows;
   std::size_t i = 0;
   const std::uint32_t dims = samples.genomes.dims;
@@ -47,15 +25,8 @@ std::vector<CentroidRow> CentroidRows(const Samples& samples) {
   return rows;
 }
 
-std::vector<std::size_t> MembersOf(const std::vector<LivingGenome>& living, std::uint32_t g) {
-  std::vector<std::size_t> members;
-  for (std::size_t i = 0; i < living.size(); ++i) {
-    if (living[i].generation == g) members.push_back(i);
-  }
-  return members;
-}
-
-Result<Ok> Cluster(const GenomeSpaceOptions& options, GenomeSpaceReport* report) {
+Result<Ok> Cluster(const GenomeSpaceOptions& options, const ProjectedGenomes& projected,
+                   GenomeSpaceReport* report) {
   std::uint32_t g = 0;
   if (options.clusters_at) {
     g = *options.clusters_at;
@@ -75,12 +46,7 @@ Result<Ok> Cluster(const GenomeSpaceOptions& options, GenomeSpaceReport* report)
     return Error{fmt::format("--k {}: expected 1 to {} (the genomes of generation {})", *options.k,
                              n, g)};
   }
-  PointSet leading{report->projected, {}};
-  for (std::size_t i : report->clustered) {
-    const double* c = report->coordinates.data() + i * report->projected;
-    leading.values.insert(leading.values.end(), c, c + report->projected);
-  }
-  report->clusters = options.k ? KMeans(leading, *options.k) : ChooseClusters(leading);
+  report->clusters = ClusterMembers(projected, report->clustered, options.k);
   return Ok{};
 }
 
@@ -103,7 +69,7 @@ std::string Distance(double d) { return std::isnan(d) ? std::string() : fmt::for
 }  // namespace
 
 Result<GenomeSpaceReport> AnalyseGenomeSpace(const GenomeSpaceOptions& options) {
-  Samples samples;
+  LivingGenomes samples;
   Time lifetime = 0;
   const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
     const std::uint32_t generations = world.spec().generations;
@@ -118,29 +84,26 @@ Result<GenomeSpaceReport> AnalyseGenomeSpace(const GenomeSpaceOptions& options) 
     return moments;
   };
   const SampleCallback sample = [&](Time t, const Simulation& sim) {
-    SampleGenomes(static_cast<std::uint32_t>(t / lifetime - 1), sim, &samples);
+    SampleLivingGenomes(static_cast<std::uint32_t>(t / lifetime - 1), sim, &samples);
   };
   Result<SamplerOutcome> outcome = RerunAndSample(options.log_path, choose, sample);
   if (!outcome) return Error{outcome.error()};
   GenomeSpaceReport report;
   report.rerun = std::move(outcome.value());
   if (report.rerun.divergence) return report;
-  Result<Pca> pca = PrincipalComponents(samples.genomes);
-  if (!pca) {
+  Result<ProjectedGenomes> projected = ProjectLivingGenomes(samples);
+  if (!projected) {
     return Error{fmt::format("{}: --pca: {} living genome{} over the whole run; {}",
                              options.log_path, samples.living.size(),
-                             samples.living.size() == 1 ? "" : "s", pca.error())};
+                             samples.living.size() == 1 ? "" : "s", projected.error())};
   }
-  report.pca = std::move(pca.value());
-  report.projected = std::min(kProjectedComponents, samples.genomes.dims);
-  for (std::size_t i = 0; i < samples.living.size(); ++i) {
-    const std::vector<double> c = Project(report.pca, samples.genomes.row(i), report.projected);
-    report.coordinates.insert(report.coordinates.end(), c.begin(), c.end());
-  }
+  report.pca = projected->pca;
+  report.projected = projected->projected;
+  report.coordinates = projected->coordinates;
   report.centroid = CentroidRows(samples);
   report.living = std::move(samples.living);
   report.genomes = std::move(samples.genomes);
-  Result<Ok> clustered = Cluster(options, &report);
+  Result<Ok> clustered = Cluster(options, *projected, &report);
   if (!clustered) return Error{fmt::format("{}: {}", options.log_path, clustered.error())};
   return report;
 }

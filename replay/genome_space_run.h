@@ -16,24 +16,16 @@
 
 #include "common/ids.h"
 #include "common/result.h"
+#include "replay/genome_clusters.h"
 #include "replay/genome_space.h"
 #include "replay/swarm_sampler.h"
 
 namespace medea {
 
-inline constexpr std::uint32_t kProjectedComponents = 3;
-
 struct GenomeSpaceOptions {
   std::string log_path;
   std::optional<std::uint32_t> clusters_at;  // default: the last generation with 2 genomes
   std::optional<std::uint32_t> k;            // default: the rule of ChooseClusters
-};
-
-struct LivingGenome {
-  std::uint32_t generation = 0;
-  GenomeId genome = kNoGenome;
-  RobotId robot = 0;
-  double sun_distance = 0.0;  // px; NaN when the scenario has no sun
 };
 
 struct CentroidRow {

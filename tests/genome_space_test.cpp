@@ -1,11 +1,14 @@
 // Genome space (replay/genome_space.h): principal components against known answers, k-means
-// and its rule for k, and `medea genomes --pca`'s analysis of a real log.
+// and its rule for k, `medea genomes --pca`'s analysis of a real log, and the per-generation
+// clusters the viewer shows (replay/genome_clusters.h).
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "numeric/random_stream.h"
+#include "replay/genome_clusters.h"
 #include "replay/genome_space.h"
 #include "replay/genome_space_run.h"
+#include "replay/rerun.h"
 #include "replay_test_util.h"
 
 namespace medea {
@@ -131,6 +134,56 @@ TEST_CASE("genome space of a real two_suns log", "[genome_space]") {
   Result<GenomeSpaceReport> past = AnalyseGenomeSpace(options);
   REQUIRE_FALSE(past.ok());
   CHECK_THAT(past.error(), Catch::Contains("past the run's last generation"));
+}
+
+// The clusters `medea view` ships and `medea frame --colour cluster` draws (sampled at every
+// generation end of one re-run) are, generation by generation, those of `medea genomes --pca
+// --clusters-at G`.
+TEST_CASE("every generation's clusters are those of genomes --pca at that generation",
+          "[genome_space]") {
+  const ScenarioSpec spec = testing::SmallTwoSuns(20, 4);
+  const std::string path = testing::ReplayTempPath("genome_clusters.mlog");
+  testing::WriteEvents(path, testing::RunHeader(spec, 5), testing::RunEvents(spec, 5));
+  Result<std::unique_ptr<LogRerun>> rerun = LogRerun::Open(path, {});
+  REQUIRE(rerun.ok());
+  REQUIRE((*rerun)->Start(nullptr).ok());
+  LivingGenomes living;
+  SampleGenerationEnds(**rerun, (*rerun)->world().end_time(), &living);
+  REQUIRE(living.generations.size() == 4);
+  Result<GenomeClusterTable> table = ClusterEveryGeneration(living, spec.robot_count);
+  REQUIRE(table.ok());
+  std::size_t compared = 0;
+  for (std::uint32_t g = 0; g < 4; ++g) {
+    GenomeSpaceOptions options;
+    options.log_path = path;
+    options.clusters_at = g;
+    Result<GenomeSpaceReport> report = AnalyseGenomeSpace(options);
+    if (!report.ok()) {  // fewer than 2 genomes then: nothing clustered
+      CHECK(table->k[g] == 0);
+      continue;
+    }
+    CHECK(table->k[g] == report->clusters.k);
+    std::vector<std::uint8_t> expected(spec.robot_count, 0);
+    for (std::size_t j = 0; j < report->clustered.size(); ++j) {
+      const LivingGenome& genome = report->living[report->clustered[j]];
+      expected[genome.robot] = static_cast<std::uint8_t>(report->clusters.cluster[j] + 1);
+      CHECK(table->ClusterOf(g, genome.robot, genome.genome) == expected[genome.robot]);
+      CHECK(table->ClusterOf(g, genome.robot, genome.genome + 100000) == 0);  // another genome
+      ++compared;
+    }
+    for (RobotId r = 0; r < spec.robot_count; ++r) {
+      CHECK(table->cluster[std::size_t{g} * spec.robot_count + r] == expected[r]);
+    }
+  }
+  CHECK(compared > 0);
+}
+
+TEST_CASE("clusters need two genomes over the run", "[genome_space]") {
+  LivingGenomes one;
+  one.genomes = PointSet{2, {0.1, 0.2}};
+  one.living = {LivingGenome{0, 7, 3, 1.0}};
+  one.generations = {0};
+  CHECK_FALSE(ClusterEveryGeneration(one, 4).ok());
 }
 
 }  // namespace
