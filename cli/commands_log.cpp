@@ -261,7 +261,9 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
       ->required()
       ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--out", frame->out, "The SVG file to write")->required();
-  cmd->add_option("--colour", frame->colour, "Robots coloured by state, lineage, sigma or energy")
+  cmd->add_option("--colour", frame->colour,
+                  "Robots coloured by state, lineage, sigma, energy, consensus region or genome "
+                  "cluster")
       ->capture_default_str();
   cmd->callback([frame, &chosen] {
     chosen = [frame] { return FrameCommand(*frame, std::cout, std::cerr); };

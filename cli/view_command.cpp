@@ -101,7 +101,7 @@ int FrameCommand(const FrameCommandOptions& options, std::ostream& out, std::ost
   const std::optional<FrameColour> colour = ParseFrameColour(options.colour);
   if (!colour) {
     fmt::print(err, "medea frame: --colour: unknown colouring '{}' (expected state, lineage, "
-               "sigma or energy)\n", options.colour);
+               "sigma, energy, region or cluster)\n", options.colour);
     return 2;
   }
   FrameOptions frame;

@@ -99,6 +99,11 @@ double SunReach(const SwarmPoses& poses) {
   return Length({dx, dy});
 }
 
+SunRegion RegionAt(double distance, double reach, const ConsensusThresholds& t) {
+  if (distance <= t.near * reach) return SunRegion::kToward;
+  return distance >= t.far * reach ? SunRegion::kAway : SunRegion::kMiddle;
+}
+
 std::vector<std::uint32_t> GroupSizes(const std::vector<Vec2>& points, double link) {
   const std::size_t n = points.size();
   std::vector<std::uint32_t> parent(n);
@@ -172,11 +177,9 @@ ConsensusMoment ClassifySwarm(const SwarmPoses& now, const SwarmPoses& earlier,
   for (Vec2 p : now.active) {
     const double d = Length(p - now.sun);
     distances.push_back(d);
-    if (d <= t.near * reach) {
-      ++toward;
-    } else if (d >= t.far * reach) {
-      ++away;
-    }
+    const SunRegion region = RegionAt(d, reach, t);
+    toward += region == SunRegion::kToward ? 1 : 0;
+    away += region == SunRegion::kAway ? 1 : 0;
   }
   const double n = m.active;
   m.share_toward = toward / n;

@@ -74,6 +74,10 @@ struct ConsensusMoment {
 // The farthest any point of the arena is from the sun.
 double SunReach(const SwarmPoses& poses);
 
+// The region of a robot at `distance` from the sun, `reach` being SunReach.
+enum class SunRegion : std::uint8_t { kToward, kMiddle, kAway };
+SunRegion RegionAt(double distance, double reach, const ConsensusThresholds& thresholds);
+
 // Sizes of the single-linkage groups of `points` with link distance `link`, largest first.
 std::vector<std::uint32_t> GroupSizes(const std::vector<Vec2>& points, double link);
 

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
+#include "replay/consensus.h"
 #include "replay/genealogy_table.h"
+#include "replay/genome_clusters.h"
 #include "replay/lineage_branches.h"
 #include "replay/rerun.h"
 #include "replay/view_palette.h"
@@ -18,6 +21,8 @@ std::optional<FrameColour> ParseFrameColour(std::string_view name) {
   if (name == "lineage") return FrameColour::kLineage;
   if (name == "sigma") return FrameColour::kSigma;
   if (name == "energy") return FrameColour::kEnergy;
+  if (name == "region") return FrameColour::kRegion;
+  if (name == "cluster") return FrameColour::kCluster;
   return std::nullopt;
 }
 
@@ -30,7 +35,33 @@ struct Still {
   std::vector<bool> food_present;    // by item
   std::size_t sun = 0;               // index of the sun's position
   std::vector<std::int32_t> branch;  // by births row (lineage colours only)
+  std::vector<std::uint8_t> cluster;  // by robot, 0 for none (cluster colours only)
+  std::uint32_t cluster_generation = 0;
+  std::vector<std::uint32_t> cluster_sizes;  // of that generation's clusters
 };
+
+// The page's region colours (viewer/colours.js): the ramp's bright end toward the sun.
+std::string RegionColour(const Still& still, const ScenarioSpec& spec, RobotId r) {
+  if (still.frame.state[r] != static_cast<std::uint8_t>(ViewState::kActive)) {
+    return std::string(palette::kNoBranch);
+  }
+  SwarmPoses arena;
+  arena.width = spec.width;
+  arena.height = spec.height;
+  arena.sun = spec.sun_positions[still.sun];
+  const Vec2 at{still.frame.x[r], still.frame.y[r]};
+  switch (RegionAt(Length(at - arena.sun), SunReach(arena), ConsensusThresholds{})) {
+    case SunRegion::kToward: return palette::RampColour(1.0).data();
+    case SunRegion::kMiddle: return palette::RampColour(0.5).data();
+    case SunRegion::kAway: return palette::RampColour(0.0).data();
+  }
+  return std::string(palette::kNoBranch);
+}
+
+std::string ClusterColour(std::uint8_t cluster) {
+  if (cluster == 0) return std::string(palette::kNoBranch);
+  return std::string(palette::kBranches[(cluster - 1) % palette::kBranches.size()]);
+}
 
 std::string RobotColour(const Still& still, const ViewEventRecorder& events, FrameColour colour,
                         const ScenarioSpec& spec, RobotId r) {
@@ -48,6 +79,8 @@ std::string RobotColour(const Still& still, const ViewEventRecorder& events, Fra
           .data();
     case FrameColour::kEnergy:
       return palette::RampColour(still.frame.energy[r] / spec.energy_max).data();
+    case FrameColour::kRegion: return RegionColour(still, spec, r);
+    case FrameColour::kCluster: return ClusterColour(still.cluster[r]);
   }
   return std::string(palette::kState[still.frame.state[r]]);
 }
@@ -95,7 +128,12 @@ void WriteRobots(const Still& still, const ViewEventRecorder& events, FrameColou
   }
 }
 
-std::string LegendText(FrameColour colour) {
+// A coloured dot before a label in the text's own colour (a pale colour stays readable).
+std::string Swatch(std::string_view colour, const std::string& label) {
+  return fmt::format("<tspan fill=\"{}\">&#9679;</tspan> {} ", colour, label);
+}
+
+std::string LegendText(const Still& still, FrameColour colour) {
   switch (colour) {
     case FrameColour::kState: {
       std::string text;
@@ -108,6 +146,21 @@ std::string LegendText(FrameColour colour) {
     case FrameColour::kLineage: return "colour: branch of the final population's tree";
     case FrameColour::kSigma: return "colour: sigma, log scale from sigma_min (dark) to sigma_max";
     case FrameColour::kEnergy: return "colour: energy, from 0 (dark) to the maximum";
+    case FrameColour::kRegion: {
+      const ConsensusThresholds t;
+      return Swatch(palette::RampColour(1.0).data(), fmt::format("toward the sun (within {})", t.near)) +
+             Swatch(palette::RampColour(0.5).data(), "between") +
+             Swatch(palette::RampColour(0.0).data(), fmt::format("away (beyond {} of its reach)", t.far)) +
+             Swatch(palette::kNoBranch, "inactive");
+    }
+    case FrameColour::kCluster: {
+      std::string text = fmt::format("genome clusters of generation {}: ", still.cluster_generation);
+      for (std::size_t c = 0; c < still.cluster_sizes.size(); ++c) {
+        text += Swatch(ClusterColour(static_cast<std::uint8_t>(c + 1)),
+                       fmt::format("{} ({})", c + 1, still.cluster_sizes[c]));
+      }
+      return text + Swatch(palette::kNoBranch, "not clustered");
+    }
   }
   return "";
 }
@@ -125,7 +178,7 @@ std::string WriteSvg(const Still& still, const ViewEventRecorder& events, FrameC
   WriteArena(still, spec, &svg);
   WriteRobots(still, events, colour, spec, &svg);
   svg += fmt::format("<text class=\"legend\" x=\"2\" y=\"{}\">{}, seed {}, step {} &#183; {}</text>\n",
-                     spec.height + legend - 2, spec.name, seed, step, LegendText(colour));
+                     spec.height + legend - 2, spec.name, seed, step, LegendText(still, colour));
   svg += "</svg>\n";
   return svg;
 }
@@ -147,6 +200,29 @@ bool RunToStill(LogRerun& rerun, const ViewEventRecorder& events, std::int64_t s
   return true;
 }
 
+// Each robot's genome cluster in the generation of the step (the last one at the run's end), as
+// the page looks it up.
+Result<Ok> FindClusters(const LivingGenomes& living, const ViewEventRecorder& events,
+                        const World& world, std::int64_t step, Still* still) {
+  Result<GenomeClusterTable> table = ClusterEveryGeneration(living, still->frame.robots);
+  if (!table) return Error{table.error()};
+  const auto at = static_cast<std::size_t>(StepsToTime(step) / world.lifetime_time());
+  const auto g = static_cast<std::uint32_t>(std::min(at, table->generations() - 1));
+  still->cluster_generation = g;
+  still->cluster_sizes.assign(table->k[g], 0);
+  for (RobotId r = 0; r < still->frame.robots; ++r) {
+    const std::int32_t row = still->frame.genome[r];
+    const GenomeId carried = row < 0 ? kNoGenome : events.births[row].id;
+    const std::uint8_t c = row < 0 ? 0 : table->ClusterOf(g, r, carried);
+    still->cluster.push_back(c);
+  }
+  for (RobotId r = 0; r < still->frame.robots; ++r) {
+    const std::uint8_t c = table->cluster[std::size_t{g} * table->robots + r];
+    if (c > 0) ++still->cluster_sizes[c - 1];
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
@@ -163,16 +239,25 @@ Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
     return Error{fmt::format("{}: --colour energy: scenario {} has no energy", options.log_path,
                              spec.name)};
   }
+  if (options.colour == FrameColour::kRegion && spec.sun_positions.empty()) {
+    return Error{fmt::format("{}: --colour region: scenario {} has no sun", options.log_path,
+                             spec.name)};
+  }
   GenealogyTableBuilder genealogy;
   ViewEventRecorder events(&genealogy);
   Result<Ok> started = rerun.Start(&events);
   if (!started) return Error{started.error()};
 
   Still still;
-  const bool sampled = RunToStill(rerun, events, options.at_step, &still);
-  // Lineage colours need the final population: run on to the end.
-  if (sampled && options.colour == FrameColour::kLineage) {
-    rerun.RunUntil(rerun.world().end_time() + 1);
+  const bool clusters = options.colour == FrameColour::kCluster;
+  LivingGenomes living;
+  if (clusters) SampleGenerationEnds(rerun, StepsToTime(options.at_step), &living);
+  const bool sampled = !rerun.stopped() && RunToStill(rerun, events, options.at_step, &still);
+  // Lineage colours need the final population, cluster colours every generation: run on to the
+  // end.
+  if (sampled && (options.colour == FrameColour::kLineage || clusters)) {
+    if (clusters) SampleGenerationEnds(rerun, rerun.world().end_time(), &living);
+    if (!rerun.stopped()) rerun.RunUntil(rerun.world().end_time() + 1);
     rerun.Finish();
   }
   FrameResult result;
@@ -194,6 +279,10 @@ Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
     Result<GenealogyTable> table = genealogy.Finish();
     if (!table) return Error{fmt::format("{}: {}", options.log_path, table.error())};
     still.branch = FindLineageBranches(*table).branch;
+  }
+  if (clusters) {
+    Result<Ok> found = FindClusters(living, events, rerun.world(), options.at_step, &still);
+    if (!found) return Error{fmt::format("{}: --colour cluster: {}", options.log_path, found.error())};
   }
   result.svg = WriteSvg(still, events, options.colour, spec, options.at_step, rerun.header().seed);
   return result;

@@ -12,9 +12,12 @@
 
 namespace medea {
 
-enum class FrameColour { kState, kLineage, kSigma, kEnergy };
+// kRegion: the consensus region of each active robot at `medea consensus`'s default thresholds
+// (replay/consensus.h); kCluster: its genome's cluster in its generation, as the page's cluster
+// colours (replay/genome_clusters.h).
+enum class FrameColour { kState, kLineage, kSigma, kEnergy, kRegion, kCluster };
 
-// "state", "lineage", "sigma", "energy"; nullopt for anything else.
+// "state", "lineage", "sigma", "energy", "region", "cluster"; nullopt for anything else.
 std::optional<FrameColour> ParseFrameColour(std::string_view name);
 
 struct FrameOptions {
@@ -30,7 +33,8 @@ struct FrameResult {
 };
 
 // Errors: the log cannot be read or is corrupt before the step, the step is past the run's end
-// or past a truncated log's end, energy colours for a scenario without energy.
+// or past a truncated log's end, energy colours for a scenario without energy, region colours
+// without a sun, cluster colours for a run with fewer than 2 living genomes.
 Result<FrameResult> MakeFrameSvg(const FrameOptions& options);
 
 }  // namespace medea

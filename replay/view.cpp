@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "replay/genealogy_table.h"
+#include "replay/genome_clusters.h"
 #include "replay/indicators.h"
 #include "replay/lineage_branches.h"
 #include "replay/phylogeny_export.h"
@@ -60,11 +61,12 @@ struct Observers {
   IndicatorTracker indicators;
   FanOutSink both;
   ViewEventRecorder events;
+  LivingGenomes living;  // at each generation end, for the genome clusters
 };
 
 // Samples frames at start, start + every steps, ..., and at the end; stops early when the
 // re-run stops (a divergence or the log's end), without the frame it could not check.
-void RecordFrames(LogRerun& rerun, const Observers& observers, Window window, std::uint32_t every,
+void RecordFrames(LogRerun& rerun, Observers& observers, Window window, std::uint32_t every,
                   const ViewProgress& progress, ViewFrames* frames) {
   const Time stride = StepsToTime(every);
   const Time run_end = rerun.world().end_time();
@@ -75,6 +77,8 @@ void RecordFrames(LogRerun& rerun, const Observers& observers, Window window, st
   for (Time t = window.start;; t = std::min(t + stride, window.end)) {
     // The run's very end is shown after its last events (the final generation's selections).
     const Time limit = t == run_end ? run_end + 1 : t;
+    SampleGenerationEnds(rerun, t, &observers.living);
+    if (rerun.stopped()) return;
     rerun.RunUntil(limit);
     if (rerun.stopped()) return;
     SampleFrame(rerun.simulation(), observers.events, t, frames);
@@ -127,6 +131,11 @@ Result<Ok> BuildViewPage(const ViewOptions& options, const LogRerun& rerun, Obse
   data.branches = &branches;
   data.newick = ExtantNewick(*table);
   data.indicators = &observers.rows;
+  // Fewer than 2 genomes over the run have no components, hence no clusters: the page then
+  // colours by state when asked for clusters.
+  Result<GenomeClusterTable> clusters =
+      ClusterEveryGeneration(observers.living, rerun.world().spec().robot_count);
+  if (clusters) data.clusters = &*clusters;
   const FoodField& food = rerun.simulation().food();
   for (FoodId k = 0; k < food.size(); ++k) data.food_positions.push_back(food.position(k));
   if (result->log_status.end == LogEnd::kTruncated) {

@@ -148,6 +148,40 @@ std::vector<PageBlob> FoodBlobs(const PageData& data) {
           MakeBlob<double>("food_to", "float64", to)};
 }
 
+// Each generation's cluster per robot and the births row of the genome clustered (-1: none).
+std::vector<PageBlob> ClusterBlobs(const PageData& data) {
+  const GenomeClusterTable& table = *data.clusters;
+  std::vector<std::int32_t> rows(table.genome.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i] = table.genome[i] == kNoGenome ? -1 : data.events->RowOf(table.genome[i]);
+  }
+  return {MakeBlob<std::uint8_t>("cluster", "uint8", table.cluster),
+          MakeBlob<std::int32_t>("cluster_genome", "int32", rows)};
+}
+
+// The clusters' count and sizes per generation, for the legend.
+void WriteClusters(JsonWriter& json, const PageData& data) {
+  if (data.clusters == nullptr) {
+    json.Key("clusters").Null();
+    return;
+  }
+  const GenomeClusterTable& table = *data.clusters;
+  json.Key("clusters").BeginObject();
+  json.Key("generations").Integer(static_cast<std::int64_t>(table.generations()));
+  json.Key("sizes").BeginArray();
+  for (std::size_t g = 0; g < table.generations(); ++g) {
+    std::vector<std::int64_t> sizes(table.k[g], 0);
+    for (std::uint32_t r = 0; r < table.robots; ++r) {
+      const std::uint8_t c = table.cluster[g * table.robots + r];
+      if (c > 0) ++sizes[c - 1];
+    }
+    json.BeginArray();
+    for (std::int64_t n : sizes) json.Integer(n);
+    json.EndArray();
+  }
+  json.EndArray().EndObject();
+}
+
 template <typename Strings>
 void StringArray(JsonWriter& json, const Strings& strings) {
   json.BeginArray();
@@ -337,6 +371,7 @@ Result<std::string> BuildPage(const PageData& data, std::string_view page_templa
   json.Key("births").Integer(static_cast<std::int64_t>(data.events->births.size()));
   WriteGenealogy(json, data);
   WriteIndicators(json, *data.indicators);
+  WriteClusters(json, data);
   WritePalette(json);
 
   PageSize sizes;
@@ -349,6 +384,9 @@ Result<std::string> BuildPage(const PageData& data, std::string_view page_templa
   genealogy.push_back(weights.blob);
   if (!data.food_positions.empty()) {
     for (PageBlob& blob : FoodBlobs(data)) genealogy.push_back(std::move(blob));
+  }
+  if (data.clusters != nullptr) {
+    for (PageBlob& blob : ClusterBlobs(data)) genealogy.push_back(std::move(blob));
   }
   Result<Ok> born = AppendBlobs(genealogy, json, &scripts, &sizes.genealogy);
   if (!born) return Error{born.error()};

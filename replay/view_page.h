@@ -11,6 +11,7 @@
 #include "engine/world.h"
 #include "events/log_format.h"
 #include "replay/genealogy_table.h"
+#include "replay/genome_clusters.h"
 #include "replay/indicators.h"
 #include "replay/lineage_branches.h"
 #include "replay/view_recording.h"
@@ -29,6 +30,9 @@ struct PageData {
   const LineageBranches* branches = nullptr;
   std::string newick;
   const std::vector<GenerationRow>* indicators = nullptr;
+  // Each generation's genome clusters (replay/genome_clusters.h); null: none (fewer than 2
+  // genomes over the run).
+  const GenomeClusterTable* clusters = nullptr;
   std::vector<Vec2> food_positions;  // by item
   std::string truncated;             // empty when the log is complete
 };

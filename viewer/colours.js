@@ -7,7 +7,7 @@
 import { sunTrack } from "./sun.js";
 
 export const RAMP_LEVELS = 48;
-export const COLOUR_MODES = ["state", "lineage", "sigma", "energy", "region"];
+export const COLOUR_MODES = ["state", "lineage", "sigma", "energy", "region", "cluster"];
 
 // The consensus regions of `medea consensus` (docs/consensus.md) at its default thresholds:
 // toward the sun within NEAR x its reach (its distance to the arena's farthest corner), away
@@ -22,6 +22,24 @@ export function regionOf(x, y, sx, sy, width, height) {
   const reach = Math.hypot(Math.max(sx, width - sx), Math.max(sy, height - sy));
   const d = Math.hypot(x - sx, y - sy);
   return d <= REGION_NEAR * reach ? 1 : d >= REGION_FAR * reach ? 3 : 2;
+}
+
+// The run's generation of frame `frame`, clamped to the generations the clusters cover (the
+// run's end time belongs to its last generation).
+export function clusterGeneration(run, frame) {
+  const { time } = run.meta;
+  const t = run.times ? run.times[frame] : run.meta.frames.times[frame];
+  const g = Math.floor(t / (time.lifetime_steps * time.units_per_step));
+  return Math.max(0, Math.min(g, run.clusters.generations - 1));
+}
+
+// Robot r's genome cluster at frame `frame` (1..k), or 0: no genome, or not the genome that was
+// clustered at its generation's end (one born since).
+export function clusterOf(run, frame, r) {
+  const g = clusterGeneration(run, frame);
+  const at = g * run.robots + r;
+  const row = run.genome[r * run.frames + frame];
+  return row >= 0 && run.clusters.genome[at] === row ? run.clusters.cluster[at] : 0;
 }
 
 export function clamp01(t) {
@@ -82,7 +100,7 @@ function rampBucket(t) {
 export function makeColouring(mode, run) {
   const { meta, frames, robots, state, genome, births, energy } = run;
   const palette = meta.palette;
-  if (mode === "state" || (mode === "energy" && !energy)) {
+  if (mode === "state" || (mode === "energy" && !energy) || (mode === "cluster" && !run.clusters)) {
     return {
       mode: "state", colours: palette.state.slice(),
       assign(frame, out) {
@@ -141,6 +159,16 @@ export function makeColouring(mode, run) {
       },
     };
   }
+  if (mode === "cluster") {
+    return {
+      mode, colours: [palette.no_branch, ...palette.branches],
+      // The legend names the clusters of the frame's generation.
+      legendKey: (frame) => clusterGeneration(run, frame),
+      assign(frame, out) {
+        for (let r = 0; r < robots; r++) out[r] = clusterOf(run, frame, r);
+      },
+    };
+  }
   throw new Error(`unknown colour mode ${mode}`);
 }
 
@@ -150,11 +178,12 @@ function regionColours(palette) {
           rampColour(palette.ramp, 0)];
 }
 
-// Legend entries: {label, colour} swatches, or {ramp, low, high} for a continuous scale.
-export function legendOf(mode, run) {
+// Legend entries: {label, colour} swatches, or {ramp, low, high} for a continuous scale. The
+// cluster legend is that of frame `frame`'s generation.
+export function legendOf(mode, run, frame = 0) {
   const { meta } = run;
   const palette = meta.palette;
-  if (mode === "state" || (mode === "energy" && !run.energy)) {
+  if (mode === "state" || (mode === "energy" && !run.energy) || (mode === "cluster" && !run.clusters)) {
     return palette.state.map((colour, k) => ({ label: palette.state_names[k], colour }));
   }
   if (mode === "lineage") {
@@ -175,6 +204,15 @@ export function legendOf(mode, run) {
             { label: "between", colour: between },
             { label: `away from the sun (beyond ${REGION_FAR} of its reach)`, colour: away },
             { label: "inactive / no sun", colour: none }];
+  }
+  if (mode === "cluster") {
+    const g = clusterGeneration(run, frame);
+    const n = palette.branches.length;
+    const entries = run.clusters.sizes[g].map((size, c) => ({
+      label: `${c === 0 ? `generation ${g}: ` : ""}cluster ${c + 1} (${size} genome${size === 1 ? "" : "s"})`,
+      colour: palette.branches[c % n],
+    }));
+    return [...entries, { label: "not clustered / no genome", colour: palette.no_branch }];
   }
   const ramp = mode === "sigma"
     ? { ramp: palette.ramp, low: `σ ${meta.sigma.min}`, high: `σ ${meta.sigma.max}`, log: true }

@@ -149,6 +149,9 @@ function checkMeta(meta) {
 const BIRTH_BLOBS = ["birth_id", "birth_parent", "birth_time", "birth_robot", "birth_depth",
                      "birth_sigma", "birth_cause", "birth_branch", "weights"];
 
+// Each generation's genome cluster per robot, and the births row of the genome clustered.
+const CLUSTER_BLOBS = ["cluster", "cluster_genome"];
+
 async function decodeBlobs(meta, names, blobText) {
   const raw = {};
   await Promise.all(names.map(async (name) => {
@@ -161,6 +164,14 @@ async function decodeBlobs(meta, names, blobText) {
     if (raw[name] && raw[name].length !== perRobot) {
       throw new Error(`blob ${name}: ${raw[name].length} elements, expected ` +
                       `${meta.robots.count} x ${meta.frames.count}`);
+    }
+  }
+  if (meta.clusters) {
+    for (const name of CLUSTER_BLOBS) {
+      if (raw[name] && raw[name].length !== meta.clusters.generations * meta.robots.count) {
+        throw new Error(`blob ${name}: ${raw[name].length} elements, expected ` +
+                        `${meta.clusters.generations} x ${meta.robots.count}`);
+      }
     }
   }
   return raw;
@@ -183,7 +194,7 @@ export async function decodePoses(meta, blobText) {
     heading: undeltaHeading(raw.heading, raw.heading_start, robots, frames,
                             meta.quant.heading_steps),
     state: raw.state,
-    genome: null, energy: null, births: null,
+    genome: null, energy: null, births: null, clusters: null,
     food: meta.food ? { item: raw.food_item, from: raw.food_from, to: raw.food_to } : null,
   };
 }
@@ -191,7 +202,10 @@ export async function decodePoses(meta, blobText) {
 // The rest: the genome each robot carries, energies, and the births table. Decoding can start
 // after the first frame is drawn (decodeGenealogyBlobs), and joins the run (attachGenealogy).
 function genealogyBlobNames(meta) {
-  return meta.energy ? ["genome", ...BIRTH_BLOBS, "energy"] : ["genome", ...BIRTH_BLOBS];
+  const names = ["genome", ...BIRTH_BLOBS];
+  if (meta.energy) names.push("energy");
+  if (meta.clusters) names.push(...CLUSTER_BLOBS);
+  return names;
 }
 
 export function decodeGenealogyBlobs(meta, blobText) {
@@ -219,6 +233,10 @@ export function attachGenealogy(run, raw) {
     depth: raw.birth_depth, sigma: raw.birth_sigma, cause: raw.birth_cause,
     branch: raw.birth_branch, weights: raw.weights,
   };
+  run.clusters = raw.cluster
+    ? { cluster: raw.cluster, genome: raw.cluster_genome,
+        generations: run.meta.clusters.generations, sizes: run.meta.clusters.sizes }
+    : null;
   return run;
 }
 

@@ -71,6 +71,8 @@ class Viewer {
     const { run, arena } = this;
     this.frame = frame;
     this.colouring.assign(frame, this.buckets);
+    const legendKey = this.colouring.legendKey ? this.colouring.legendKey(frame) : null;
+    if (legendKey !== this.legendKey) this.renderLegend(this.colouring.mode, frame);
     arena.gather(frame);
     const sunX = this.sun.x[frame];
     const scene = {
@@ -149,7 +151,7 @@ class Viewer {
 
   setColouring(mode) {
     this.colouring = makeColouring(this.loaded ? mode : "state", this.run);
-    this.renderLegend(mode);
+    this.renderLegend(mode, this.frame || 0);
   }
 
   select(robot) {
@@ -180,10 +182,11 @@ class Viewer {
 
   // --- building the page -----------------------------------------------------------------
 
-  renderLegend(mode) {
+  renderLegend(mode, frame) {
     const legend = byId("legend");
     legend.replaceChildren();
-    for (const entry of legendOf(mode, this.run)) {
+    this.legendKey = this.colouring.legendKey ? this.colouring.legendKey(frame) : null;
+    for (const entry of legendOf(mode, this.run, frame)) {
       const item = document.createElement("span");
       item.className = "legend-item";
       const swatch = document.createElement("span");

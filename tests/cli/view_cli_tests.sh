@@ -46,9 +46,35 @@ check "frame exits 0" code_is 0
 check "frame's SVG parses" xmllint --noout "$tmp/still.svg"
 check "frame has one robot element per robot" \
   test "$(xmllint --xpath 'count(//*[local-name()="g"][@class="robot"])' "$tmp/still.svg")" = 20
+# Cluster colours are the clusters of medea genomes --pca at the step's generation: a
+# synchronous run, so that every active robot carries its generation's genome mid-generation.
+sync=golden/two_suns_20x10.mlog
+run frame "$sync" --at 2200 --out "$tmp/clusters.svg" --colour cluster
+check "frame --colour cluster exits 0" code_is 0
+check "frame --colour cluster's legend names generation 5's clusters" \
+  grep -q "genome clusters of generation 5: " "$tmp/clusters.svg"
+"$medea" genomes "$sync" --pca --clusters-at 5 --out "$tmp/g" > /dev/null 2>&1
+# robot -> fill colour in the still, robot -> the colour of its cluster in the analysis.
+sed -n 's/.*data-robot="\([0-9]*\)"><circle [^>]* fill="\(#[0-9a-f]*\)".*/\1 \2/p' \
+  "$tmp/clusters.svg" | LC_ALL=C sort > "$tmp/still_fills"
+awk -F, 'BEGIN { split("#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd #8c564b", hue, " ") }
+  NR > 1 { print $3, hue[$2] }' "$tmp/g_clusters.csv" | LC_ALL=C sort > "$tmp/pca_fills"
+check "every robot of a genome cluster is drawn in its cluster's colour" \
+  test -s "$tmp/pca_fills" -a -z "$(LC_ALL=C join "$tmp/pca_fills" "$tmp/still_fills" | awk '$2 != $3')"
+check "the other robots are drawn as not clustered" \
+  test -z "$(LC_ALL=C join -v 2 "$tmp/pca_fills" "$tmp/still_fills" | awk '$2 != "#b9bec7"')"
+run frame "$sync" --at 2200 --out "$tmp/region.svg" --colour region
+check "frame --colour region exits 0" code_is 0
+check "frame --colour region's legend names the regions" grep -q "toward the sun (within 0.25)" "$tmp/region.svg"
+printf 'name = "no sun"\n[controller]\ninputs = ["proximity"]\n[run]\ngenerations = 1\n[medea]\nlifetime = 20\n' > "$tmp/nosun.toml"
+"$medea" run "$tmp/nosun.toml" --out "$tmp/nosun" --quiet > /dev/null 2>&1
+run frame "$tmp/nosun/run.mlog" --at 10 --out "$tmp/nosun.svg" --colour region
+check "frame --colour region without a sun exits 2 with one line" \
+  test "$(cat "$tmp/code")" = 2 -a "$(wc -l < "$tmp/stderr")" = 1
+check "frame --colour region without a sun writes nothing" test ! -e "$tmp/nosun.svg"
 run frame "$tmp/run.mlog" --at 100 --out "$tmp/bad.svg" --colour rainbow
 check "an unknown --colour exits 2" code_is 2
-check "an unknown --colour gets one line naming the choices" stderr_has "expected state, lineage, sigma or energy"
+check "an unknown --colour gets one line naming the choices" stderr_has "expected state, lineage, sigma, energy, region or cluster"
 check "an unknown --colour writes nothing" test ! -e "$tmp/bad.svg"
 run frame "$tmp/run.mlog" --at 4001 --out "$tmp/late.svg"
 check "--at beyond the run's end exits 2" code_is 2

@@ -1,6 +1,7 @@
 // The replay page in a real browser (headless Chromium driven by playwright-core): pages made
 // by `medea view` from golden logs must load without console errors, draw what the log says,
-// and show the lineages `medea genealogy` computes.
+// show the lineages `medea genealogy` computes and the genome clusters `medea frame` colours.
+// MEDEA_SCREENSHOT_DIR=DIR also saves a screenshot of the cluster colouring there.
 //   node tests/viewer/browser_test.mjs build/cli/medea
 // Prints one line per check and "N passed, M failed"; exits 1 if any check failed.
 import { execFileSync } from "node:child_process";
@@ -116,6 +117,55 @@ async function twoSunsChecks(browser) {
   await page.close();
 }
 
+// Colour by genome cluster: each robot's colour on the page is the one `medea frame --colour
+// cluster` gives it, and the legend names the generation's clusters with their sizes.
+async function clusterChecks(browser) {
+  const log = join(root, "golden/two_suns_20x10.mlog");
+  const page_path = join(work, "clusters.html");
+  run(["view", log, "--out", page_path]);
+  const meta = metaOf(page_path);
+  check("the page ships every generation's genome clusters",
+        meta.clusters && meta.clusters.generations === meta.time.generations,
+        JSON.stringify(meta.clusters && meta.clusters.sizes));
+  const { page, errors } = await openPage(browser, page_path);
+  await page.waitForSelector("body[data-loaded='1']", { timeout: 30000 });
+  await page.selectOption("#colour-mode", "cluster");
+  const step = 2200;  // inside generation 5
+  const generation = Math.floor(step / meta.time.lifetime_steps);
+  const image = await arenaShot(page, step / meta.frames.every);
+  const svg = join(work, "clusters.svg");
+  run(["frame", log, "--at", String(step), "--colour", "cluster", "--out", svg]);
+  const robots = [...readFileSync(svg, "utf8").matchAll(
+    /data-robot="([0-9]+)"><circle cx="([0-9.]+)" cy="([0-9.]+)" r="[0-9.]+" fill="(#[0-9a-f]{6})".*?x2="([0-9.]+)" y2="([0-9.]+)"/g)];
+  const box = await page.locator("#arena").boundingBox();
+  let same = 0, coloured = 0;
+  for (const [, , cx, cy, fill, hx, hy] of robots) {
+    // Halfway from the centre away from the heading tick: the disc's fill.
+    const [x, y] = [1.5 * Number(cx) - 0.5 * Number(hx), 1.5 * Number(cy) - 0.5 * Number(hy)];
+    const at = await page.evaluate(([ax, ay]) => window.medeaView.arenaToClient(ax, ay), [x, y]);
+    const px = Math.round(at.x - box.x), py = Math.round(at.y - box.y);
+    const i = (py * image.width + px) * 4;
+    if (colourMatcher(fill, 3)(image.rgba[i], image.rgba[i + 1], image.rgba[i + 2])) same++;
+    if (fill !== meta.palette.no_branch) coloured++;
+  }
+  // Robots may overlap: nearly all must show the still's colour.
+  check(`cluster colours at step ${step} are medea frame --colour cluster's`,
+        robots.length === meta.robots.count && same >= robots.length - 2,
+        `${same} of ${robots.length} robots match`);
+  check("cluster colouring colours the robots of its generation", coloured >= 2,
+        `${coloured} robots in clusters`);
+  const legend = await page.locator("#legend").textContent();
+  const sizes = meta.clusters.sizes[generation];
+  check(`the legend names generation ${generation}'s ${sizes.length} clusters with their sizes`,
+        legend.includes(`generation ${generation}: cluster 1 (${sizes[0]} genome`) &&
+        sizes.every((n, c) => legend.includes(`cluster ${c + 1} (${n} genome`)), legend);
+  if (process.env.MEDEA_SCREENSHOT_DIR) {
+    await page.locator("#arena").screenshot({ path: join(process.env.MEDEA_SCREENSHOT_DIR, "view_clusters.png") });
+  }
+  check("cluster page: no console errors", errors.length === 0, errors.join(" | "));
+  await page.close();
+}
+
 async function truncatedCheck(browser) {
   const whole = readFileSync(join(root, "golden/two_suns_20x10.mlog"));
   const cut = join(work, "cut.mlog");
@@ -150,6 +200,7 @@ async function commonsCheck(browser) {
 const browser = await launchChromium();
 try {
   await twoSunsChecks(browser);
+  await clusterChecks(browser);
   await truncatedCheck(browser);
   await commonsCheck(browser);
 } catch (e) {

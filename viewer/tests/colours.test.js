@@ -1,7 +1,8 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { branchColour, darker, energyFraction, legendOf, makeColouring, parseHex, rampColour,
-         RAMP_LEVELS, regionOf, sigmaFraction } from "../colours.js";
+import { branchColour, clusterGeneration, clusterOf, darker, energyFraction, legendOf,
+         makeColouring, parseHex, rampColour, RAMP_LEVELS, regionOf,
+         sigmaFraction } from "../colours.js";
 import { PALETTE, smallRun } from "./small_run.js";
 
 test("the ramp interpolates linearly in RGB between its stops", () => {
@@ -93,4 +94,44 @@ test("the region colouring: toward, between or away from the sun of the frame", 
   assert.deepEqual(coloursAt(run, "region", 3), [toward, between, none]);
   assert.equal(regionOf(50, 25, NaN, NaN, 100, 50), 0);  // no sun
   assert.deepEqual(legendOf("region", run).map((e) => e.colour), [toward, between, away, none]);
+});
+
+// Clusters as `medea view` ships them (generation-major: g x robots + r), for the small run's
+// 3 generations: generation 0 clusters rows 0 and 2 (row 4 is not what robot 1 carries then),
+// generation 1 rows 3, 4 and 5, generation 2 nothing (fewer than 2 genomes, say).
+function withClusters(run) {
+  const clusters = {
+    generations: 3, sizes: [[1, 1], [1, 2], []],
+    cluster: Uint8Array.from([1, 1, 2, /**/ 1, 2, 2, /**/ 0, 0, 0]),
+    genome: Int32Array.from([0, 4, 2, /**/ 3, 4, 5, /**/ -1, -1, -1]),
+  };
+  return { ...run, robots: 3, frames: 5, clusters,
+           meta: { ...run.meta, clusters: { generations: 3, sizes: clusters.sizes } } };
+}
+
+test("the cluster colouring looks up each robot's genome cluster of the frame's generation", () => {
+  const run = withClusters(smallRun());
+  const [none, first, second] = [PALETTE.no_branch, PALETTE.branches[0], PALETTE.branches[1]];
+  // Frame 0 (generation 0): robot 1 carries row 1, not the row 4 clustered: not clustered.
+  assert.deepEqual(coloursAt(run, "cluster", 0), [first, none, second]);
+  assert.deepEqual([0, 1, 2].map((r) => clusterOf(run, 0, r)), [1, 0, 2]);
+  // Frames 2 and 3 (generation 1); at frame 3 robot 2 has no genome.
+  assert.deepEqual(coloursAt(run, "cluster", 2), [first, second, second]);
+  assert.deepEqual(coloursAt(run, "cluster", 3), [first, second, none]);
+  assert.equal(clusterGeneration(run, 3), 1);
+  // Frame 4 (generation 2): nothing clustered.
+  assert.deepEqual(coloursAt(run, "cluster", 4), [none, none, none]);
+  // Without clusters in the data, the mode falls back to states.
+  assert.deepEqual(coloursAt(smallRun(), "cluster", 3), coloursAt(smallRun(), "state", 3));
+});
+
+test("the cluster legend names the frame's generation's clusters with their sizes", () => {
+  const run = withClusters(smallRun());
+  assert.deepEqual(legendOf("cluster", run, 2).map((e) => [e.label, e.colour]),
+                   [["generation 1: cluster 1 (1 genome)", PALETTE.branches[0]],
+                    ["cluster 2 (2 genomes)", PALETTE.branches[1]],
+                    ["not clustered / no genome", PALETTE.no_branch]]);
+  assert.equal(legendOf("cluster", run, 0)[0].label, "generation 0: cluster 1 (1 genome)");
+  const colouring = makeColouring("cluster", run);
+  assert.deepEqual([0, 1, 2, 3, 4].map(colouring.legendKey), [0, 0, 1, 1, 2]);
 });
