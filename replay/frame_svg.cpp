@@ -148,13 +148,15 @@ std::string LegendText(const Still& still, FrameColour colour) {
     case FrameColour::kEnergy: return "colour: energy, from 0 (dark) to the maximum";
     case FrameColour::kRegion: {
       const ConsensusThresholds t;
-      return Swatch(palette::RampColour(1.0).data(), fmt::format("toward the sun (within {})", t.near)) +
+      const std::string toward = fmt::format("toward the sun (within {})", t.near);
+      const std::string away = fmt::format("away (beyond {} of its reach)", t.far);
+      return Swatch(palette::RampColour(1.0).data(), toward) +
              Swatch(palette::RampColour(0.5).data(), "between") +
-             Swatch(palette::RampColour(0.0).data(), fmt::format("away (beyond {} of its reach)", t.far)) +
-             Swatch(palette::kNoBranch, "inactive");
+             Swatch(palette::RampColour(0.0).data(), away) + Swatch(palette::kNoBranch, "inactive");
     }
     case FrameColour::kCluster: {
-      std::string text = fmt::format("genome clusters of generation {}: ", still.cluster_generation);
+      std::string text =
+          fmt::format("genome clusters of generation {}: ", still.cluster_generation);
       for (std::size_t c = 0; c < still.cluster_sizes.size(); ++c) {
         text += Swatch(ClusterColour(static_cast<std::uint8_t>(c + 1)),
                        fmt::format("{} ({})", c + 1, still.cluster_sizes[c]));
@@ -282,7 +284,9 @@ Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
   }
   if (clusters) {
     Result<Ok> found = FindClusters(living, events, rerun.world(), options.at_step, &still);
-    if (!found) return Error{fmt::format("{}: --colour cluster: {}", options.log_path, found.error())};
+    if (!found) {
+      return Error{fmt::format("{}: --colour cluster: {}", options.log_path, found.error())};
+    }
   }
   result.svg = WriteSvg(still, events, options.colour, spec, options.at_step, rerun.header().seed);
   return result;

@@ -183,7 +183,8 @@ function regionColours(palette) {
 export function legendOf(mode, run, frame = 0) {
   const { meta } = run;
   const palette = meta.palette;
-  if (mode === "state" || (mode === "energy" && !run.energy) || (mode === "cluster" && !run.clusters)) {
+  if (mode === "state" || (mode === "energy" && !run.energy) ||
+      (mode === "cluster" && !run.clusters)) {
     return palette.state.map((colour, k) => ({ label: palette.state_names[k], colour }));
   }
   if (mode === "lineage") {
@@ -209,7 +210,8 @@ export function legendOf(mode, run, frame = 0) {
     const g = clusterGeneration(run, frame);
     const n = palette.branches.length;
     const entries = run.clusters.sizes[g].map((size, c) => ({
-      label: `${c === 0 ? `generation ${g}: ` : ""}cluster ${c + 1} (${size} genome${size === 1 ? "" : "s"})`,
+      label: `${c === 0 ? `generation ${g}: ` : ""}cluster ${c + 1} ` +
+             `(${size} genome${size === 1 ? "" : "s"})`,
       colour: palette.branches[c % n],
     }));
     return [...entries, { label: "not clustered / no genome", colour: palette.no_branch }];

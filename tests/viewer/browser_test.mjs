@@ -160,7 +160,8 @@ async function clusterChecks(browser) {
         legend.includes(`generation ${generation}: cluster 1 (${sizes[0]} genome`) &&
         sizes.every((n, c) => legend.includes(`cluster ${c + 1} (${n} genome`)), legend);
   if (process.env.MEDEA_SCREENSHOT_DIR) {
-    await page.locator("#arena").screenshot({ path: join(process.env.MEDEA_SCREENSHOT_DIR, "view_clusters.png") });
+    const path = join(process.env.MEDEA_SCREENSHOT_DIR, "view_clusters.png");
+    await page.locator("#arena").screenshot({ path });
   }
   check("cluster page: no console errors", errors.length === 0, errors.join(" | "));
   await page.close();
