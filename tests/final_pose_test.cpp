@@ -18,12 +18,13 @@ struct PosedRun {
   Time end = 0;
 };
 
-PosedRun RunWithPoses(const ScenarioSpec& spec, std::uint32_t pose_every) {
+PosedRun RunWithPoses(const ScenarioSpec& spec, std::uint32_t pose_every,
+                      std::uint64_t seed = 5) {
   Result<World> world = World::Compile(spec);
   REQUIRE(world.ok());
   VectorSink sink;
   RunOptions options;
-  options.seed = 5;
+  options.seed = seed;
   options.pose_every = pose_every;
   auto sim = Simulation::Create(std::move(world.value()), options, &sink);
   REQUIRE(sim.ok());
@@ -75,6 +76,18 @@ TEST_CASE("a run that stops at extinction has every robot's pose at that moment"
   const PosedRun run = RunWithPoses(spec, 30);
   REQUIRE(run.end == StepsToTime(100));
   CheckFinalPoses(run, 8, run.end);
+}
+
+TEST_CASE("a robot sampled in the step where the swarm dies out is not sampled twice",
+          "[poses]") {
+  // The golden commons case dies out at step 1010, by a death in the middle of that step's
+  // batch; with a pose every step, each robot's pose at that time is its step's sample.
+  Result<ScenarioSpec> spec =
+      testing::ShippedScenario("golden/commons_30x8", {"run.stop_at_extinction=true"});
+  REQUIRE(spec.ok());
+  const PosedRun run = RunWithPoses(*spec, 1, 3);
+  REQUIRE(run.end == StepsToTime(1010));
+  CheckFinalPoses(run, spec->robot_count, run.end);
 }
 
 TEST_CASE("without pose_every there are no poses, at the end either", "[poses]") {
