@@ -53,7 +53,8 @@ void AddRunCommand(CLI::App& app, CommandAction& chosen) {
                   "repeatable; values use TOML syntax, bare words are strings");
   cmd->add_option("--generations", run->generations, "Number of generations (overrides run.generations)")
       ->check(IntegerOf<std::uint32_t>());
-  cmd->add_option("--pose-every", run->pose_every, "Record robot poses every K steps (0: off)")
+  cmd->add_option("--pose-every", run->pose_every,
+                  "Record robot poses every K steps and at the run's end (0: off)")
       ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", run->quiet,
@@ -260,7 +261,9 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
       ->required()
       ->check(IntegerOf<std::int64_t>());
   cmd->add_option("--out", frame->out, "The SVG file to write")->required();
-  cmd->add_option("--colour", frame->colour, "Robots coloured by state, lineage, sigma or energy")
+  cmd->add_option("--colour", frame->colour,
+                  "Robots coloured by state, lineage, sigma, energy, consensus region or genome "
+                  "cluster")
       ->capture_default_str();
   cmd->callback([frame, &chosen] {
     chosen = [frame] { return FrameCommand(*frame, std::cout, std::cerr); };

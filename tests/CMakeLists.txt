@@ -25,7 +25,7 @@ medea_test(geometry_tests
   LIBS medea_geometry)
 
 medea_test(scenario_tests
-  SOURCES scenario_parse_test.cpp
+  SOURCES scenario_parse_test.cpp scenario_keys_doc_test.cpp
   LIBS medea_scenario)
 
 medea_test(engine_tests
@@ -42,6 +42,7 @@ medea_test(engine_tests
     energy_rules_test.cpp
     one_plus_one_test.cpp
     reality_gap_test.cpp
+    final_pose_test.cpp
   LIBS medea_engine medea_scenario medea_replay)
 # sensors_test checks which kernels are offered, which this option restricts.
 if(MEDEA_SENSING_4_LANES_ONLY)
