@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "common/ids.h"
@@ -53,7 +54,7 @@ class World {
   Time sun_period() const { return sun_period_; }  // 0: the sun never moves
 
   // Indices into obstacles() that a sensor ray of a robot at p may reach.
-  const std::vector<std::uint32_t>& ObstaclesInSensorReach(Vec2 p) const {
+  std::span<const std::uint32_t> ObstaclesInSensorReach(Vec2 p) const {
     return sensor_grid_.Near(p);
   }
 
