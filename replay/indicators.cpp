@@ -24,7 +24,7 @@ double Quantile(std::vector<double>& values, double q) {
   return values[lower] + fraction * (values[upper] - values[lower]);
 }
 
-IndicatorTracker::IndicatorTracker(Time generation_time, std::uint32_t coverage_cells,
+IndicatorTracker::IndicatorTracker(Time generation_time, std::uint64_t coverage_cells,
                                    RowCallback on_row)
     : generation_time_(generation_time),
       coverage_cells_(static_cast<double>(coverage_cells)),

@@ -65,7 +65,7 @@ class IndicatorTracker final : public EventSink {
   using RowCallback = std::function<void(const GenerationRow&)>;
 
   // REQUIRES: generation_time > 0, coverage_cells > 0 (CoverageCellCount of the arena).
-  IndicatorTracker(Time generation_time, std::uint32_t coverage_cells, RowCallback on_row);
+  IndicatorTracker(Time generation_time, std::uint64_t coverage_cells, RowCallback on_row);
 
   void Record(const Event& event) override;
   // Emits the rows still open (call once after the last event).

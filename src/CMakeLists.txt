@@ -33,6 +33,7 @@ target_link_libraries(medea_scenario PUBLIC medea_common tomlplusplus::tomlplusp
 add_library(medea_engine STATIC
   engine/adaptation.cpp
   engine/capsule_grid.cpp
+  engine/cell_set.cpp
   engine/controller.cpp
   engine/coverage_map.cpp
   engine/event_queue.cpp

@@ -28,6 +28,7 @@ medea_test(scenario_tests
 medea_test(engine_tests
   SOURCES
     event_queue_test.cpp
+    coverage_map_test.cpp
     genome_list_test.cpp
     controller_test.cpp
     motion_property_test.cpp

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -141,25 +142,45 @@ TEST_CASE("every numeric key runs briefly or is refused at its minimum and maxim
   CHECK(ran >= ScenarioNumericKeys().size());
 }
 
-TEST_CASE("arenas too large for the coverage maps are refused, up to the largest documented") {
-  const std::string base = kBases[1];
-  for (const char* side : {"1000000", "700000", "300000"}) {
-    INFO(side);
+namespace {
+
+// Peak resident memory of this process in MB (each test case runs in a process of its own).
+double PeakMegabytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::strtod(line.c_str() + 6, nullptr) / 1024;
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("the largest documented arena runs a generation in memory that follows the robots") {
+  for (const std::string& base : {kBases[0], kBases[1]}) {
+    INFO(base);
     Result<ScenarioSpec> spec = LoadScenarioFile(
-        base, {"robots.count=4", fmt::format("world.width={}", side),
-               fmt::format("world.height={}", side)});
+        base, {"robots.count=4", "world.width=1000000", "world.height=1000000", "medea.lifetime=200",
+               "run.generations=1"});
     REQUIRE(spec.ok());
     Result<World> world = World::Compile(*spec);
-    REQUIRE_FALSE(world.ok());
-    CHECK_THAT(world.error(), Catch::Contains("cells of 4 x 4 px"));
+    REQUIRE(world.ok());
+    Result<std::unique_ptr<Simulation>> sim = Simulation::Create(std::move(world.value()), {}, nullptr);
+    REQUIRE(sim.ok());
+    (*sim)->Run();
+    CHECK((*sim)->now() == StepsToTime(200));
+    const CoverageMap& coverage = (*sim)->coverage();
+    CHECK(coverage.total_cells() == 62500000000ULL);
+    for (RobotId r = 0; r < 4; ++r) {
+      // At most one new cell per step (one visit each), and the set's table sized by what it
+      // holds, not by the arena's 6.25e10 cells.
+      CHECK(coverage.visited(r) >= 1);
+      CHECK(coverage.visited(r) <= 201);
+      CHECK(coverage.cells(r).capacity() <= 512);
+    }
   }
-  // The 4 GiB guard: cells that fit, but too many robots' maps of them.
-  Result<ScenarioSpec> spec = LoadScenarioFile(
-      base, {"robots.count=2000", "world.width=200000", "world.height=200000"});
-  REQUIRE(spec.ok());
-  Result<World> world = World::Compile(*spec);
-  REQUIRE_FALSE(world.ok());
-  CHECK_THAT(world.error(), Catch::Contains("GiB of coverage maps"));
+  // The grids over the arena have bounded cells (MinGridCell): no memory grows with the area.
+  CHECK(PeakMegabytes() < 200);
 }
 
 TEST_CASE("a run whose length in time units would overflow is refused") {

@@ -3,9 +3,11 @@
 // snapshot decodes and encodes back to the same bytes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "common/byte_stream.h"
 #include "engine/simulation.h"
 #include "engine/state_codec.h"
 #include "test_scenarios.h"
@@ -65,6 +67,31 @@ std::unique_ptr<Simulation> Restored(const ScenarioSpec& spec, EventSink* sink,
   return std::move(sim.value());
 }
 
+// The state of sim as version 1 of the encoding wrote it: the same bytes up to the visited
+// cells, which version 1 held as one bitmap over the arena per robot. REQUIRES: a run without
+// the reality gap, whose columns would follow the cells.
+std::vector<std::uint8_t> AsVersion1(const Simulation& sim) {
+  std::vector<std::uint8_t> state = sim.SaveState();
+  const CoverageMap& coverage = sim.coverage();
+  const std::uint32_t robots = sim.world().spec().robot_count;
+  std::size_t cells_bytes = 0;
+  for (RobotId r = 0; r < robots; ++r) cells_bytes += 8 * (1 + std::size_t{coverage.visited(r)});
+  REQUIRE(state.size() > cells_bytes);
+  ByteWriter out;
+  for (std::size_t i = 0; i < state.size() - cells_bytes; ++i) out.U8(state[i]);
+  const std::uint64_t words = (coverage.total_cells() + 63) / 64;
+  out.U64(words);
+  for (RobotId r = 0; r < robots; ++r) {
+    std::vector<std::uint64_t> bitmap(words, 0);
+    for (std::uint64_t cell : coverage.cells(r).Sorted()) bitmap[cell / 64] |= std::uint64_t{1} << (cell % 64);
+    for (std::uint64_t word : bitmap) out.U64(word);
+  }
+  std::vector<std::uint8_t> v1 = out.Take();
+  REQUIRE(v1[7] == 2);  // "DMSTATE" then the version
+  v1[7] = 1;
+  return v1;
+}
+
 }  // namespace
 
 TEST_CASE("a run restored from a snapshot emits the rest of the original run", "[snapshot]") {
@@ -107,6 +134,27 @@ TEST_CASE("a snapshot decodes and encodes back to the same bytes", "[snapshot]")
   REQUIRE(twice->SaveState() == state);
 }
 
+TEST_CASE("a snapshot of version 1 (bitmaps of visited cells) restores to the same state", "[snapshot]") {
+  // Asynchronous generations, so that robots are mid-lifetime with many cells visited.
+  const ScenarioSpec spec = Scenarios()[1].spec;
+  VectorSink whole;
+  Start(spec, &whole)->Run();
+  VectorSink before;
+  std::unique_ptr<Simulation> original = Start(spec, &before);
+  REQUIRE(original->RunThroughCheckpoint(StepsToTime(3 * spec.lifetime)));
+  std::uint32_t most = 0;
+  for (RobotId r = 0; r < spec.robot_count; ++r) most = std::max(most, original->coverage().visited(r));
+  REQUIRE(most > 20);
+  VectorSink after;
+  std::unique_ptr<Simulation> restored = Restored(spec, &after, AsVersion1(*original));
+  CHECK(restored->SaveState() == original->SaveState());
+  CHECK(restored->StateDigest() == original->StateDigest());
+  restored->Run();
+  std::vector<Event> joined = before.events;
+  joined.insert(joined.end(), after.events.begin(), after.events.end());
+  REQUIRE(joined == whole.events);
+}
+
 TEST_CASE("a damaged or foreign snapshot is refused with a reason", "[snapshot]") {
   const ScenarioSpec spec = testing::SmallTwoSuns(20, 3);
   std::unique_ptr<Simulation> sim = Start(spec, nullptr);
@@ -143,5 +191,17 @@ TEST_CASE("a damaged or foreign snapshot is refused with a reason", "[snapshot]"
     auto r = restore(spec, other);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error() == "snapshot: not a medea state snapshot (or of another version)");
+  }
+  SECTION("with its visited cells out of order") {
+    // Mid-lifetime, robots have visited several cells. The last robot's cells end the snapshot
+    // (no reality gap here): swap its last two.
+    std::unique_ptr<Simulation> mid = Start(spec, nullptr);
+    REQUIRE(mid->RunThroughCheckpoint(StepsToTime(spec.lifetime + spec.lifetime / 2)));
+    REQUIRE(mid->coverage().visited(spec.robot_count - 1) >= 2);
+    std::vector<std::uint8_t> swapped = mid->SaveState();
+    std::swap_ranges(swapped.end() - 16, swapped.end() - 8, swapped.end() - 8);
+    auto r = restore(spec, swapped);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error() == "snapshot: snapshot has visited cells out of order or outside the arena");
   }
 }

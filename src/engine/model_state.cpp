@@ -36,8 +36,10 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
     d.Add(robots.active_steps[r]);
     d.AddDouble(robots.harvested[r]);
     d.AddDouble(robots.consumed[r]);
+    // The visited cells as a set (a snapshot restores the set, not the order of the visits),
+    // at a cost proportional to what the robot visited, not to the arena.
     d.Add(state.coverage.visited(r));
-    for (std::uint64_t word : state.coverage.bits(r)) d.Add(word);
+    d.Add(state.coverage.cells(r).OrderFreeHash());
     d.Add(static_cast<std::uint64_t>(robots.period[r]));
     d.Add(robots.steps[r]);
     d.Add(robots.epoch[r]);

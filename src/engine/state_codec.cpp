@@ -1,5 +1,8 @@
 #include "engine/state_codec.h"
 
+#include <algorithm>
+#include <bit>
+#include <functional>
 #include <string>
 #include <type_traits>
 
@@ -9,7 +12,10 @@ namespace medea {
 namespace {
 
 // "DMSTATE" and the encoding's version: a change of the layout below changes the version.
-constexpr std::uint64_t kStateMagic = 0x0145544154534d44;  // "DMSTATE\x01", little-endian
+constexpr std::uint64_t kStateMagic = 0x0245544154534d44;  // "DMSTATE\x02", little-endian
+// Version 1 held each robot's visited cells as a bitmap over the whole arena; it is still read
+// (ReadCoverageBitmaps), so that the snapshots of older logs still restore.
+constexpr std::uint64_t kStateMagicBitmaps = 0x0145544154534d44;  // "DMSTATE\x01"
 
 // One list of fields for both directions, so that the encoder and the decoder cannot disagree:
 // Io is Encoder or Decoder below, and Transfer visits every field of the state in one order.
@@ -52,7 +58,10 @@ class Decoder {
     }
   }
   void Count(std::uint64_t /*n*/, std::uint64_t expected) {
-    if (in.U64() != expected && error.empty()) error = "snapshot sizes differ from the run's";
+    if (in.U64() != expected) Fail("snapshot sizes differ from the run's");
+  }
+  void Fail(const char* why) {
+    if (error.empty()) error = why;
   }
   ByteReader in;
   std::string error;
@@ -195,18 +204,49 @@ void TransferFood(Io& io, FoodField& food, std::vector<Time>& regrow_at) {
   Column(io, regrow_at);
 }
 
+// Per robot: the number of cells it visited, then the cells in ascending order (a canonical
+// order, so that equal states give equal bytes whatever the order of the visits).
 template <typename Io>
 void TransferCoverage(Io& io, CoverageMap& coverage, std::uint32_t robot_count) {
-  const std::size_t words = coverage.words_per_robot();
-  io.Count(words, words);
-  std::vector<std::uint64_t> bits(words);
+  std::vector<std::uint64_t> cells;
   for (RobotId r = 0; r < robot_count; ++r) {
+    std::uint64_t count = 0;
     if constexpr (!Io::kReading) {
-      const std::span<const std::uint64_t> own = coverage.bits(r);
-      bits.assign(own.begin(), own.end());
+      cells = coverage.cells(r).Sorted();
+      count = cells.size();
     }
-    for (std::uint64_t& w : bits) io.Value(w);
-    if constexpr (Io::kReading) coverage.Restore(r, bits);
+    io.Value(count);
+    if constexpr (Io::kReading) {
+      if (!io.in.CanRead(count, 8)) return io.Fail("snapshot is cut short");
+      cells.resize(count);
+    }
+    for (std::uint64_t& cell : cells) io.Value(cell);
+    if constexpr (Io::kReading) {
+      const bool ascending = std::adjacent_find(cells.begin(), cells.end(),
+                                                std::greater_equal<>{}) == cells.end();
+      if (!ascending || !coverage.Restore(r, cells)) {
+        return io.Fail("snapshot has visited cells out of order or outside the arena");
+      }
+    }
+  }
+}
+
+// Version 1: the number of 64-bit words per robot, then each robot's bitmap (bit c of word w
+// set if cell 64 w + c was visited). Read into the cells in ascending order, which is what
+// version 2 writes, so the restored state (and its digest) is the one the run had.
+void ReadCoverageBitmaps(Decoder& io, CoverageMap& coverage, std::uint32_t robot_count) {
+  const std::uint64_t words = (coverage.total_cells() + 63) / 64;
+  io.Count(words, words);
+  if (!io.error.empty()) return;
+  std::vector<std::uint64_t> cells;
+  for (RobotId r = 0; r < robot_count && io.in.ok(); ++r) {
+    cells.clear();
+    for (std::uint64_t w = 0; w < words && io.in.ok(); ++w) {
+      for (std::uint64_t bits = io.in.U64(); bits != 0; bits &= bits - 1) {
+        cells.push_back(64 * w + static_cast<std::uint64_t>(std::countr_zero(bits)));
+      }
+    }
+    if (!coverage.Restore(r, cells)) return io.Fail("snapshot has visited cells outside the arena");
   }
 }
 
@@ -226,7 +266,7 @@ template <typename Io>
 void Transfer(Io& io, ModelState& s) {
   std::uint64_t magic = kStateMagic;
   io.Value(magic);
-  if (magic != kStateMagic) return;
+  if (magic != kStateMagic && magic != kStateMagicBitmaps) return;
   io.Value(s.now);
   io.Value(s.done);
   io.Value(s.global_sequence);
@@ -241,7 +281,11 @@ void Transfer(Io& io, ModelState& s) {
   TransferRobots(io, s.robots);
   TransferOnePlusOne(io, s.one_plus_one);
   TransferFood(io, s.food, s.regrow_at);
-  TransferCoverage(io, s.coverage, s.robots.count);
+  if (magic == kStateMagicBitmaps) {
+    if constexpr (Io::kReading) ReadCoverageBitmaps(io, s.coverage, s.robots.count);
+  } else {
+    TransferCoverage(io, s.coverage, s.robots.count);
+  }
   TransferGap(io, s.gap);
 }
 
@@ -261,7 +305,9 @@ Result<Ok> DecodeState(std::span<const std::uint8_t> bytes, ModelState* state) {
     ByteReader peek(bytes);
     magic = peek.U64();
   }
-  if (magic != kStateMagic) return Error{"not a medea state snapshot (or of another version)"};
+  if (magic != kStateMagic && magic != kStateMagicBitmaps) {
+    return Error{"not a medea state snapshot (or of another version)"};
+  }
   Transfer(decoder, *state);
   if (!decoder.error.empty()) return Error{decoder.error};
   if (!decoder.in.ok()) return Error{"snapshot is cut short"};

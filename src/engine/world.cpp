@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "engine/coverage_map.h"
 #include "geometry/ray_cast.h"
 #include "numeric/det_math.h"
 
@@ -50,19 +49,6 @@ Result<World> World::Compile(const ScenarioSpec& spec) {
     return Invalid(fmt::format("robots.count = {} robots of robots.radius = {} cover more than half "
                                "the {} x {} arena: lower robots.count or robots.radius",
                                spec.robot_count, spec.robot_radius, spec.width, spec.height));
-  }
-  // Each robot keeps a bitmap of the 4 x 4 px cells it visits in its lifetime (area covered).
-  const std::uint64_t cells = CoverageCells(spec.width, spec.height);
-  if (cells > kMaxCoverageCells) {
-    return Invalid(fmt::format("the {} x {} arena has {} cells of 4 x 4 px for the area covered "
-                               "(at most {}): use a smaller arena",
-                               spec.width, spec.height, cells, kMaxCoverageCells));
-  }
-  const double coverage_bytes = static_cast<double>(spec.robot_count) * static_cast<double>(cells) / 8;
-  if (coverage_bytes > 4.0 * (1u << 30)) {
-    return Invalid(fmt::format("robots.count x the arena's 4 x 4 px cells need {:.0f} GiB of coverage "
-                               "maps (at most 4): use a smaller arena or fewer robots",
-                               coverage_bytes / (1u << 30)));
   }
   if (Result<Ok> length = CheckRunLength(spec); !length) return Error{length.error()};
   for (const Vec2& sun : spec.sun_positions) {
