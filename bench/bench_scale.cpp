@@ -1,0 +1,124 @@
+// Benchmark (issue 16): two_suns at constant density, from 100 to 100,000 robots. The shipped
+// 100-robot arena (1024 x 530) is scaled by sqrt(robots / 100) on each side, so every size has
+// the same robots per px^2; each size runs the same generations, without a sink, in a child
+// process of its own, so that its peak memory (VmHWM) is its own. Prints per size: the arena,
+// robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
+// resident memory and the bytes per robot above what the process held before the run.
+//
+//   build/bench/bench_scale [--sizes 100,1000,10000,100000] [--generations G] [--seed S]
+//                           [--min-cpu SECONDS]
+//
+// A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
+// to it, and its fastest run is printed (small sizes are otherwise too short to time).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/bench_common.h"
+
+using namespace medea;
+
+namespace {
+
+// A field of /proc/self/status in kB ("VmHWM", "VmRSS"), or 0.
+double StatusKb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(field + ":", 0) == 0) return std::strtod(line.c_str() + field.size() + 1, nullptr);
+  }
+  return 0;
+}
+
+std::vector<std::uint32_t> ParseSizes(const std::string& text) {
+  std::vector<std::uint32_t> sizes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) sizes.push_back(static_cast<std::uint32_t>(std::stoul(item)));
+  return sizes;
+}
+
+struct Options {
+  std::vector<std::uint32_t> sizes = {100, 1000, 10000, 100000};
+  std::uint32_t generations = 3;
+  std::uint64_t seed = 1;
+  double min_cpu = 1.0;
+};
+
+// Runs one size and prints its row; called in a child process.
+void RunSize(std::uint32_t robots, const Options& o) {
+  const double scale = std::sqrt(robots / 100.0);
+  ScenarioSpec spec = bench::LoadShippedScenario("two_suns", {});
+  const double base_width = spec.width;
+  const double base_height = spec.height;
+  spec = bench::LoadShippedScenario(
+      "two_suns", {"robots.count=" + std::to_string(robots),
+                   "world.width=" + std::to_string(base_width * scale),
+                   "world.height=" + std::to_string(base_height * scale),
+                   "run.generations=" + std::to_string(o.generations)});
+  // The suns keep their places relative to the walls: 50 px in from east and west, mid-height.
+  spec.sun_positions = {{spec.width - 50.0, spec.height / 2}, {50.0, spec.height / 2}};
+  const double rss_before_kb = StatusKb("VmRSS");
+  bench::Timed best;
+  double cpu_total = 0;
+  int runs = 0;
+  do {
+    const bench::Timed t = bench::TimeRun(spec, o.seed, nullptr);
+    if (runs == 0 || t.cpu_seconds < best.cpu_seconds) best = t;
+    cpu_total += t.cpu_seconds;
+    ++runs;
+  } while (cpu_total < o.min_cpu);
+  const double hwm_kb = StatusKb("VmHWM");
+  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %4d  %016llx\n", robots,
+              spec.width, spec.height, best.robot_steps, 1e6 * best.cpu_seconds / best.robot_steps,
+              1e6 * best.seconds / best.robot_steps, hwm_kb / 1024,
+              (hwm_kb - rss_before_kb) * 1024 / robots, runs,
+              static_cast<unsigned long long>(best.digest));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    const char* value = argv[i + 1];
+    if (flag == "--sizes") o.sizes = ParseSizes(value);
+    else if (flag == "--generations") o.generations = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
+    else if (flag == "--seed") o.seed = std::strtoull(value, nullptr, 10);
+    else if (flag == "--min-cpu") o.min_cpu = std::strtod(value, nullptr);
+    else {
+      std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
+      return 2;
+    }
+  }
+  bench::ChooseSensingKernel();
+  std::printf("two_suns at constant density: %u generations, seed %llu, no sink, one core\n",
+              o.generations, static_cast<unsigned long long>(o.seed));
+  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    runs  "
+              "final digest\n");
+  std::printf("                                             (CPU)      (wall)     (MB)      robot\n");
+  std::fflush(stdout);
+  for (std::uint32_t robots : o.sizes) {
+    const pid_t child = fork();
+    if (child == 0) {
+      RunSize(robots, o);
+      std::fflush(stdout);
+      _exit(0);
+    }
+    int status = 0;
+    if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+        WEXITSTATUS(status) != 0) {
+      std::fprintf(stderr, "the run of %u robots failed\n", robots);
+      return 1;
+    }
+  }
+  return 0;
+}
