@@ -39,6 +39,8 @@ add_library(medea_engine STATIC
   engine/food_field.cpp
   engine/food_rules.cpp
   engine/genome_list.cpp
+  engine/genome_store.cpp
+  engine/list_restore.cpp
   engine/medea_adaptation.cpp
   engine/model_state.cpp
   engine/motion.cpp

@@ -1,35 +1,166 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <random>
 #include <vector>
 
 #include "engine/genome_list.h"
+#include "engine/genome_store.h"
+#include "engine/robot_table.h"
 
 using namespace medea;
 
 TEST_CASE("the first reception of a genome id is kept", "[genome_list]") {
+  GenomeStore store;
+  store.Configure(3);
   GenomeList list;
-  list.Configure(3, 0);
+  list.Configure(&store, 0);
   const std::vector<double> first = {0.1, 0.2, 0.3};
   const std::vector<double> second = {0.9, 0.9, 0.9};
-  REQUIRE(list.Offer({42, 1, 0.2, 3}, first));
-  REQUIRE_FALSE(list.Offer({42, 1, 0.4, 3}, second));
+  const GenomeSlot a = store.Add(first);
+  const GenomeSlot b = store.Add(second);
+  REQUIRE(list.Offer({42, 1, 0.2, 3}, a));
+  REQUIRE_FALSE(list.Offer({42, 1, 0.4, 3}, b));
   REQUIRE(list.size() == 1);
   CHECK(list.entry(0).sigma == 0.2);
   CHECK(list.weights(0)[2] == 0.3);
+  CHECK(store.References(a) == 2);
+  CHECK(store.References(b) == 1);  // the refused offer took no reference
 }
 
 TEST_CASE("a capped list refuses new genomes once full", "[genome_list]") {
+  GenomeStore store;
+  store.Configure(1);
   GenomeList list;
-  list.Configure(1, 2);
+  list.Configure(&store, 2);
   const std::vector<double> w = {0.0};
-  REQUIRE(list.Offer({1, 0, 0.1, 0}, w));
-  REQUIRE(list.Offer({2, 0, 0.1, 0}, w));
+  const GenomeSlot slot = store.Add(w);
+  REQUIRE(list.Offer({1, 0, 0.1, 0}, slot));
+  REQUIRE(list.Offer({2, 0, 0.1, 0}, slot));
   REQUIRE(list.Full());
-  REQUIRE_FALSE(list.Offer({3, 0, 0.1, 0}, w));
+  REQUIRE_FALSE(list.Offer({3, 0, 0.1, 0}, slot));
   REQUIRE(list.size() == 2);
   CHECK(list.entry(0).id == 1);
   CHECK(list.entry(1).id == 2);
   list.Clear();
   CHECK(list.empty());
-  CHECK(list.Offer({3, 0, 0.1, 0}, w));
+  CHECK_FALSE(list.Contains(1));
+  CHECK(list.Offer({3, 0, 0.1, 0}, slot));
+}
+
+TEST_CASE("each entry keeps its own sigma and shares the genome's weights", "[genome_list]") {
+  GenomeStore store;
+  store.Configure(2);
+  std::vector<GenomeList> lists(3);
+  for (GenomeList& list : lists) list.Configure(&store, 0);
+  const std::vector<double> w = {0.5, -0.25};
+  const GenomeSlot slot = store.Add(w);
+  for (std::size_t r = 0; r < lists.size(); ++r) {
+    REQUIRE(lists[r].Offer({7, 9, 0.1 * static_cast<double>(r + 1), 4}, slot));
+  }
+  CHECK(store.live() == 1);
+  CHECK(store.References(slot) == 4);
+  for (std::size_t r = 0; r < lists.size(); ++r) {
+    CHECK(lists[r].entry(0).sigma == 0.1 * static_cast<double>(r + 1));
+    CHECK(lists[r].weights(0).data() == store.Weights(slot).data());
+  }
+}
+
+TEST_CASE("the store frees a genome exactly when its last reference goes", "[genome_store]") {
+  GenomeStore store;
+  store.Configure(2);
+  const std::vector<double> w = {1.0, 2.0};
+  const GenomeSlot slot = store.Add(w);
+  GenomeList a, b;
+  a.Configure(&store, 0);
+  b.Configure(&store, 0);
+  REQUIRE(a.Offer({1, 0, 0.1, 0}, slot));
+  REQUIRE(b.Offer({1, 0, 0.1, 0}, slot));
+  store.Release(slot);  // the sender's own reference
+  CHECK(store.live() == 1);
+  a.Clear();
+  CHECK(store.live() == 1);
+  CHECK(store.References(slot) == 1);
+  CHECK(b.weights(0)[1] == 2.0);
+  b.Clear();
+  CHECK(store.live() == 0);
+  CHECK(store.References(slot) == 0);
+}
+
+TEST_CASE("the store reuses freed slots, the last freed first", "[genome_store]") {
+  GenomeStore store;
+  store.Configure(1);
+  std::vector<GenomeSlot> slots;
+  for (int i = 0; i < 4; ++i) slots.push_back(store.Add(std::vector<double>{double(i)}));
+  CHECK(store.slots() == 4);
+  store.Release(slots[1]);
+  store.Release(slots[3]);
+  const GenomeSlot first = store.Add(std::vector<double>{10.0});
+  const GenomeSlot second = store.Add(std::vector<double>{11.0});
+  CHECK(first == slots[3]);
+  CHECK(second == slots[1]);
+  CHECK(store.slots() == 4);  // no new slot while a freed one was there
+  CHECK(store.Weights(first)[0] == 10.0);
+  CHECK(store.Weights(second)[0] == 11.0);
+  CHECK(store.Weights(slots[2])[0] == 2.0);
+}
+
+TEST_CASE("a list keeps the weights sent even after the sender takes a new genome",
+          "[genome_list]") {
+  RobotTable robots;
+  robots.Resize(2, 3, 1, 0);
+  const std::vector<double> sent = {0.25, -0.5, 0.75};
+  std::copy(sent.begin(), sent.end(), robots.Weights(0).begin());
+  robots.genome[0] = 10;
+  REQUIRE(robots.lists[1].Offer({10, 0, 0.1, 0}, robots.ShareGenome(0)));
+  // A second reception of the same genome shares the same copy.
+  REQUIRE(robots.lists[0].Offer({10, 0, 0.1, 0}, robots.ShareGenome(0)));
+  CHECK(robots.genomes->live() == 1);
+  // The sender's lifetime ends: a new genome, new weights written over its own.
+  robots.ForgetSharedGenome(0);
+  robots.genome[0] = 11;
+  for (double& w : robots.Weights(0)) w = 0.0;
+  REQUIRE(robots.lists[1].Offer({11, 0, 0.1, 1}, robots.ShareGenome(0)));
+  const std::span<const double> kept = robots.lists[1].weights(0);
+  CHECK(std::vector<double>(kept.begin(), kept.end()) == sent);
+  CHECK(robots.lists[1].weights(1)[0] == 0.0);
+  CHECK(robots.genomes->live() == 2);
+  robots.lists[0].Clear();
+  robots.lists[1].Clear();
+  CHECK(robots.genomes->live() == 1);  // the sender's current genome only
+  robots.ForgetSharedGenome(0);
+  CHECK(robots.genomes->live() == 0);
+}
+
+TEST_CASE("the duplicate check agrees with a scan of the list over random receptions",
+          "[genome_list]") {
+  GenomeStore store;
+  store.Configure(1);
+  const GenomeSlot slot = store.Add(std::vector<double>{0.0});
+  std::mt19937_64 rng(20261217);
+  for (std::uint32_t cap : {0u, 5u, 40u}) {
+    GenomeList list;
+    list.Configure(&store, cap);
+    std::vector<GenomeId> held;  // the brute-force model: the ids in arrival order
+    for (int step = 0; step < 20000; ++step) {
+      if (rng() % 300 == 0) {  // a lifetime ends
+        list.Clear();
+        held.clear();
+        continue;
+      }
+      // Ids from a range a few times a long list's length, so that repeats are common; with
+      // some far apart ones to exercise the hash's spread.
+      const GenomeId id = rng() % 8 == 0 ? rng() % (GenomeId{1} << 40) : rng() % 200;
+      const bool present = std::find(held.begin(), held.end(), id) != held.end();
+      REQUIRE(list.Contains(id) == present);
+      const bool expect_stored = !present && (cap == 0 || held.size() < cap);
+      REQUIRE(list.Offer({id, 0, 0.1, 0}, slot) == expect_stored);
+      if (expect_stored) held.push_back(id);
+      REQUIRE(list.size() == held.size());
+      if (!held.empty()) REQUIRE(list.entry(list.size() - 1).id == held.back());
+    }
+    list.Clear();
+  }
+  CHECK(store.References(slot) == 1);
 }

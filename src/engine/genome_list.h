@@ -3,7 +3,13 @@
 //
 // Keyed by genome id: the first reception of an id is kept, later ones change nothing. With a
 // cap, a full list refuses new ids (first-met-first-served). Entries keep their arrival order,
-// which is deterministic because receptions happen in event order.
+// which is deterministic because receptions happen in event order. An entry keeps its own
+// sigma, sender and depth, and refers to the genome's weights in a GenomeStore (a genome's
+// weights never change once born, so one copy serves every list that received it).
+//
+// The ids are also kept in a small open-addressing hash, so that "is this genome here already"
+// costs O(1) on average whatever the list's length. The hash has room for twice the most entries
+// the list has held, so it grows with the list and never with the swarm.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +17,7 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/genome_store.h"
 
 namespace medea {
 
@@ -23,29 +30,48 @@ struct GenomeCopy {
 
 class GenomeList {
  public:
-  // REQUIRES: weight_count > 0. max_size 0 means unbounded.
-  void Configure(std::uint32_t weight_count, std::uint32_t max_size);
+  GenomeList() = default;
+  // Entries hold references in the store: a copy would hold them without counting them.
+  GenomeList(const GenomeList&) = delete;
+  GenomeList& operator=(const GenomeList&) = delete;
+  GenomeList(GenomeList&&) = default;
+  GenomeList& operator=(GenomeList&&) = default;
+
+  // REQUIRES: store outlives the list and any Clear or Offer. max_size 0 means unbounded.
+  // Forgets the entries without releasing them (the store is taken to be new).
+  void Configure(GenomeStore* store, std::uint32_t max_size);
 
   bool Contains(GenomeId id) const;
   bool Full() const { return max_size_ != 0 && entries_.size() >= max_size_; }
 
-  // Stores a copy unless its id is already here or the list is full. Returns true if stored.
-  bool Offer(const GenomeCopy& copy, std::span<const double> weights);
+  // Stores an entry referring to slot's weights unless its id is already here (or kNoGenome) or
+  // the list is full; a stored entry takes one reference to slot. Returns true if stored.
+  bool Offer(const GenomeCopy& copy, GenomeSlot slot);
 
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
   const GenomeCopy& entry(std::size_t i) const { return entries_[i]; }
-  std::span<const double> weights(std::size_t i) const {
-    return {weights_.data() + i * weight_count_, weight_count_};
-  }
+  GenomeSlot slot(std::size_t i) const { return slots_[i]; }
+  // Valid until the store's next Add.
+  std::span<const double> weights(std::size_t i) const { return store_->Weights(slots_[i]); }
+  // Drops every entry and its reference.
   void Clear();
 
+  // Heap bytes held by the list itself (not the weights it refers to), counting capacity.
+  std::size_t bytes() const;
+
  private:
-  std::uint32_t weight_count_ = 0;
+  static constexpr std::size_t kMinTable = 8;  // slots; a power of two
+
+  std::size_t Home(GenomeId id) const;
+  void Grow();
+
+  GenomeStore* store_ = nullptr;
   std::uint32_t max_size_ = 0;
-  std::vector<GenomeId> ids_;  // parallel to entries_, scanned by Contains
   std::vector<GenomeCopy> entries_;
-  std::vector<double> weights_;
+  std::vector<GenomeSlot> slots_;  // parallel to entries_
+  // The entries' ids, linear probing, kNoGenome where empty; at most half full.
+  std::vector<GenomeId> table_;
 };
 
 }  // namespace medea

@@ -1,5 +1,6 @@
 #include "engine/robot_table.h"
 
+#include "common/check.h"
 #include "numeric/det_math.h"
 
 namespace medea {
@@ -21,8 +22,12 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   has_previous.assign(count, 0);
   previous_weights.assign(std::size_t{count} * weight_count, 0.0);
   inactive_generations.assign(count, 0);
-  lists.assign(count, GenomeList{});
-  for (GenomeList& list : lists) list.Configure(weight_count, max_list_size);
+  lists.clear();
+  lists.resize(count);
+  genomes->Configure(weight_count);
+  for (GenomeList& list : lists) list.Configure(genomes.get(), max_list_size);
+  shared_slot.assign(count, kNoSlot);
+  shared_genome.assign(count, kNoGenome);
   energy.assign(count, 0.0);
   deaf.assign(count, 0);
   needs_revival.assign(count, 0);
@@ -38,6 +43,24 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   genome_rng.assign(count, RandomStream{});
   selection_rng.assign(count, RandomStream{});
   mutation_rng.assign(count, RandomStream{});
+}
+
+GenomeSlot RobotTable::ShareGenome(RobotId r) {
+  MEDEA_CHECK(genome[r] != kNoGenome);
+  // Keyed by the id, not by a flag cleared at every change: a genome id names one set of
+  // weights for good, so a copy made under this id is still right.
+  if (shared_genome[r] == genome[r]) return shared_slot[r];
+  ForgetSharedGenome(r);
+  shared_slot[r] = genomes->Add(Weights(r));
+  shared_genome[r] = genome[r];
+  return shared_slot[r];
+}
+
+void RobotTable::ForgetSharedGenome(RobotId r) {
+  if (shared_slot[r] == kNoSlot) return;
+  genomes->Release(shared_slot[r]);
+  shared_slot[r] = kNoSlot;
+  shared_genome[r] = kNoGenome;
 }
 
 void RobotTable::SetHeading(RobotId r, double h) {

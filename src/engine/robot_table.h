@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "common/ids.h"
 #include "common/time.h"
 #include "engine/genome_list.h"
+#include "engine/genome_store.h"
 #include "geometry/vec2.h"
 #include "numeric/random_stream.h"
 
@@ -41,7 +43,15 @@ struct RobotTable {
   std::vector<double> previous_weights;  // count x weight_count
 
   std::vector<std::uint32_t> inactive_generations;  // consecutive generations spent inactive
+
+  // The weights the lists refer to. Behind a pointer so that the lists' pointer to it survives
+  // moving the table.
+  std::unique_ptr<GenomeStore> genomes = std::make_unique<GenomeStore>();
   std::vector<GenomeList> lists;
+  // Not state: the store's copy of each robot's current genome, made when it first sends it
+  // (shared_slot, holding one reference; kNoSlot before), and that genome's id.
+  std::vector<GenomeSlot> shared_slot;
+  std::vector<GenomeId> shared_genome;
 
   // Energy (docs/model.md, "Food and energy").
   std::vector<double> energy;
@@ -82,6 +92,12 @@ struct RobotTable {
   std::span<double> PreviousWeights(RobotId r) {
     return {previous_weights.data() + std::size_t{r} * weight_count, weight_count};
   }
+
+  // The store's slot for r's current genome, copying its weights there the first time.
+  // REQUIRES: r carries a genome.
+  GenomeSlot ShareGenome(RobotId r);
+  // r's genome changes (or goes): the store may free the copy once no list refers to it.
+  void ForgetSharedGenome(RobotId r);
 };
 
 }  // namespace medea

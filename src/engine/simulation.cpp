@@ -359,7 +359,7 @@ void Simulation::HandleCheckpoint(Time time) {
 std::vector<std::uint8_t> Simulation::SaveState() const { return EncodeState(state_); }
 
 void Simulation::RebuildSpeedCaches() {
-  caches_.Rebuild(state_.robots.position, state_.robots.lists);
+  caches_.Rebuild(state_.robots.position);
 }
 
 std::uint64_t Simulation::StateDigest() const {

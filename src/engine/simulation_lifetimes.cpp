@@ -56,10 +56,7 @@ void Simulation::SetActive(RobotId r, bool active) {
   }
 }
 
-void Simulation::ClearList(RobotId r) {
-  state_.robots.lists[r].Clear();
-  caches_.ForgetReceiver(r);
-}
+void Simulation::ClearList(RobotId r) { state_.robots.lists[r].Clear(); }
 
 void Simulation::EndLifetime(RobotId r, Time time) {
   Emit(LifetimeEvent{time, r, state_.robots.active[r] ? state_.robots.genome[r] : kNoGenome,
@@ -120,6 +117,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
   } else {
     state_.robots.inactive_generations[r] = was_active ? 0 : state_.robots.inactive_generations[r] + 1;
     SetActive(r, false);
+    state_.robots.ForgetSharedGenome(r);
     state_.robots.genome[r] = kNoGenome;
     Emit(InactiveEvent{time, r, ended, state_.robots.inactive_generations[r]});
     const std::uint32_t restart_after = spec.restart_after_inactive_generations;
@@ -143,6 +141,7 @@ void Simulation::Die(RobotId r, Time time) {
   // The clock restarts at death (commons): the lifetime, with the genome it carried, ends now.
   if (spec.death == DeathRule::kDeafThenListen) EndLifetime(r, time);
   SetActive(r, false);
+  state_.robots.ForgetSharedGenome(r);
   state_.robots.genome[r] = kNoGenome;
   // Refilled at once (commons), keeping the level unspent until it revives, or at its revival.
   state_.robots.energy[r] = spec.refill == RefillRule::kAtDeath ? spec.energy_revival : 0.0;
@@ -223,6 +222,7 @@ void Simulation::GiveRandomGenome(RobotId r, Time time, BirthCause cause) {
 }
 
 void Simulation::EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause) {
+  state_.robots.ForgetSharedGenome(r);
   state_.robots.genome[r] = state_.next_genome_id++;
   if (sink_ == nullptr) return;
   const std::span<const double> w = state_.robots.Weights(r);

@@ -205,9 +205,9 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     broadcasting_[sender] = 0;
     const Vec2 p = state_.robots.position[sender];
     const GenomeId genome = state_.robots.genome[sender];
-    // Most receivers already hold this genome: skip them here, before the call (Receive would
+    // Most receivers already hold this genome: skip them here, before the sort (Receive would
     // return at once for them, changing nothing).
-    const GenomeId* heard = caches_.HeardRow(sender);
+    const std::vector<GenomeList>& lists = state_.robots.lists;
     // The receivers that may still store this genome, then each in robot id order: the order
     // the log records them in must not depend on how the snapshot's grid happens to sort robots.
     // (It changes no state: a robot receives at most once per broadcast, and its coin is drawn
@@ -229,7 +229,7 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     std::size_t kept = 0;
     for (const RobotId receiver : receivers_) {
       receivers_[kept] = receiver;
-      kept += heard == nullptr || heard[receiver] != genome;
+      kept += !lists[receiver].Contains(genome);
     }
     receivers_.resize(kept);
     if (kept > 1) std::sort(receivers_.begin(), receivers_.end());
@@ -253,8 +253,7 @@ void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
   if (state_.robots.deaf[receiver] || state_.gap.Offline(receiver)) return;
   GenomeList& list = state_.robots.lists[receiver];
   const GenomeId id = state_.robots.genome[sender];
-  if (list.Full()) return;
-  if (!caches_.RecordHeard(sender, receiver, id, list)) return;
+  if (list.Full() || list.Contains(id)) return;
   // The sender's coin for this transmission, drawn statelessly from (time, receiver) so that the
   // grid's visiting order cannot change which receiver gets which sigma.
   const ScenarioSpec& spec = world_.spec();
@@ -262,7 +261,7 @@ void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
       RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
   double sigma = state_.robots.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
   sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
-  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, state_.robots.Weights(sender));
+  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, state_.robots.ShareGenome(sender));
   Emit(ReceptionEvent{time, receiver, sender, id, sigma});
 }
 

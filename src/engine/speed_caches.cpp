@@ -33,26 +33,14 @@ void SpeedCaches::Configure(const World& world) {
   nearby_ids_.assign(nearby_radius_ > 0 ? std::size_t{n} * NearbyRobots::kRoom : 0, 0);
   nearby_count_.assign(n, 0);
   nearby_version_.assign(n, kNoVersion);
-  heard_.assign(n <= kMaxHeardMatrixRobots ? std::size_t{n} * n : 0, kNoGenome);
 }
 
-void SpeedCaches::Rebuild(const std::vector<Vec2>& positions,
-                          const std::vector<GenomeList>& lists) {
+void SpeedCaches::Rebuild(const std::vector<Vec2>& positions) {
   grid_.Reset(width_, height_, grid_cell_, robot_count_);
   for (RobotId r = 0; r < positions.size(); ++r) grid_.Insert(r, positions[r]);
   snapshot_stale_ = true;
   std::fill(proximity_version_.begin(), proximity_version_.end(), kNoVersion);
   std::fill(nearby_version_.begin(), nearby_version_.end(), kNoVersion);
-  if (heard_.empty()) return;
-  std::fill(heard_.begin(), heard_.end(), kNoGenome);
-  // Entries keep their arrival order, so the last one from a sender is the one it last stored.
-  for (RobotId receiver = 0; receiver < lists.size(); ++receiver) {
-    const GenomeList& list = lists[receiver];
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const GenomeCopy& copy = list.entry(i);
-      heard_[std::size_t{copy.sender} * robot_count_ + receiver] = copy.id;
-    }
-  }
 }
 
 void SpeedCaches::RefreshSnapshot(const std::vector<Vec2>& positions) {
@@ -73,14 +61,6 @@ const NearbyRobots* SpeedCaches::UsableNearby(RobotId r, NearbyRobots* storage) 
   storage->ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
   storage->count = nearby_count_[r];
   return storage;
-}
-
-void SpeedCaches::ForgetReceiver(RobotId receiver) {
-  if (heard_.empty()) return;
-  // The receiver's column: rare (once per lifetime), so the strided writes do not matter.
-  for (std::size_t sender = 0; sender < robot_count_; ++sender) {
-    heard_[sender * robot_count_ + receiver] = kNoGenome;
-  }
 }
 
 }  // namespace medea

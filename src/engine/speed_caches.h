@@ -7,16 +7,13 @@
 //  - the live grid: the robots' current positions (for contact tests during moves);
 //  - the neighbour snapshot: the positions as of its last rebuild, stale once a robot moves;
 //  - each robot's proximity reading, sensed in its broadcast's pass (valid for one snapshot);
-//  - each robot's nearby list, the robots its next move can touch (valid for one snapshot);
-//  - the heard matrix: which genome each receiver last stored from each sender, which its
-//    genome list also tells, at a higher cost.
+//  - each robot's nearby list, the robots its next move can touch (valid for one snapshot).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "common/ids.h"
-#include "engine/genome_list.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/sensors.h"
 #include "engine/spatial_grid.h"
@@ -29,9 +26,9 @@ class SpeedCaches {
  public:
   // Sizes every cache for the world's robots and decides which ones the scenario can use.
   void Configure(const World& world);
-  // Drops what was derived and rebuilds it from the state: the grid from the positions, the
-  // heard matrix from the genome lists. The snapshot is stale after it.
-  void Rebuild(const std::vector<Vec2>& positions, const std::vector<GenomeList>& lists);
+  // Drops what was derived and rebuilds it from the state: the grid from the positions. The
+  // snapshot is stale after it.
+  void Rebuild(const std::vector<Vec2>& positions);
 
   // --- Positions. The one invalidation: a robot moved, so the snapshot is stale.
   SpatialGrid& grid() { return grid_; }
@@ -73,26 +70,7 @@ class SpeedCaches {
   // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
   const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
 
-  // --- The heard matrix.
-  // Row of the genomes each receiver last stored from sender, or null without a matrix.
-  const GenomeId* HeardRow(RobotId sender) const {
-    return heard_.empty() ? nullptr : heard_.data() + std::size_t{sender} * robot_count_;
-  }
-  // Records that receiver stores genome id from sender now, unless it holds it already (then
-  // false). A genome id lives in one robot only, so "already in the list" is "the last genome
-  // stored from this sender in this generation is this one": O(1) instead of a list scan.
-  bool RecordHeard(RobotId sender, RobotId receiver, GenomeId id, const GenomeList& list) {
-    if (heard_.empty()) return !list.Contains(id);
-    GenomeId& heard = heard_[std::size_t{sender} * robot_count_ + receiver];
-    if (heard == id) return false;
-    heard = id;
-    return true;
-  }
-  // The receiver's list was cleared.
-  void ForgetReceiver(RobotId receiver);
-
  private:
-  static constexpr std::uint32_t kMaxHeardMatrixRobots = 2048;
   static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
 
   std::uint32_t robot_count_ = 0;
@@ -108,9 +86,6 @@ class SpeedCaches {
   std::vector<RobotId> nearby_ids_;  // robot r's list at [r * NearbyRobots::kRoom ..]
   std::vector<std::uint32_t> nearby_count_;
   std::vector<std::uint64_t> nearby_version_;
-  // heard_[sender * count + receiver], row by sender as a broadcast reads it; empty above
-  // kMaxHeardMatrixRobots robots.
-  std::vector<GenomeId> heard_;
 };
 
 }  // namespace medea

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "common/byte_stream.h"
+#include "engine/list_restore.h"
 
 namespace medea {
 namespace {
@@ -98,9 +99,10 @@ void TransferQueue(Io& io, EventQueue& queue) {
   }
 }
 
+// ListRestore is used when reading only (restore is null when writing).
 template <typename Io>
 void TransferList(Io& io, GenomeList& list, std::uint32_t weight_count,
-                  std::vector<double>& weights) {
+                  std::vector<double>& weights, ListRestore* restore) {
   std::uint64_t size = list.size();
   io.Value(size);
   if constexpr (Io::kReading) {
@@ -120,9 +122,11 @@ void TransferList(Io& io, GenomeList& list, std::uint32_t weight_count,
     io.Value(copy.sigma);
     io.Value(copy.depth);
     for (double& w : weights) io.Value(w);
-    // A list holds each id once and never more than its cap: Offer refuses anything else.
+    // A list holds each id once and never more than its cap: Add refuses anything else.
     if constexpr (Io::kReading) {
-      if (!list.Offer(copy, weights) && io.error.empty()) io.error = "snapshot list is invalid";
+      if (!restore->Add(list, copy, weights) && io.error.empty()) {
+        io.error = "snapshot list is invalid";
+      }
     }
   }
 }
@@ -163,7 +167,12 @@ void TransferRobots(Io& io, RobotTable& r) {
   for (RandomStream& s : r.selection_rng) TransferStream(io, s);
   for (RandomStream& s : r.mutation_rng) TransferStream(io, s);
   std::vector<double> weights;
-  for (GenomeList& list : r.lists) TransferList(io, list, r.weight_count, weights);
+  if constexpr (Io::kReading) {
+    ListRestore restore(r);
+    for (GenomeList& list : r.lists) TransferList(io, list, r.weight_count, weights, &restore);
+  } else {
+    for (GenomeList& list : r.lists) TransferList(io, list, r.weight_count, weights, nullptr);
+  }
 }
 
 // Written only in a (1+1) run (its table is sized by the world on both sides), so that mEDEA

@@ -1,0 +1,53 @@
+// GenomeStore: the weights of the genomes that genome lists refer to, each kept once.
+//
+// A genome's weights never change once it is born, so every list that received it can refer to
+// one copy instead of holding its own. The copy is made when the sender first hands the genome
+// on; the sender keeps one reference to it while it carries that genome, and each list entry
+// holds one more. A slot is freed when its last reference goes and is reused by the next Add
+// (last freed, first reused), so the store holds at most one slot per robot plus one per
+// distinct genome that lists still refer to. Which slot a genome gets changes nothing a run
+// computes: slots never reach the log, the digest or a snapshot.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace medea {
+
+using GenomeSlot = std::uint32_t;
+inline constexpr GenomeSlot kNoSlot = ~GenomeSlot{0};
+
+class GenomeStore {
+ public:
+  // REQUIRES: weight_count > 0. Drops every slot.
+  void Configure(std::uint32_t weight_count);
+
+  // Copies weights into a free slot, which the caller holds one reference to.
+  // REQUIRES: weights.size() == weight_count.
+  GenomeSlot Add(std::span<const double> weights);
+  void Retain(GenomeSlot slot);
+  // Drops one reference; the slot is free once none is left.
+  void Release(GenomeSlot slot);
+
+  // Valid until the next Add (which may move the storage).
+  std::span<const double> Weights(GenomeSlot slot) const {
+    return {weights_.data() + std::size_t{slot} * weight_count_, weight_count_};
+  }
+  std::uint32_t References(GenomeSlot slot) const { return references_[slot]; }
+
+  std::uint32_t weight_count() const { return weight_count_; }
+  std::size_t live() const { return references_.size() - free_.size(); }
+  std::size_t slots() const { return references_.size(); }
+  // Heap bytes held, counting reserved capacity.
+  std::size_t bytes() const;
+
+ private:
+  std::uint32_t weight_count_ = 0;
+  std::vector<double> weights_;             // slot s at [s * weight_count_ ..]
+  std::vector<std::uint32_t> references_;   // 0 for a free slot
+  std::vector<GenomeSlot> free_;            // free slots, the last freed at the back
+};
+
+}  // namespace medea
