@@ -29,6 +29,7 @@ medea_test(engine_tests
   SOURCES
     event_queue_test.cpp
     genome_list_test.cpp
+    genome_sharing_test.cpp
     controller_test.cpp
     motion_property_test.cpp
     sensors_test.cpp

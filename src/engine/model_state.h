@@ -26,8 +26,10 @@ struct ModelState {
   bool done = false;
   EventQueue queue;                  // every event scheduled and not yet handled
   std::uint32_t global_sequence = 0;  // sequence counter of global events
-  // Two columns of the table are not state: heading_cos and heading_sin follow heading
-  // (RobotTable::SetHeading), and outputs hold the step under way only.
+  // Some columns of the table are not state: heading_cos and heading_sin follow heading
+  // (RobotTable::SetHeading), outputs hold the step under way only, and shared_slot and
+  // shared_genome only say where a robot's genome is copied in the genome store, whose
+  // contents are the lists' weights.
   RobotTable robots;
   OnePlusOneTable one_plus_one;  // the (1+1) algorithms only: empty in a mEDEA run
   FoodField food;
