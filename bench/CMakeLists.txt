@@ -28,3 +28,8 @@ add_executable(bench_one_plus_one bench_one_plus_one.cpp)
 medea_target_defaults(bench_one_plus_one)
 target_compile_definitions(bench_one_plus_one PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_one_plus_one PRIVATE medea_engine medea_scenario)
+
+add_executable(bench_lists bench_lists.cpp)
+medea_target_defaults(bench_lists)
+target_compile_definitions(bench_lists PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_lists PRIVATE medea_engine medea_scenario)
