@@ -27,6 +27,8 @@ TEST_CASE("the first reception of a genome id is kept", "[genome_list]") {
   CHECK(list.weights(0)[2] == 0.3);
   CHECK(store.References(a) == 2);
   CHECK(store.References(b) == 1);  // the refused offer took no reference
+  CHECK_FALSE(list.Contains(kNoGenome));
+  CHECK_FALSE(list.Offer({kNoGenome, 1, 0.2, 3}, b));
 }
 
 TEST_CASE("a capped list refuses new genomes once full", "[genome_list]") {

@@ -24,7 +24,7 @@ std::size_t GenomeList::Home(GenomeId id) const {
 }
 
 bool GenomeList::Contains(GenomeId id) const {
-  if (table_.empty()) return false;
+  if (table_.empty() || id == kNoGenome) return false;  // kNoGenome marks the empty places
   const std::size_t mask = table_.size() - 1;
   for (std::size_t i = Home(id);; i = (i + 1) & mask) {
     if (table_[i] == id) return true;
