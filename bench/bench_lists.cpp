@@ -39,11 +39,14 @@ ListSizes Measure(const RobotTable& robots) {
   }
   s.store_bytes = robots.genomes->bytes();
   s.live_genomes = robots.genomes->live();
-  const std::size_t per_entry = sizeof(GenomeId) + sizeof(GenomeCopy) + 8 * std::size_t{robots.weight_count};
+  const std::size_t per_entry =
+      sizeof(GenomeId) + sizeof(GenomeCopy) + 8 * std::size_t{robots.weight_count};
   // Each list: three vectors (ids, entries, weights) and two counts.
   const std::size_t list_object = 3 * sizeof(std::vector<double>) + 8;
   s.copying_bytes = s.entries * per_entry + robots.count * list_object;
-  if (robots.count <= 2048) s.copying_bytes += std::size_t{robots.count} * robots.count * sizeof(GenomeId);
+  if (robots.count <= 2048) {
+    s.copying_bytes += std::size_t{robots.count} * robots.count * sizeof(GenomeId);
+  }
   return s;
 }
 
@@ -59,7 +62,7 @@ int main(int argc, char** argv) {
     if (flag == "--robots") overrides.push_back("robots.count=" + value);
     else if (flag == "--width") overrides.push_back("world.width=" + value);
     else if (flag == "--height") overrides.push_back("world.height=" + value);
-    else if (flag == "--generations") generations = static_cast<std::uint32_t>(std::atoi(value.c_str()));
+    else if (flag == "--generations") generations = static_cast<std::uint32_t>(std::stoul(value));
     else if (flag == "--seed") seed = std::strtoull(value.c_str(), nullptr, 10);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());

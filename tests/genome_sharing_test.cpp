@@ -67,8 +67,9 @@ TEST_CASE("every list entry refers to the weights its genome was born with", "[g
   bool replaced_sender_seen = false;
   // At the middle and near the end of each lifetime's span of time.
   for (std::uint32_t g = 1; g <= spec.generations; ++g) {
-    for (const std::int64_t step : {std::int64_t{spec.lifetime} / 2, std::int64_t{spec.lifetime} - 1}) {
-      REQUIRE(sim->RunUntil(StepsToTime(std::int64_t{spec.lifetime} * (g - 1) + step)));
+    const std::int64_t lifetime = spec.lifetime;
+    for (const std::int64_t step : {lifetime / 2, lifetime - 1}) {
+      REQUIRE(sim->RunUntil(StepsToTime(lifetime * (g - 1) + step)));
       const RobotTable& robots = sim->robots();
       const std::map<GenomeId, std::vector<double>> born = BirthWeights(sink.events);
       for (const GenomeList& list : robots.lists) {

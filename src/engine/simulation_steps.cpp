@@ -261,7 +261,8 @@ void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
       RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
   double sigma = state_.robots.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
   sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
-  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, state_.robots.ShareGenome(sender));
+  const GenomeSlot weights = state_.robots.ShareGenome(sender);  // copied once per genome
+  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, weights);
   Emit(ReceptionEvent{time, receiver, sender, id, sigma});
 }
 
