@@ -117,18 +117,21 @@ run run scenarios/two_suns.toml --generations 4294967296 --out "$tmp/gen32"
 check "--generations 2^32 exits 2" code_is 2
 check "--generations 2^32 is named" stderr_has "--generations: expected an integer from 0 to 4294967295"
 
-# A large arena inside the documented range (world.width and height up to 1e6): refused with
-# one line before anything is written, never a crash after a directory that looks complete.
-for side in 300000 700000 1000000; do
+# A large arena inside the documented range (world.width and height up to 1e6) runs: the area
+# covered is kept per lifetime, not over the arena, so nothing grows with the arena but the grids.
+for side in 300000 1000000; do
   run run scenarios/two_suns.toml -q --generations 1 --set robots.count=4 \
       --set world.width=$side --set world.height=$side --out "$tmp/arena$side"
-  check "a $side x $side arena exits 2" code_is 2
-  check "a $side x $side arena says why" stderr_has "cells of 4 x 4 px for the area covered"
-  check "a $side x $side arena writes nothing" test ! -e "$tmp/arena$side"
+  check "a $side x $side arena runs" code_is 0
+  check "a $side x $side arena writes its outcome" test -s "$tmp/arena$side/outcome.csv"
+  run verify "$tmp/arena$side/run.mlog"
+  check "a $side x $side arena's log verifies" code_is 0
 done
 run run scenarios/commons.toml -q --generations 1 --set medea.lifetime=2 \
     --set world.width=700000 --set world.height=700000 --out "$tmp/commons700k"
-check "commons at 700000 x 700000 exits 2" code_is 2
+check "commons at 700000 x 700000 runs" code_is 0
+run verify "$tmp/commons700k/run.mlog"
+check "commons at 700000 x 700000 verifies" code_is 0
 
 # The event log and the replayer: run.mlog, dump, verify, diff (docs/replay.md).
 check "a run writes run.mlog by default" test -s "$tmp/ok/run.mlog"
