@@ -7,6 +7,7 @@
 
 #include "engine/simulation.h"
 #include "test_scenarios.h"
+#include "test_simulation.h"
 
 using namespace medea;
 
@@ -20,21 +21,15 @@ struct PosedRun {
 
 PosedRun RunWithPoses(const ScenarioSpec& spec, std::uint32_t pose_every,
                       std::uint64_t seed = 5) {
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
   VectorSink sink;
-  RunOptions options;
-  options.seed = seed;
-  options.pose_every = pose_every;
-  auto sim = Simulation::Create(std::move(world.value()), options, &sink);
-  REQUIRE(sim.ok());
-  (*sim)->Run();
+  std::unique_ptr<Simulation> sim = testing::StartSimulation(spec, seed, &sink, pose_every);
+  sim->Run();
   PosedRun run;
   for (const Event& e : sink.events) {
     if (const auto* p = std::get_if<PoseEvent>(&e)) run.poses.push_back(*p);
   }
-  run.final_positions = (*sim)->robots().position;
-  run.end = (*sim)->now();
+  run.final_positions = sim->robots().position;
+  run.end = sim->now();
   return run;
 }
 

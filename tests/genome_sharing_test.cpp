@@ -9,19 +9,14 @@
 
 #include "engine/simulation.h"
 #include "test_scenarios.h"
+#include "test_simulation.h"
 
 using namespace medea;
 
 namespace {
 
 std::unique_ptr<Simulation> Start(const ScenarioSpec& spec, EventSink* sink) {
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
-  RunOptions options;
-  options.seed = 5;
-  auto sim = Simulation::Create(std::move(world.value()), options, sink);
-  REQUIRE(sim.ok());
-  return std::move(sim.value());
+  return testing::StartSimulation(spec, 5, sink);
 }
 
 // The weights of every genome born so far, from the run's birth events.

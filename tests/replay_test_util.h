@@ -15,6 +15,7 @@
 #include "events/log_writer.h"
 #include "scenario/scenario_text.h"
 #include "test_scenarios.h"
+#include "test_simulation.h"
 
 namespace medea::testing {
 
@@ -38,15 +39,8 @@ inline LogHeader RunHeader(const ScenarioSpec& spec, std::uint64_t seed,
 
 inline std::vector<Event> RunEvents(const ScenarioSpec& spec, std::uint64_t seed,
                                     std::uint32_t pose_every = 0) {
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
   VectorSink sink;
-  RunOptions options;
-  options.seed = seed;
-  options.pose_every = pose_every;
-  auto sim = Simulation::Create(std::move(world.value()), options, &sink);
-  REQUIRE(sim.ok());
-  (*sim)->Run();
+  StartSimulation(spec, seed, &sink, pose_every)->Run();
   return std::move(sink.events);
 }
 

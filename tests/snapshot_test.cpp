@@ -11,6 +11,7 @@
 #include "engine/simulation.h"
 #include "engine/state_codec.h"
 #include "test_scenarios.h"
+#include "test_simulation.h"
 
 using namespace medea;
 
@@ -47,13 +48,7 @@ std::vector<Scenario> Scenarios() {
 }
 
 std::unique_ptr<Simulation> Start(const ScenarioSpec& spec, EventSink* sink) {
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
-  RunOptions options;
-  options.seed = 11;
-  auto sim = Simulation::Create(std::move(world.value()), options, sink);
-  REQUIRE(sim.ok());
-  return std::move(sim.value());
+  return testing::StartSimulation(spec, 11, sink);
 }
 
 std::unique_ptr<Simulation> Restored(const ScenarioSpec& spec, EventSink* sink,
