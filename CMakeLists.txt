@@ -28,6 +28,9 @@ option(MEDEA_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_BENCH "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MEDEA_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(MEDEA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# Off for a build whose every link would repeat the libraries' code generation for nothing: the
+# cross-build check's clang build, which is there for its compiler, not for its speed.
+option(MEDEA_LTO "Link-time optimisation in optimised builds" ON)
 # For the cross-build check: sensing runs its 4-lane kernel even on a CPU with AVX2 or AVX-512,
 # so that the kernels are compared end to end (they must write identical logs).
 option(MEDEA_SENSING_4_LANES_ONLY "Never pick a wider (AVX2, AVX-512) sensing kernel" OFF)
@@ -46,7 +49,7 @@ if(MEDEA_BUILD_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-if(MEDEA_IPO_SUPPORTED AND NOT MEDEA_SANITIZE AND NOT MEDEA_BUILD_FUZZ
+if(MEDEA_LTO AND MEDEA_IPO_SUPPORTED AND NOT MEDEA_SANITIZE AND NOT MEDEA_BUILD_FUZZ
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     include(cmake/clang_lto_linker.cmake)

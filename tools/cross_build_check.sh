@@ -40,8 +40,10 @@ gcc_side() { MEDEA_SENSING_KERNEL=4 "$@"; }
 gcc_side "$gcc_medea" --version | grep -q "sensing kernel: 4 lanes" ||
   { echo "FAILED: cross-build: $gcc_medea does not run the 4-lane kernel" >&2; exit 1; }
 echo "== cross-build check: clang -O3 -march=native"
+# Without LTO: with it, each of the test programs would generate the libraries' code again at
+# link time; the gcc Release build, checked against the same golden files, covers LTO.
 build "$root/clang-O3-native" clang clang++ all -DCMAKE_BUILD_TYPE=Release -DMEDEA_BUILD_TESTS=ON \
-  -DCMAKE_CXX_FLAGS=-march=native
+  -DCMAKE_CXX_FLAGS=-march=native -DMEDEA_LTO=OFF
 
 status=0
 # Each build against golden/ (logs, dumps, digests, verify, frozen logs) ...
