@@ -72,7 +72,13 @@ tests/slurm/run_slurm_test.sh build/cli/medea
 stage "build (gcc, AddressSanitizer + UndefinedBehaviorSanitizer)"
 tools/build.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DMEDEA_SANITIZE=address,undefined -DMEDEA_BUILD_BENCH=OFF
 stage "tests under sanitizers"
-ctest --test-dir build-asan --output-on-failure -j "$jobs"
+# The [behaviour] tests check a model's outcome over many generations (a swarm survives, most
+# robots stay active): they run on the two other builds; under the sanitizers they would only
+# repeat, far slower, code that the other tests already run there.
+# (Catch2 2's --list-* exits with the number of tests listed, hence the "|| true".)
+behaviour=$(for t in build-asan/tests/*_tests; do "$t" --list-test-names-only "[behaviour]" || true
+  done | { grep -v '^$' || true; } | sed 's/[][\.*^$()+?{}|]/\\&/g' | paste -sd '|')
+ctest --test-dir build-asan --output-on-failure -j "$jobs" ${behaviour:+-E "^($behaviour)\$"}
 # The scripts each run one medea at a time and use their own temporary directories, so two
 # groups run side by side on the two cores.
 side_by_side \
