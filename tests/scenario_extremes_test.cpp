@@ -160,7 +160,7 @@ TEST_CASE("the largest documented arena runs a generation in memory that follows
   for (const std::string& base : {kBases[0], kBases[1]}) {
     INFO(base);
     Result<ScenarioSpec> spec = LoadScenarioFile(
-        base, {"robots.count=4", "world.width=1000000", "world.height=1000000", "medea.lifetime=200",
+        base, {"robots.count=4", "world.width=1000000", "world.height=1000000", "medea.lifetime=20",
                "run.generations=1"});
     REQUIRE(spec.ok());
     Result<World> world = World::Compile(*spec);
@@ -168,15 +168,15 @@ TEST_CASE("the largest documented arena runs a generation in memory that follows
     Result<std::unique_ptr<Simulation>> sim = Simulation::Create(std::move(world.value()), {}, nullptr);
     REQUIRE(sim.ok());
     (*sim)->Run();
-    CHECK((*sim)->now() == StepsToTime(200));
+    CHECK((*sim)->now() == StepsToTime(20));
     const CoverageMap& coverage = (*sim)->coverage();
     CHECK(coverage.total_cells() == 62500000000ULL);
     for (RobotId r = 0; r < 4; ++r) {
       // At most one new cell per step (one visit each), and the set's table sized by what it
       // holds, not by the arena's 6.25e10 cells.
       CHECK(coverage.visited(r) >= 1);
-      CHECK(coverage.visited(r) <= 201);
-      CHECK(coverage.cells(r).capacity() <= 512);
+      CHECK(coverage.visited(r) <= 21);
+      CHECK(coverage.cells(r).capacity() <= 64);
     }
   }
   // The grids over the arena have bounded cells (MinGridCell): no memory grows with the area

@@ -119,8 +119,9 @@ check "--generations 2^32 is named" stderr_has "--generations: expected an integ
 
 # A large arena inside the documented range (world.width and height up to 1e6) runs: the area
 # covered is kept per lifetime, not over the arena, so nothing grows with the arena but the grids.
+# Short lifetimes: every step still clears grids of about 4e6 cells, slow under the sanitizers.
 for side in 300000 1000000; do
-  run run scenarios/two_suns.toml -q --generations 1 --set robots.count=4 \
+  run run scenarios/two_suns.toml -q --generations 1 --set robots.count=4 --set medea.lifetime=20 \
       --set world.width=$side --set world.height=$side --out "$tmp/arena$side"
   check "a $side x $side arena runs" code_is 0
   check "a $side x $side arena writes its outcome" test -s "$tmp/arena$side/outcome.csv"
