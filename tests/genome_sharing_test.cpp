@@ -91,18 +91,13 @@ TEST_CASE("a restored run keeps one copy per genome its lists hold", "[genome_st
   std::unique_ptr<Simulation> original = Start(spec, nullptr);
   REQUIRE(original->RunThroughCheckpoint(StepsToTime(spec.lifetime + spec.lifetime / 2)));
   const std::vector<std::uint8_t> state = original->SaveState();
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
-  RunOptions options;
-  options.seed = 5;
-  auto restored = Simulation::Restore(std::move(world.value()), options, nullptr, state);
-  REQUIRE(restored.ok());
-  const RobotTable& robots = (*restored)->robots();
+  std::unique_ptr<Simulation> restored = testing::RestoreSimulation(spec, 5, nullptr, state);
+  const RobotTable& robots = restored->robots();
   REQUIRE(DistinctListGenomes(robots) > 0);
   CHECK(robots.genomes->live() == DistinctListGenomes(robots));
   CheckReferences(robots);
-  CHECK((*restored)->StateDigest() == original->StateDigest());
+  CHECK(restored->StateDigest() == original->StateDigest());
   original->Run();
-  (*restored)->Run();
-  CHECK((*restored)->StateDigest() == original->StateDigest());
+  restored->Run();
+  CHECK(restored->StateDigest() == original->StateDigest());
 }

@@ -53,13 +53,7 @@ std::unique_ptr<Simulation> Start(const ScenarioSpec& spec, EventSink* sink) {
 
 std::unique_ptr<Simulation> Restored(const ScenarioSpec& spec, EventSink* sink,
                                      const std::vector<std::uint8_t>& state) {
-  Result<World> world = World::Compile(spec);
-  REQUIRE(world.ok());
-  RunOptions options;
-  options.seed = 11;
-  auto sim = Simulation::Restore(std::move(world.value()), options, sink, state);
-  REQUIRE(sim.ok());
-  return std::move(sim.value());
+  return testing::RestoreSimulation(spec, 11, sink, state);
 }
 
 // The state of sim as version 1 of the encoding wrote it: the same bytes up to the visited
