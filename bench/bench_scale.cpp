@@ -5,8 +5,12 @@
 // robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
 // resident memory and the bytes per robot above what the process held before the run.
 //
-//   build/bench/bench_scale [--sizes 100,1000,10000,100000] [--generations G] [--seed S]
-//                           [--min-cpu SECONDS]
+// --sparse runs sparse arenas instead, each a square far larger than its swarm needs (4 robots
+// in 1e6 x 1e6 px, 100 in 1e5 x 1e5, 1,000 and 10,000 in 1e6 x 1e6), where a cost that follows
+// the arena's cells rather than the robots would show.
+//
+//   build/bench/bench_scale [--sizes 100,1000,10000,100000 | --sparse] [--generations G]
+//                           [--seed S] [--min-cpu SECONDS]
 //
 // A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
 // to it, and its fastest run is printed (small sizes are otherwise too short to time).
@@ -45,23 +49,42 @@ std::vector<std::uint32_t> ParseSizes(const std::string& text) {
   return sizes;
 }
 
+// One run's robots and arena (px).
+struct Case {
+  std::uint32_t robots;
+  double width, height;
+};
+
 struct Options {
   std::vector<std::uint32_t> sizes = {100, 1000, 10000, 100000};
+  bool sparse = false;
   std::uint32_t generations = 3;
   std::uint64_t seed = 1;
   double min_cpu = 1.0;
 };
 
-// Runs one size and prints its row; called in a child process.
-void RunSize(std::uint32_t robots, const Options& o) {
-  const double scale = std::sqrt(robots / 100.0);
-  ScenarioSpec spec = bench::LoadShippedScenario("two_suns", {});
-  const double base_width = spec.width;
-  const double base_height = spec.height;
-  spec = bench::LoadShippedScenario(
+// The shipped arena scaled by sqrt(robots / 100) on each side, for each size.
+std::vector<Case> ConstantDensityCases(const std::vector<std::uint32_t>& sizes) {
+  const ScenarioSpec shipped = bench::LoadShippedScenario("two_suns", {});
+  std::vector<Case> cases;
+  for (std::uint32_t robots : sizes) {
+    const double scale = std::sqrt(robots / 100.0);
+    cases.push_back({robots, shipped.width * scale, shipped.height * scale});
+  }
+  return cases;
+}
+
+std::vector<Case> SparseCases() {
+  return {{4, 1e6, 1e6}, {100, 1e5, 1e5}, {1000, 1e6, 1e6}, {10000, 1e6, 1e6}};
+}
+
+// Runs one case and prints its row; called in a child process.
+void RunCase(const Case& c, const Options& o) {
+  const std::uint32_t robots = c.robots;
+  ScenarioSpec spec = bench::LoadShippedScenario(
       "two_suns", {"robots.count=" + std::to_string(robots),
-                   "world.width=" + std::to_string(base_width * scale),
-                   "world.height=" + std::to_string(base_height * scale),
+                   "world.width=" + std::to_string(c.width),
+                   "world.height=" + std::to_string(c.height),
                    "run.generations=" + std::to_string(o.generations)});
   // The suns keep their places relative to the walls: 50 px in from east and west, mid-height.
   spec.sun_positions = {{spec.width - 50.0, spec.height / 2}, {50.0, spec.height / 2}};
@@ -87,8 +110,17 @@ void RunSize(std::uint32_t robots, const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
+    if (flag == "--sparse") {
+      o.sparse = true;
+      --i;  // a flag without a value
+      continue;
+    }
+    if (i + 1 == argc) {
+      std::fprintf(stderr, "%s needs a value\n", flag.c_str());
+      return 2;
+    }
     const char* value = argv[i + 1];
     if (flag == "--sizes") o.sizes = ParseSizes(value);
     else if (flag == "--generations") o.generations = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
@@ -100,23 +132,24 @@ int main(int argc, char** argv) {
     }
   }
   bench::ChooseSensingKernel();
-  std::printf("two_suns at constant density: %u generations, seed %llu, no sink, one core\n",
-              o.generations, static_cast<unsigned long long>(o.seed));
+  std::printf("two_suns %s: %u generations, seed %llu, no sink, one core\n",
+              o.sparse ? "in sparse arenas" : "at constant density", o.generations,
+              static_cast<unsigned long long>(o.seed));
   std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    runs  "
               "final digest\n");
   std::printf("                                             (CPU)      (wall)     (MB)      robot\n");
   std::fflush(stdout);
-  for (std::uint32_t robots : o.sizes) {
+  for (const Case& c : o.sparse ? SparseCases() : ConstantDensityCases(o.sizes)) {
     const pid_t child = fork();
     if (child == 0) {
-      RunSize(robots, o);
+      RunCase(c, o);
       std::fflush(stdout);
       _exit(0);
     }
     int status = 0;
     if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
         WEXITSTATUS(status) != 0) {
-      std::fprintf(stderr, "the run of %u robots failed\n", robots);
+      std::fprintf(stderr, "the run of %u robots failed\n", c.robots);
       return 1;
     }
   }
