@@ -7,11 +7,23 @@
 
 namespace medea {
 
+namespace {
+
+// At most this many cells per item, and this many in any case (16 KB of cell offsets): past
+// them the cells grow, so that few items in a vast arena do not take a table over all of it.
+constexpr double kCellsPerItem = 16;
+constexpr double kCellsAlways = 4096;
+
+}  // namespace
+
 void FoodField::Build(double width, double height, double cell_size, std::vector<Vec2> positions) {
   MEDEA_CHECK(cell_size > 0);
   positions_ = std::move(positions);
-  layout_ = GridLayout::Cover(width, height, cell_size);
   const std::size_t n = positions_.size();
+  // Any cell size gives the same answers (the queries break ties by item id and sort their
+  // lists), only faster or slower.
+  const double most_cells = kCellsPerItem * static_cast<double>(n) + kCellsAlways;
+  layout_ = GridLayout::Cover(width, height, std::max(cell_size, std::sqrt(width * height / most_cells)));
   cell_start_.assign(layout_.CellCount() + 1, 0);
   std::vector<std::uint32_t> cell_of(n);
   for (std::size_t i = 0; i < n; ++i) {

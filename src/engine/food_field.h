@@ -20,7 +20,8 @@ inline constexpr FoodId kNoFood = ~FoodId{0};
 
 class FoodField {
  public:
-  // REQUIRES: cell_size > 0; every position inside [0, width] x [0, height].
+  // Cells of cell_size, or larger when the items are few for the arena (the cells stay within
+  // a few per item). REQUIRES: cell_size > 0; every position inside [0, width] x [0, height].
   void Build(double width, double height, double cell_size, std::vector<Vec2> positions);
 
   std::uint32_t size() const { return static_cast<std::uint32_t>(positions_.size()); }

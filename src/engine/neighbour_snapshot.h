@@ -3,11 +3,20 @@
 //
 // Sorting by cell index (row-major) makes the cells of one grid row contiguous, so a query is a
 // few linear scans over packed x and y arrays instead of a walk through per-cell lists and
-// scattered robot records. Rebuilding is a counting sort, O(robots + cells). The order within a
-// cell is by robot id, so the snapshot is a pure function of the positions; callers still use
-// results order-independently.
+// scattered robot records. The order within a cell is by robot id, so the snapshot, and the
+// runs a query visits, are a pure function of the positions.
+//
+// Two indexes find a row's run, chosen once by how many cells the arena has per robot; both
+// give the same runs in the same order, so the choice changes no result:
+//  - dense: a table of each cell's first slot, rebuilt by a counting sort, O(robots + cells),
+//    and read with two loads per row;
+//  - sparse (an arena with far more cells than robots, where a pass over every cell would
+//    cost more than the robots' work): each slot's cell key, sorted, and a binary search per
+//    row end, so that a rebuild costs O(robots) (the order of the last rebuild is nearly
+//    sorted: a robot seldom changes cell between two) and a query O(log robots) per row.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,16 +34,20 @@ class NeighbourSnapshot {
 
   // Calls visit(begin, end) for index ranges into xs()/ys()/ids() that together hold every
   // robot whose centre lies within `radius` of p (and more: callers filter by distance): one
-  // run per grid row of the square of half-side radius around p. (Clipping each row to the
-  // circle's extent would shorten the runs a little, but its per-row square root and branches
-  // cost more than the filter spends on the extra candidates.)
+  // run per non-empty grid row of the square of half-side radius around p, in row order.
+  // (Clipping each row to the circle's extent would shorten the runs a little, but its per-row
+  // square root and branches cost more than the filter spends on the extra candidates.)
   template <typename Visit>
   void ForEachRunAround(Vec2 p, double radius, Visit&& visit) const {
     const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
     const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
+    if (sparse_) {
+      ForEachSparseRun(x0, x1, y0, y1, visit);
+      return;
+    }
     for (int cy = y0; cy <= y1; ++cy) {
-      const std::uint32_t begin = cell_start_[static_cast<std::size_t>(cy * layout_.nx + x0)];
-      const std::uint32_t end = cell_start_[static_cast<std::size_t>(cy * layout_.nx + x1 + 1)];
+      const std::uint32_t begin = cell_start_[CellKey(x0, cy)];
+      const std::uint32_t end = cell_start_[CellKey(x1, cy) + 1];
       if (begin < end) visit(begin, end);
     }
   }
@@ -52,14 +65,45 @@ class NeighbourSnapshot {
   const RobotId* ids() const { return ids_.data(); }
   // The index of robot r in xs()/ys()/ids().
   std::uint32_t slot_of(RobotId r) const { return slot_of_[r]; }
+  // Whether the sparse index is in use (for tests and benchmarks; results do not depend on it).
+  bool sparse() const { return sparse_; }
 
  private:
   int CellX(double x) const { return layout_.CellX(x); }
   int CellY(double y) const { return layout_.CellY(y); }
+  // Row-major; below 2^32, since grids have at most about 4e6 cells (MinGridCell).
+  std::uint32_t CellKey(int cx, int cy) const {
+    return static_cast<std::uint32_t>(cy) * static_cast<std::uint32_t>(layout_.nx) +
+           static_cast<std::uint32_t>(cx);
+  }
+  void RebuildDense(const std::vector<Vec2>& positions);
+  void RebuildSparse(const std::vector<Vec2>& positions);
+  void Place(std::uint32_t slot, RobotId r, Vec2 p);
+
+  // The sparse index's runs, found in slot_key_: first the slots of the whole square's key
+  // range, then each row's within them (usually a handful of slots, often only the robot's own).
+  template <typename Visit>
+  void ForEachSparseRun(int x0, int x1, int y0, int y1, Visit& visit) const {
+    const std::uint32_t* keys = slot_key_.data();
+    const std::uint32_t* lo = std::lower_bound(keys, keys + slot_key_.size(), CellKey(x0, y0));
+    const std::uint32_t* hi = std::upper_bound(lo, keys + slot_key_.size(), CellKey(x1, y1));
+    for (int cy = y0; cy <= y1 && lo < hi; ++cy) {
+      const std::uint32_t* begin = std::lower_bound(lo, hi, CellKey(x0, cy));
+      const std::uint32_t* end = std::upper_bound(begin, hi, CellKey(x1, cy));
+      if (begin < end) {
+        visit(static_cast<std::uint32_t>(begin - keys), static_cast<std::uint32_t>(end - keys));
+      }
+      lo = end;
+    }
+  }
 
   GridLayout layout_;
-  std::vector<std::uint32_t> cell_start_;  // nx * ny + 1 offsets
-  std::vector<std::uint32_t> cell_of_;     // per robot, scratch
+  bool sparse_ = false;
+  std::vector<std::uint32_t> cell_start_;  // dense: nx * ny + 1 offsets
+  std::vector<std::uint32_t> cell_of_;     // dense: per robot, scratch
+  std::vector<std::uint32_t> slot_key_;    // sparse: per slot, its cell's key (sorted)
+  // sparse: per slot, (cell key << 32) | robot id, in the order of the last rebuild
+  std::vector<std::uint64_t> order_;
   std::vector<double> xs_;
   std::vector<double> ys_;
   std::vector<RobotId> ids_;

@@ -1,54 +1,79 @@
 #include "engine/spatial_grid.h"
 
+#include <bit>
+
 #include "common/check.h"
 
 namespace medea {
 
+namespace {
+
+// One bucket per cell up to this many cells per robot (and this many in any case, 16 KB); past
+// it, hashed buckets, at least this many per robot, so that a bucket seldom holds another
+// cell's robot.
+constexpr std::uint64_t kCellsPerRobotUnhashed = 16;
+constexpr std::uint64_t kCellsUnhashed = 4096;
+constexpr std::uint64_t kBucketsPerRobot = 4;
+constexpr std::uint64_t kGoldenRatio64 = 0x9E3779B97F4A7C15;  // 2^64 / golden ratio, odd
+
+}  // namespace
+
 void SpatialGrid::Reset(double width, double height, double cell_size, std::uint32_t robot_count) {
   MEDEA_CHECK(cell_size > 0);
   layout_ = GridLayout::Cover(width, height, cell_size);
-  head_.assign(layout_.CellCount(), kNone);
+  const std::uint64_t cells = layout_.CellCount();
+  if (cells > kCellsPerRobotUnhashed * robot_count + kCellsUnhashed) {
+    // At least 2 (a shift below 64), and fewer than the cells.
+    const std::uint64_t buckets = std::bit_ceil(kBucketsPerRobot * robot_count + 2);
+    bucket_multiplier_ = kGoldenRatio64;
+    bucket_shift_ = 64 - std::countr_zero(buckets);
+    head_.assign(buckets, kNone);
+  } else {
+    bucket_multiplier_ = 1;
+    bucket_shift_ = 0;
+    head_.assign(cells, kNone);
+  }
   next_.assign(robot_count, kNone);
   prev_.assign(robot_count, kNone);
-  cell_of_robot_.assign(robot_count, kNoCell);
+  bucket_of_robot_.assign(robot_count, kNoBucket);
   position_.assign(robot_count, Vec2{});
 }
 
 void SpatialGrid::Insert(RobotId robot, Vec2 p) {
-  MEDEA_CHECK(cell_of_robot_[robot] == kNoCell);
+  MEDEA_CHECK(bucket_of_robot_[robot] == kNoBucket);
   position_[robot] = p;
-  Link(robot, CellOf(p));
+  Link(robot, BucketOf(p));
 }
 
 void SpatialGrid::Move(RobotId robot, Vec2 p) {
-  const std::uint32_t old_cell = cell_of_robot_[robot];
-  MEDEA_CHECK(old_cell != kNoCell);
+  const std::uint32_t old_bucket = bucket_of_robot_[robot];
+  MEDEA_CHECK(old_bucket != kNoBucket);
   position_[robot] = p;
-  const std::uint32_t cell = CellOf(p);
-  if (cell == old_cell) return;
+  const std::uint32_t bucket = BucketOf(p);
+  if (bucket == old_bucket) return;
   Unlink(robot);
-  Link(robot, cell);
+  Link(robot, bucket);
 }
 
-void SpatialGrid::Link(RobotId robot, std::uint32_t cell) {
-  const RobotId first = head_[cell];
+void SpatialGrid::Link(RobotId robot, std::uint32_t bucket) {
+  const RobotId first = head_[bucket];
   next_[robot] = first;
   prev_[robot] = kNone;
   if (first != kNone) prev_[first] = robot;
-  head_[cell] = robot;
-  cell_of_robot_[robot] = cell;
+  head_[bucket] = robot;
+  bucket_of_robot_[robot] = bucket;
 }
 
 void SpatialGrid::Unlink(RobotId robot) {
   const RobotId before = prev_[robot];
   const RobotId after = next_[robot];
   if (before == kNone) {
-    head_[cell_of_robot_[robot]] = after;
+    head_[bucket_of_robot_[robot]] = after;
   } else {
     next_[before] = after;
   }
   if (after != kNone) prev_[after] = before;
-  cell_of_robot_[robot] = kNoCell;
+  bucket_of_robot_[robot] = kNoBucket;
 }
 
 }  // namespace medea
