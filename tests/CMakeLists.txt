@@ -45,6 +45,7 @@ medea_test(engine_tests
     one_plus_one_test.cpp
     reality_gap_test.cpp
     final_pose_test.cpp
+    sparse_arena_test.cpp
   LIBS medea_engine medea_scenario medea_replay)
 # sensors_test checks which kernels are offered, which this option restricts.
 if(MEDEA_SENSING_4_LANES_ONLY)

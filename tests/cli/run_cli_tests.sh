@@ -118,8 +118,8 @@ check "--generations 2^32 exits 2" code_is 2
 check "--generations 2^32 is named" stderr_has "--generations: expected an integer from 0 to 4294967295"
 
 # A large arena inside the documented range (world.width and height up to 1e6) runs: the area
-# covered is kept per lifetime, not over the arena, so nothing grows with the arena but the grids.
-# Short lifetimes: every step still clears grids of about 4e6 cells, slow under the sanitizers.
+# covered is kept per lifetime, not over the arena, and the neighbour indexes follow the robots,
+# so nothing grows with the arena but the static grids. (Short lifetimes keep the verifies brief.)
 for side in 300000 1000000; do
   run run scenarios/two_suns.toml -q --generations 1 --set robots.count=4 --set medea.lifetime=20 \
       --set world.width=$side --set world.height=$side --out "$tmp/arena$side"
@@ -128,6 +128,16 @@ for side in 300000 1000000; do
   run verify "$tmp/arena$side/run.mlog"
   check "a $side x $side arena's log verifies" code_is 0
 done
+# A step in a sparse arena costs what its robots cost, not what its cells do: 4,000 steps of 4
+# robots in 1e6 x 1e6 px (one lifetime, so that they all keep moving) take well under a second
+# of CPU, under the sanitizers too (a step that passed over the grids' 4e6 cells made them
+# about 7 s in the Release build).
+sparse_cpu=$( { TIMEFORMAT='%U %S'; time "$medea" run scenarios/two_suns.toml -q --no-log \
+    --generations 1 --set medea.lifetime=4000 --set robots.count=4 --set world.width=1000000 \
+    --set world.height=1000000 --out "$tmp/sparse" > /dev/null 2>&1; } 2>&1 )
+check "a sparse 1e6 x 1e6 arena runs 4,000 steps" test -s "$tmp/sparse/outcome.csv"
+check "a sparse 1e6 x 1e6 arena's 4,000 steps take under 3 s of CPU (user, sys: $sparse_cpu)" \
+  awk -v t="$sparse_cpu" 'BEGIN { split(t, a, " "); exit !(a[1] + a[2] < 3) }'
 run run scenarios/commons.toml -q --generations 1 --set medea.lifetime=2 \
     --set world.width=700000 --set world.height=700000 --out "$tmp/commons700k"
 check "commons at 700000 x 700000 runs" code_is 0
