@@ -38,3 +38,8 @@ add_executable(bench_scale bench_scale.cpp)
 medea_target_defaults(bench_scale)
 target_compile_definitions(bench_scale PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_scale PRIVATE medea_engine medea_scenario)
+
+add_executable(bench_memory bench_memory.cpp)
+medea_target_defaults(bench_memory)
+target_compile_definitions(bench_memory PRIVATE MEDEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_memory PRIVATE medea_engine medea_scenario)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <cstdio>
@@ -70,7 +71,36 @@ struct Timed {
   double robot_steps = 0;
   std::uint32_t final_active = 0;
   std::uint64_t digest = 0;
+  // The genome store's heap at the end of the run: its peak, since its vectors never shrink.
+  std::size_t store_bytes = 0;
 };
+
+// two_suns at the density of the shipped file (100 robots in 1024 x 530 px) with `robots`
+// robots: each side scaled by sqrt(robots / 100), the suns kept 50 px in from the east and west
+// walls at mid-height.
+inline ScenarioSpec TwoSunsAtConstantDensity(std::uint32_t robots, std::uint32_t generations) {
+  const double scale = std::sqrt(robots / 100.0);
+  const ScenarioSpec base = LoadShippedScenario("two_suns", {});
+  ScenarioSpec spec = LoadShippedScenario(
+      "two_suns", {"robots.count=" + std::to_string(robots),
+                   "world.width=" + std::to_string(base.width * scale),
+                   "world.height=" + std::to_string(base.height * scale),
+                   "run.generations=" + std::to_string(generations)});
+  spec.sun_positions = {{spec.width - 50.0, spec.height / 2}, {50.0, spec.height / 2}};
+  return spec;
+}
+
+// A field of /proc/self/status in kB ("VmHWM", "VmRSS"), or 0.
+inline double StatusKb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(field + ":", 0) == 0) {
+      return std::strtod(line.c_str() + field.size() + 1, nullptr);
+    }
+  }
+  return 0;
+}
 
 // Runs spec with seed to its end, into sink (may be null), and times it.
 inline Timed TimeRun(const ScenarioSpec& spec, std::uint64_t seed, EventSink* sink) {
@@ -95,6 +125,7 @@ inline Timed TimeRun(const ScenarioSpec& spec, std::uint64_t seed, EventSink* si
   t.robot_steps = static_cast<double>((*sim)->now()) / kStep * spec.robot_count;
   t.final_active = (*sim)->ActiveCount();
   t.digest = (*sim)->StateDigest();
+  t.store_bytes = (*sim)->robots().genomes->bytes();
   return t;
 }
 

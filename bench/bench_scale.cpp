@@ -3,7 +3,9 @@
 // the same robots per px^2; each size runs the same generations, without a sink, in a child
 // process of its own, so that its peak memory (VmHWM) is its own. Prints per size: the arena,
 // robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
-// resident memory and the bytes per robot above what the process held before the run.
+// resident memory and the bytes per robot above what the process held before the run; of
+// those, the genome store's (the weights genome lists share, at its peak) and the others.
+// `build/bench/bench_memory` breaks the bytes per robot down by component.
 //
 //   build/bench/bench_scale [--sizes 100,1000,10000,100000] [--generations G] [--seed S]
 //                           [--min-cpu SECONDS]
@@ -27,16 +29,6 @@ using namespace medea;
 
 namespace {
 
-// A field of /proc/self/status in kB ("VmHWM", "VmRSS"), or 0.
-double StatusKb(const std::string& field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(field + ":", 0) == 0) return std::strtod(line.c_str() + field.size() + 1, nullptr);
-  }
-  return 0;
-}
-
 std::vector<std::uint32_t> ParseSizes(const std::string& text) {
   std::vector<std::uint32_t> sizes;
   std::stringstream in(text);
@@ -54,18 +46,8 @@ struct Options {
 
 // Runs one size and prints its row; called in a child process.
 void RunSize(std::uint32_t robots, const Options& o) {
-  const double scale = std::sqrt(robots / 100.0);
-  ScenarioSpec spec = bench::LoadShippedScenario("two_suns", {});
-  const double base_width = spec.width;
-  const double base_height = spec.height;
-  spec = bench::LoadShippedScenario(
-      "two_suns", {"robots.count=" + std::to_string(robots),
-                   "world.width=" + std::to_string(base_width * scale),
-                   "world.height=" + std::to_string(base_height * scale),
-                   "run.generations=" + std::to_string(o.generations)});
-  // The suns keep their places relative to the walls: 50 px in from east and west, mid-height.
-  spec.sun_positions = {{spec.width - 50.0, spec.height / 2}, {50.0, spec.height / 2}};
-  const double rss_before_kb = StatusKb("VmRSS");
+  const ScenarioSpec spec = bench::TwoSunsAtConstantDensity(robots, o.generations);
+  const double rss_before_kb = bench::StatusKb("VmRSS");
   bench::Timed best;
   double cpu_total = 0;
   int runs = 0;
@@ -75,11 +57,13 @@ void RunSize(std::uint32_t robots, const Options& o) {
     cpu_total += t.cpu_seconds;
     ++runs;
   } while (cpu_total < o.min_cpu);
-  const double hwm_kb = StatusKb("VmHWM");
-  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %4d  %016llx\n", robots,
-              spec.width, spec.height, best.robot_steps, 1e6 * best.cpu_seconds / best.robot_steps,
-              1e6 * best.seconds / best.robot_steps, hwm_kb / 1024,
-              (hwm_kb - rss_before_kb) * 1024 / robots, runs,
+  const double hwm_kb = bench::StatusKb("VmHWM");
+  const double per_robot = (hwm_kb - rss_before_kb) * 1024 / robots;
+  const double store_per_robot = static_cast<double>(best.store_bytes) / robots;
+  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  %016llx\n",
+              robots, spec.width, spec.height, best.robot_steps,
+              1e6 * best.cpu_seconds / best.robot_steps, 1e6 * best.seconds / best.robot_steps,
+              hwm_kb / 1024, per_robot, store_per_robot, per_robot - store_per_robot, runs,
               static_cast<unsigned long long>(best.digest));
 }
 
@@ -102,9 +86,10 @@ int main(int argc, char** argv) {
   bench::ChooseSensingKernel();
   std::printf("two_suns at constant density: %u generations, seed %llu, no sink, one core\n",
               o.generations, static_cast<unsigned long long>(o.seed));
-  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    runs  "
-              "final digest\n");
-  std::printf("                                             (CPU)      (wall)     (MB)      robot\n");
+  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    "
+              "of which  others    runs  final digest\n");
+  std::printf("                                             (CPU)      (wall)     (MB)      robot     "
+              "store\n");
   std::fflush(stdout);
   for (std::uint32_t robots : o.sizes) {
     const pid_t child = fork();

@@ -32,6 +32,8 @@ class CellSet {
   bool Contains(std::uint64_t cell) const;
   std::uint32_t size() const { return size_; }
   std::size_t capacity() const { return slots_.size(); }
+  // Heap bytes held, counting reserved capacity.
+  std::size_t bytes() const { return slots_.capacity() * sizeof(std::uint64_t); }
   void Clear();  // empties the set, keeping its capacity
 
   // The cells in ascending order.

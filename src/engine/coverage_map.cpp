@@ -26,4 +26,11 @@ bool CoverageMap::Restore(RobotId r, std::span<const std::uint64_t> cells) {
   return true;  // last_cell_ stays kNoCell: the next Visit then probes the set, all it caches
 }
 
+std::size_t CoverageMap::bytes() const {
+  std::size_t total =
+      cells_.capacity() * sizeof(CellSet) + last_cell_.capacity() * sizeof(std::uint64_t);
+  for (const CellSet& set : cells_) total += set.bytes();
+  return total;
+}
+
 }  // namespace medea

@@ -56,6 +56,9 @@ class CoverageMap {
   // cell lies outside the grid or is repeated.
   bool Restore(RobotId r, std::span<const std::uint64_t> cells);
 
+  // Heap bytes held: the sets' objects and slots, and the last cells, counting capacity.
+  std::size_t bytes() const;
+
  private:
   int nx_ = 1;
   int ny_ = 1;

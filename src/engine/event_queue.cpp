@@ -39,6 +39,14 @@ void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
   if (next.empty()) next.swap(*drained);
 }
 
+std::size_t EventQueue::bytes() const {
+  std::size_t total = buckets_.capacity() * sizeof(std::vector<ScheduledEvent>);
+  for (const std::vector<ScheduledEvent>& slot : buckets_) {
+    total += slot.capacity() * sizeof(ScheduledEvent);
+  }
+  return total + overflow_.capacity() * sizeof(ScheduledEvent);
+}
+
 std::vector<ScheduledEvent> EventQueue::Pending() const {
   std::vector<ScheduledEvent> pending;
   pending.reserve(size_);

@@ -92,6 +92,8 @@ class EventQueue {
   // empty queue, they pop in the same order, since the order is a function of the set).
   std::vector<ScheduledEvent> Pending() const;
   std::size_t size() const { return size_; }
+  // Heap bytes held: the buckets and the overflow heap, counting capacity.
+  std::size_t bytes() const;
 
   // REQUIRES: !Empty().
   const ScheduledEvent& Top();

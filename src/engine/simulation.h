@@ -76,6 +76,9 @@ class Simulation final : private AdaptationHost {
   Time now() const { return state_.now; }
 
   const World& world() const { return world_; }
+  // For measurements (bench/bench_memory.cpp): the whole state and the caches.
+  const ModelState& model_state() const { return state_; }
+  const SpeedCaches& speed_caches() const { return caches_; }
   const RobotTable& robots() const { return state_.robots; }
   const FoodField& food() const { return state_.food; }
   const CoverageMap& coverage() const { return state_.coverage; }

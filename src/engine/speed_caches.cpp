@@ -63,4 +63,14 @@ const NearbyRobots* SpeedCaches::UsableNearby(RobotId r, NearbyRobots* storage) 
   return storage;
 }
 
+std::size_t SpeedCaches::proximity_bytes() const {
+  return proximity_.capacity() * sizeof(double) +
+         proximity_version_.capacity() * sizeof(std::uint64_t);
+}
+
+std::size_t SpeedCaches::nearby_bytes() const {
+  return nearby_ids_.capacity() * sizeof(RobotId) + nearby_count_.capacity() * sizeof(std::uint32_t) +
+         nearby_version_.capacity() * sizeof(std::uint64_t);
+}
+
 }  // namespace medea

@@ -70,6 +70,11 @@ class SpeedCaches {
   // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
   const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
 
+  // Heap bytes of the per-robot caches, counting capacity (the grid and the snapshot are not
+  // counted here).
+  std::size_t proximity_bytes() const;
+  std::size_t nearby_bytes() const;
+
  private:
   static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
 
