@@ -32,6 +32,7 @@ medea_test(engine_tests
   SOURCES
     event_queue_test.cpp
     coverage_map_test.cpp
+    cell_set_test.cpp
     genome_list_test.cpp
     genome_sharing_test.cpp
     controller_test.cpp
