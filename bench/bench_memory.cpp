@@ -10,7 +10,8 @@
 // Lists and coverage sets are fullest late in a generation, so the components are sampled one
 // step before each generation end and the sample with the largest sum is printed. The grid and
 // the neighbour snapshot keep their vectors private: their bytes are the allocator's count for
-// a SpeedCaches built on the same world and positions, less the caches this program reads.
+// a SpeedCaches built on the same world and positions, less the caches this program reads; it is
+// built once the peak RSS has been read, so that it does not raise it.
 #include <malloc.h>
 
 #include <cstdio>
@@ -80,7 +81,8 @@ void AddRobotColumns(const RobotTable& t, Breakdown* b) {
   b->Add("genome lists (entries, slots, id hashes)", list_heap);
 }
 
-Breakdown Measure(const Simulation& sim, std::size_t caches_heap) {
+// Every component but the grid and the snapshot, which Finish adds.
+Breakdown Measure(const Simulation& sim) {
   const ModelState& state = sim.model_state();
   Breakdown b;
   AddRobotColumns(state.robots, &b);
@@ -88,8 +90,6 @@ Breakdown Measure(const Simulation& sim, std::size_t caches_heap) {
   const SpeedCaches& caches = sim.speed_caches();
   b.Add("speed caches: proximity readings", caches.proximity_bytes());
   b.Add("speed caches: nearby lists", caches.nearby_bytes());
-  b.Add("speed caches: grid and neighbour snapshot",
-        caches_heap - caches.proximity_bytes() - caches.nearby_bytes());
   b.Add("event queue", state.queue.bytes());
   b.Add("food, regrowth, (1+1), reality gap",
         Bytes(state.regrow_at) + Bytes(state.one_plus_one.champion_weights) +
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
   for (std::uint32_t g = 1; g <= o.generations; ++g) {
     (*sim)->RunUntil(StepsToTime(std::int64_t{spec.lifetime} * g - 1));
     const std::size_t heap = HeapInUse() - heap_before;
-    Breakdown b = Measure(**sim, CachesHeap(**sim));
+    Breakdown b = Measure(**sim);
     if (b.total > peak.total) {
       peak = std::move(b);
       peak_heap = heap;
@@ -175,6 +175,9 @@ int main(int argc, char** argv) {
   const double n = o.robots;
   const double hwm_bytes = (bench::StatusKb("VmHWM") - rss_before_kb) * 1024;
   const std::size_t store = (*sim)->robots().genomes->bytes();
+  const SpeedCaches& caches = (*sim)->speed_caches();
+  peak.Add("speed caches: grid and neighbour snapshot",
+           CachesHeap(**sim) - caches.proximity_bytes() - caches.nearby_bytes());
   std::printf("two_suns, %u robots in %.0f x %.0f px, %u generations, seed %llu, digest %016llx\n",
               o.robots, spec.width, spec.height, o.generations,
               static_cast<unsigned long long>(o.seed),

@@ -166,3 +166,24 @@ TEST_CASE("the duplicate check agrees with a scan of the list over random recept
   }
   CHECK(store.References(slot) == 1);
 }
+
+TEST_CASE("the store grows a block at a time and never moves a slot's weights", "[genome_store]") {
+  GenomeStore store;
+  store.Configure(67);
+  const std::vector<double> weights(67, 0.25);
+  const GenomeSlot first = store.Add(weights);
+  const double* at = store.Weights(first).data();
+  const std::size_t block = GenomeStore::kBlockSlots * 67 * sizeof(double);
+  CHECK(store.bytes() == block + sizeof(void*) + sizeof(std::uint32_t));
+  std::vector<GenomeSlot> held;
+  for (std::uint32_t i = 1; i < GenomeStore::kBlockSlots; ++i) held.push_back(store.Add(weights));
+  CHECK(store.bytes() >= block);
+  CHECK(store.bytes() < block + 1024);  // one block and the small vectors
+  held.push_back(store.Add(weights));    // the 33rd slot opens a second block
+  CHECK(store.bytes() >= 2 * block);
+  CHECK(store.bytes() < 2 * block + 1024);
+  for (int i = 0; i < 200; ++i) held.push_back(store.Add(weights));
+  CHECK(store.Weights(first).data() == at);
+  CHECK(store.Weights(first)[66] == 0.25);
+  CHECK(store.Weights(held.back())[0] == 0.25);
+}

@@ -52,7 +52,7 @@ class GenomeList {
   bool empty() const { return entries_.empty(); }
   const GenomeCopy& entry(std::size_t i) const { return entries_[i]; }
   GenomeSlot slot(std::size_t i) const { return slots_[i]; }
-  // Valid until the store's next Add.
+  // Valid while the entry is in the list (the store never moves a slot it holds).
   std::span<const double> weights(std::size_t i) const { return store_->Weights(slots_[i]); }
   // Drops every entry and its reference.
   void Clear();

@@ -9,7 +9,7 @@ namespace medea {
 void GenomeStore::Configure(std::uint32_t weight_count) {
   MEDEA_CHECK(weight_count > 0);
   weight_count_ = weight_count;
-  weights_.clear();
+  blocks_.clear();
   references_.clear();
   free_.clear();
 }
@@ -21,13 +21,17 @@ GenomeSlot GenomeStore::Add(std::span<const double> weights) {
     MEDEA_CHECK(references_.size() < kNoSlot);
     slot = static_cast<GenomeSlot>(references_.size());
     references_.push_back(0);
-    weights_.resize(weights_.size() + weight_count_);
+    if (slot % kBlockSlots == 0) {
+      const std::size_t doubles = std::size_t{kBlockSlots} * weight_count_;
+      blocks_.push_back(std::make_unique_for_overwrite<double[]>(doubles));
+    }
   } else {
     slot = free_.back();
     free_.pop_back();
   }
   references_[slot] = 1;
-  std::copy(weights.begin(), weights.end(), weights_.begin() + std::size_t{slot} * weight_count_);
+  double* to = blocks_[slot / kBlockSlots].get() + std::size_t{slot % kBlockSlots} * weight_count_;
+  std::copy(weights.begin(), weights.end(), to);
   return slot;
 }
 
@@ -42,7 +46,8 @@ void GenomeStore::Release(GenomeSlot slot) {
 }
 
 std::size_t GenomeStore::bytes() const {
-  return weights_.capacity() * sizeof(double) + references_.capacity() * sizeof(std::uint32_t) +
+  return blocks_.size() * std::size_t{kBlockSlots} * weight_count_ * sizeof(double) +
+         blocks_.capacity() * sizeof(blocks_[0]) + references_.capacity() * sizeof(std::uint32_t) +
          free_.capacity() * sizeof(GenomeSlot);
 }
 

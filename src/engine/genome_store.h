@@ -7,10 +7,16 @@
 // (last freed, first reused), so the store holds at most one slot per robot plus one per
 // distinct genome that lists still refer to. Which slot a genome gets changes nothing a run
 // computes: slots never reach the log, the digest or a snapshot.
+//
+// The weights live in blocks of kBlockSlots slots that never move: the store grows a block at a
+// time, without copying what it holds (a single vector that doubled would hold its old and new
+// storage at once while copying, and up to twice the slots it needs after), and a slot's
+// weights stay where they are while the slot lives.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -31,9 +37,10 @@ class GenomeStore {
   // Drops one reference; the slot is free once none is left.
   void Release(GenomeSlot slot);
 
-  // Valid until the next Add (which may move the storage).
+  // Valid while the slot holds a reference.
   std::span<const double> Weights(GenomeSlot slot) const {
-    return {weights_.data() + std::size_t{slot} * weight_count_, weight_count_};
+    return {blocks_[slot / kBlockSlots].get() + std::size_t{slot % kBlockSlots} * weight_count_,
+            weight_count_};
   }
   std::uint32_t References(GenomeSlot slot) const { return references_[slot]; }
 
@@ -43,9 +50,12 @@ class GenomeStore {
   // Heap bytes held, counting reserved capacity.
   std::size_t bytes() const;
 
+  static constexpr GenomeSlot kBlockSlots = 32;
+
  private:
   std::uint32_t weight_count_ = 0;
-  std::vector<double> weights_;             // slot s at [s * weight_count_ ..]
+  // Slot s at [(s % kBlockSlots) * weight_count_ ..] of block s / kBlockSlots.
+  std::vector<std::unique_ptr<double[]>> blocks_;
   std::vector<std::uint32_t> references_;   // 0 for a free slot
   std::vector<GenomeSlot> free_;            // free slots, the last freed at the back
 };
