@@ -116,3 +116,37 @@ TEST_CASE("far future events come back after the calendar window", "[queue]") {
   CHECK(queue.Pop().time == 400'000'000);
   CHECK(queue.Empty());
 }
+
+TEST_CASE("the queue's storage stays that of a few steps over many generations", "[queue]") {
+  // Synchronous robots: every step n steps and n broadcasts, every 400 steps n generation ends
+  // (scheduled a lifetime ahead, into buckets that then sit idle until the ring comes round).
+  const std::uint32_t n = 1000;
+  const Time lifetime = StepsToTime(400);
+  EventQueue q;
+  for (std::uint32_t r = 0; r < n; ++r) {
+    q.Push({0, EventRank::kRobotStep, r, 0, 0});
+    q.Push({lifetime, EventRank::kGenerationEnd, r, 0, 0});
+  }
+  std::vector<ScheduledEvent> batch;
+  std::size_t most = 0;
+  while (q.Top().time < 10 * lifetime) {
+    q.PopBatch(&batch);
+    const Time t = batch.front().time;
+    for (const ScheduledEvent& e : batch) {
+      if (e.rank == EventRank::kRobotStep) {
+        q.Push({t + kStep, EventRank::kRobotStep, e.entity, 0, 0});
+        q.Push({t, EventRank::kBroadcast, e.entity, 0, 0});
+      } else if (e.rank == EventRank::kGenerationEnd) {
+        q.Push({t + lifetime, EventRank::kGenerationEnd, e.entity, 0, 0});
+      }
+    }
+    most = std::max(most, q.bytes());
+  }
+  // The ring's vectors, and five buckets' storage of at most 3 n events each (a step's steps and
+  // broadcasts, with a generation's ends) rounded up to a power of two, whatever the number of
+  // generations: without freeing what buckets leave idle, each generation end left one more such
+  // storage behind (1,056,768 bytes here, 2,039,808 after 20 generations).
+  const std::size_t ring = 1024 * sizeof(std::vector<ScheduledEvent>);
+  INFO("most bytes " << most);
+  CHECK(most <= ring + 5 * 4096 * sizeof(ScheduledEvent));
+}

@@ -36,7 +36,12 @@ void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
   // contents: both are empty.
   std::vector<ScheduledEvent>& next =
       buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
-  if (next.empty()) next.swap(*drained);
+  if (!next.empty()) return;
+  next.swap(*drained);
+  // What the swap brought back is idle storage (a bucket that once held a generation's ends, say)
+  // that nothing will fill for a while: freed, so that such storage does not pile up across the
+  // ring. In the steady state it has no capacity and this frees nothing.
+  std::vector<ScheduledEvent>().swap(*drained);
 }
 
 std::size_t EventQueue::bytes() const {
