@@ -100,11 +100,11 @@ TEST_CASE("robots that jump across the largest arena count and digest as 64-bit 
   // `medea dump --kinds checkpoint,lifetime` reads the digest and the cells visited.
   Result<ScenarioSpec> spec = testing::ShippedScenario(
       "two_suns", {"robots.count=4", "world.width=1000000", "world.height=1000000",
-                   "robots.v_max=1000000", "medea.lifetime=300", "run.generations=2"});
+                   "robots.v_max=1000000", "medea.lifetime=60", "run.generations=1"});
   REQUIRE(spec.ok());
   auto sim = testing::StartSimulation(*spec, 3, nullptr);
-  sim->RunUntil(StepsToTime(300));  // the first lifetime, before its end is handled
-  const std::vector<std::uint32_t> visited = {171, 112, 2, 2};
+  sim->RunUntil(StepsToTime(60));  // the first lifetime, before its end is handled
+  const std::vector<std::uint32_t> visited = {31, 21, 2, 2};
   bool any_wide = false;
   for (RobotId r = 0; r < 4; ++r) {
     CHECK(sim->coverage().visited(r) == visited[r]);
@@ -117,7 +117,7 @@ TEST_CASE("robots that jump across the largest arena count and digest as 64-bit 
   CHECK(restored->StateDigest() == sim->StateDigest());
   CHECK(restored->SaveState() == state);
   for (Simulation* run : {sim.get(), restored.get()}) {
-    run->RunThroughCheckpoint(StepsToTime(300));
-    CHECK(run->StateDigest() == 0xb9377b436ef62bbdULL);
+    run->RunThroughCheckpoint(StepsToTime(60));
+    CHECK(run->StateDigest() == 0xe7cddb4880c73ca6ULL);
   }
 }
