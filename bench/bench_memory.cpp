@@ -122,8 +122,9 @@ Options ParseOptions(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
-    if (flag == "--robots") o.robots = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
-    else if (flag == "--generations") o.generations = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
+    const auto count = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
+    if (flag == "--robots") o.robots = count;
+    else if (flag == "--generations") o.generations = count;
     else if (flag == "--seed") o.seed = std::strtoull(value, nullptr, 10);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
@@ -135,7 +136,8 @@ Options ParseOptions(int argc, char** argv) {
 
 void Print(const Breakdown& b, double robots) {
   for (const Part& p : b.parts) {
-    std::printf("  %-52s %12zu  %8.1f\n", p.name.c_str(), p.bytes, static_cast<double>(p.bytes) / robots);
+    std::printf("  %-52s %12zu  %8.1f\n", p.name.c_str(), p.bytes,
+                static_cast<double>(p.bytes) / robots);
   }
 }
 
@@ -196,7 +198,7 @@ int main(int argc, char** argv) {
               hwm_bytes / n);
   std::printf("  %-52s %12.0f  %8.1f\n", "the rest: peak RSS - sum", hwm_bytes - counted,
               (hwm_bytes - counted) / n);
-  std::printf("  %-52s %12.0f  %8.1f\n", "peak RSS - genome store", hwm_bytes - static_cast<double>(store),
-              (hwm_bytes - static_cast<double>(store)) / n);
+  const double besides_store = hwm_bytes - static_cast<double>(store);
+  std::printf("  %-52s %12.0f  %8.1f\n", "peak RSS - genome store", besides_store, besides_store / n);
   return 0;
 }

@@ -60,7 +60,8 @@ void RunSize(std::uint32_t robots, const Options& o) {
   const double hwm_kb = bench::StatusKb("VmHWM");
   const double per_robot = (hwm_kb - rss_before_kb) * 1024 / robots;
   const double store_per_robot = static_cast<double>(best.store_bytes) / robots;
-  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  %016llx\n",
+  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  "
+              "%016llx\n",
               robots, spec.width, spec.height, best.robot_steps,
               1e6 * best.cpu_seconds / best.robot_steps, 1e6 * best.seconds / best.robot_steps,
               hwm_kb / 1024, per_robot, store_per_robot, per_robot - store_per_robot, runs,
@@ -86,10 +87,10 @@ int main(int argc, char** argv) {
   bench::ChooseSensingKernel();
   std::printf("two_suns at constant density: %u generations, seed %llu, no sink, one core\n",
               o.generations, static_cast<unsigned long long>(o.seed));
-  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    "
-              "of which  others    runs  final digest\n");
-  std::printf("                                             (CPU)      (wall)     (MB)      robot     "
-              "store\n");
+  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   "
+              "bytes/    of which  others    runs  final digest\n");
+  std::printf("                                             (CPU)      (wall)     (MB)      "
+              "robot     store\n");
   std::fflush(stdout);
   for (std::uint32_t robots : o.sizes) {
     const pid_t child = fork();

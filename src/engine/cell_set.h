@@ -51,7 +51,8 @@ class CellSet {
   std::uint64_t OrderFreeHash() const;
   // Heap bytes held, counting reserved capacity.
   std::size_t bytes() const {
-    return keys_.capacity() * sizeof(std::uint32_t) + wide_slots_.capacity() * sizeof(std::uint64_t);
+    return keys_.capacity() * sizeof(std::uint32_t) +
+           wide_slots_.capacity() * sizeof(std::uint64_t);
   }
 
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};

@@ -69,7 +69,8 @@ std::size_t SpeedCaches::proximity_bytes() const {
 }
 
 std::size_t SpeedCaches::nearby_bytes() const {
-  return nearby_ids_.capacity() * sizeof(RobotId) + nearby_count_.capacity() * sizeof(std::uint32_t) +
+  return nearby_ids_.capacity() * sizeof(RobotId) +
+         nearby_count_.capacity() * sizeof(std::uint32_t) +
          nearby_version_.capacity() * sizeof(std::uint64_t);
 }
 
