@@ -3,7 +3,9 @@
 // the same robots per px^2; each size runs the same generations, without a sink, in a child
 // process of its own, so that its peak memory (VmHWM) is its own. Prints per size: the arena,
 // robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
-// resident memory and the bytes per robot above what the process held before the run.
+// resident memory and the bytes per robot above what the process held before the run; of
+// those, the genome store's (the weights genome lists share, at its peak) and the others.
+// `build/bench/bench_memory` breaks the bytes per robot down by component.
 //
 // --sparse runs sparse arenas instead, each a square far larger than its swarm needs (4 robots
 // in 1e6 x 1e6 px, 100 in 1e5 x 1e5, 1,000 and 10,000 in 1e6 x 1e6), where a cost that follows
@@ -17,10 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,16 +30,6 @@
 using namespace medea;
 
 namespace {
-
-// A field of /proc/self/status in kB ("VmHWM", "VmRSS"), or 0.
-double StatusKb(const std::string& field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(field + ":", 0) == 0) return std::strtod(line.c_str() + field.size() + 1, nullptr);
-  }
-  return 0;
-}
 
 std::vector<std::uint32_t> ParseSizes(const std::string& text) {
   std::vector<std::uint32_t> sizes;
@@ -63,13 +53,11 @@ struct Options {
   double min_cpu = 1.0;
 };
 
-// The shipped arena scaled by sqrt(robots / 100) on each side, for each size.
 std::vector<Case> ConstantDensityCases(const std::vector<std::uint32_t>& sizes) {
-  const ScenarioSpec shipped = bench::LoadShippedScenario("two_suns", {});
   std::vector<Case> cases;
   for (std::uint32_t robots : sizes) {
-    const double scale = std::sqrt(robots / 100.0);
-    cases.push_back({robots, shipped.width * scale, shipped.height * scale});
+    const Vec2 arena = bench::ConstantDensityArena(robots);
+    cases.push_back({robots, arena.x, arena.y});
   }
   return cases;
 }
@@ -81,14 +69,8 @@ std::vector<Case> SparseCases() {
 // Runs one case and prints its row; called in a child process.
 void RunCase(const Case& c, const Options& o) {
   const std::uint32_t robots = c.robots;
-  ScenarioSpec spec = bench::LoadShippedScenario(
-      "two_suns", {"robots.count=" + std::to_string(robots),
-                   "world.width=" + std::to_string(c.width),
-                   "world.height=" + std::to_string(c.height),
-                   "run.generations=" + std::to_string(o.generations)});
-  // The suns keep their places relative to the walls: 50 px in from east and west, mid-height.
-  spec.sun_positions = {{spec.width - 50.0, spec.height / 2}, {50.0, spec.height / 2}};
-  const double rss_before_kb = StatusKb("VmRSS");
+  const ScenarioSpec spec = bench::TwoSunsIn(robots, c.width, c.height, o.generations);
+  const double rss_before_kb = bench::StatusKb("VmRSS");
   bench::Timed best;
   double cpu_total = 0;
   int runs = 0;
@@ -98,11 +80,14 @@ void RunCase(const Case& c, const Options& o) {
     cpu_total += t.cpu_seconds;
     ++runs;
   } while (cpu_total < o.min_cpu);
-  const double hwm_kb = StatusKb("VmHWM");
-  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %4d  %016llx\n", robots,
-              spec.width, spec.height, best.robot_steps, 1e6 * best.cpu_seconds / best.robot_steps,
-              1e6 * best.seconds / best.robot_steps, hwm_kb / 1024,
-              (hwm_kb - rss_before_kb) * 1024 / robots, runs,
+  const double hwm_kb = bench::StatusKb("VmHWM");
+  const double per_robot = (hwm_kb - rss_before_kb) * 1024 / robots;
+  const double store_per_robot = static_cast<double>(best.store_bytes) / robots;
+  std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  "
+              "%016llx\n",
+              robots, spec.width, spec.height, best.robot_steps,
+              1e6 * best.cpu_seconds / best.robot_steps, 1e6 * best.seconds / best.robot_steps,
+              hwm_kb / 1024, per_robot, store_per_robot, per_robot - store_per_robot, runs,
               static_cast<unsigned long long>(best.digest));
 }
 
@@ -135,9 +120,10 @@ int main(int argc, char** argv) {
   std::printf("two_suns %s: %u generations, seed %llu, no sink, one core\n",
               o.sparse ? "in sparse arenas" : "at constant density", o.generations,
               static_cast<unsigned long long>(o.seed));
-  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   bytes/    runs  "
-              "final digest\n");
-  std::printf("                                             (CPU)      (wall)     (MB)      robot\n");
+  std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   "
+              "bytes/    of which  others    runs  final digest\n");
+  std::printf("                                             (CPU)      (wall)     (MB)      "
+              "robot     store\n");
   std::fflush(stdout);
   for (const Case& c : o.sparse ? SparseCases() : ConstantDensityCases(o.sizes)) {
     const pid_t child = fork();
