@@ -32,6 +32,7 @@ target_link_libraries(medea_scenario PUBLIC medea_common tomlplusplus::tomlplusp
 
 add_library(medea_engine STATIC
   engine/adaptation.cpp
+  engine/broadcast_filter.cpp
   engine/capsule_grid.cpp
   engine/cell_set.cpp
   engine/controller.cpp
@@ -52,6 +53,7 @@ add_library(medea_engine STATIC
   engine/robot_table.cpp
   engine/sensors.cpp
   engine/simulation.cpp
+  engine/simulation_broadcasts.cpp
   engine/simulation_lifetimes.cpp
   engine/simulation_steps.cpp
   engine/spatial_grid.cpp

@@ -33,6 +33,7 @@ medea_test(engine_tests
     event_queue_test.cpp
     coverage_map_test.cpp
     genome_list_test.cpp
+    broadcast_filter_test.cpp
     genome_sharing_test.cpp
     controller_test.cpp
     motion_property_test.cpp

@@ -75,15 +75,27 @@ TEST_CASE("one broadcast's receptions are logged in receiver id order", "[determ
 
 // The speed caches are derived from the model state only (engine/speed_caches.h): dropping and
 // rebuilding them between times, as a run restored from a snapshot does, changes no event. Small
-// and dense (every cache in use: fused sensing, nearby lists, the heard matrix), and with the
-// radio beyond sensor reach (no fusion).
+// and dense (every cache in use: fused sensing, nearby lists, the broadcast filter), with the
+// radio beyond sensor reach (no fusion), with capped lists (the filter's records of full lists)
+// and with asynchronous generations (lists cleared while their senders keep their genomes).
 TEST_CASE("rebuilding the speed caches between times changes nothing", "[determinism]") {
-  for (const double radio : {32.0, 80.0}) {
+  struct Case {
+    double radio;
+    std::uint32_t cap;
+    GenerationMode mode;
+  };
+  const Case cases[] = {{32.0, 0, GenerationMode::kSynchronous},
+                        {80.0, 0, GenerationMode::kSynchronous},
+                        {32.0, 2, GenerationMode::kSynchronous},
+                        {32.0, 0, GenerationMode::kAsynchronous}};
+  for (const Case& c : cases) {
     ScenarioSpec spec = testing::SmallTwoSuns(40, 4);
     spec.width = 300;
     spec.height = 200;
     spec.sun_positions = {{150, 100}};
-    spec.radio_radius = radio;
+    spec.radio_radius = c.radio;
+    spec.max_list_size = c.cap;
+    spec.generation_mode = c.mode;
     const std::vector<Event> expected = RunEvents(spec, 5);
     Result<World> world = World::Compile(spec);
     REQUIRE(world.ok());

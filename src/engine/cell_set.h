@@ -30,6 +30,10 @@ class CellSet {
     }
   }
   bool Contains(std::uint64_t cell) const;
+  // Asks the memory for the slot where Insert(cell) starts probing.
+  void Prefetch(std::uint64_t cell) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[Home(cell)]);
+  }
   std::uint32_t size() const { return size_; }
   std::size_t capacity() const { return slots_.size(); }
   void Clear();  // empties the set, keeping its capacity

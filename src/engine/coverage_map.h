@@ -35,19 +35,28 @@ class CoverageMap {
   // cell: a robot moves at most a few px per step, so it is often still in the cell it marked
   // last, and the check then skips the probe of its set.
   void Visit(RobotId r, Vec2 p) {
-    const int cx = ClampedCell(p.x / kCoverageCell, nx_);
-    const int cy = ClampedCell(p.y / kCoverageCell, ny_);
-    const std::uint64_t cell = static_cast<std::uint64_t>(cy) * static_cast<std::uint64_t>(nx_) +
-                               static_cast<std::uint64_t>(cx);
+    const std::uint64_t cell = CellOf(p);
     if (cell == last_cell_[r]) return;
     last_cell_[r] = cell;
     cells_[r].Insert(cell);
+  }
+  // Asks the memory for what Visit(r, p) will read, without changing anything.
+  void Prefetch(RobotId r, Vec2 p) const {
+    const std::uint64_t cell = CellOf(p);
+    if (cell != last_cell_[r]) cells_[r].Prefetch(cell);
   }
   std::uint32_t visited(RobotId r) const { return cells_[r].size(); }
   void Clear(RobotId r);  // a new lifetime starts
 
   std::uint64_t total_cells() const {
     return static_cast<std::uint64_t>(nx_) * static_cast<std::uint64_t>(ny_);
+  }
+  // The cell of p, row-major (cy * columns + cx).
+  std::uint64_t CellOf(Vec2 p) const {
+    const int cx = ClampedCell(p.x / kCoverageCell, nx_);
+    const int cy = ClampedCell(p.y / kCoverageCell, ny_);
+    return static_cast<std::uint64_t>(cy) * static_cast<std::uint64_t>(nx_) +
+           static_cast<std::uint64_t>(cx);
   }
   // Robot r's visited cells (row-major indices cy * columns + cx), for the digest and snapshots.
   const CellSet& cells(RobotId r) const { return cells_[r]; }

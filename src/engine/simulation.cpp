@@ -182,15 +182,16 @@ void Simulation::Allocate() {
   state_.gap.Configure(spec.gap, n);
   caches_.Configure(world_);
   thinking_.reserve(n);
-  inputs_.assign(std::size_t{n} * shape.inputs, 0.0);
+  inputs_.assign(kThinkBlock * shape.inputs, 0.0);
   std::size_t column = 0;
   for (InputGroup group : spec.inputs) {
     if (group == InputGroup::kSun) sun_input_column_ = column;
     column += InputGroupWidth(group);
   }
-  first_sums_.assign(std::size_t{n} * std::max(shape.hidden, shape.outputs), 0.0);
-  second_sums_.assign(std::size_t{n} * shape.outputs, 0.0);
+  first_sums_.assign(kThinkBlock * std::max(shape.hidden, shape.outputs), 0.0);
+  second_sums_.assign(kThinkBlock * shape.outputs, 0.0);
   broadcasting_.assign(n, 0);
+  heard_at_.assign(n, 0);
   pose_time_.assign(n, -1);
   adaptation_->Prepare();
 }

@@ -137,10 +137,19 @@ class Simulation final : private AdaptationHost {
 
   // Steps: sensing, moving, harvesting, broadcasting (simulation_steps.cpp).
   void HandleSteps(const std::vector<ScheduledEvent>& batch);
+  // Part 1 of a step for n of its thinking robots (at most kThinkBlock).
+  void ThinkAndTurn(const RobotId* ids, std::size_t n);
   void HandleBroadcasts(const std::vector<ScheduledEvent>& batch);
+  // Appends the robots within sender's radio range whose lists its genome may still change
+  // (and senses sender's next proximity reading on the way when the two queries fuse).
+  void AppendReceivers(RobotId sender, std::vector<RobotId>* out);
   void ComputeInputs(RobotId r, double* inputs);
   // SenseProximity for r, with r's nearby list when lists are on.
   void SenseRobot(RobotId r, double* out, double radio_radius, std::vector<RobotId>* within);
+  // Asks the memory for what r's move reads, without changing anything.
+  void PrefetchMove(RobotId r) const;
+  // Marks the cells the robots stand in, in the order given.
+  void VisitCells(const std::vector<RobotId>& robots);
   void Harvest(RobotId r, Time time);
   void ConsumeEnergy(RobotId r, Time time);
   void Receive(RobotId receiver, RobotId sender, Time time);
@@ -175,9 +184,12 @@ class Simulation final : private AdaptationHost {
   std::vector<std::uint8_t> broadcasting_;  // robot has a pending Broadcast at the current time
   std::vector<Time> pose_time_;             // time of each robot's last pose; only the current
                                             // time's entries are ever read
-  std::vector<RobotId> receivers_;
-  // Scratch of HandleSteps: the robots that think in this step, in batch order, and their
-  // inputs and layers' sums (then activations), robot after robot.
+  // Scratch of HandleBroadcasts: per sender, a count and its receivers; where each sender's are.
+  std::vector<RobotId> heard_;
+  std::vector<std::uint32_t> heard_at_;
+  // Scratch of HandleSteps: the robots that think in this step, in batch order, and the inputs
+  // and layers' sums (then activations) of a block of them, robot after robot.
+  static constexpr std::size_t kThinkBlock = 64;
   std::vector<RobotId> thinking_;
   std::vector<double> inputs_;
   std::vector<double> first_sums_;

@@ -56,7 +56,10 @@ void Simulation::SetActive(RobotId r, bool active) {
   }
 }
 
-void Simulation::ClearList(RobotId r) { state_.robots.lists[r].Clear(); }
+void Simulation::ClearList(RobotId r) {
+  state_.robots.lists[r].Clear();
+  caches_.broadcast_filter().ListCleared(r);
+}
 
 void Simulation::EndLifetime(RobotId r, Time time) {
   Emit(LifetimeEvent{time, r, state_.robots.active[r] ? state_.robots.genome[r] : kNoGenome,

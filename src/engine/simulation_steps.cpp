@@ -1,5 +1,4 @@
-// One control step of the robots due at a time (sense, think, move, harvest, consume), then
-// their broadcasts.
+// One control step of the robots due at a time: sense, think, move, harvest, consume.
 #include <algorithm>
 #include <cstring>
 
@@ -17,6 +16,9 @@ namespace {
 constexpr int kTranslationOutput = 0;
 constexpr int kRotationOutput = 1;
 constexpr int kHarvestOutput = 2;
+// The moves go in a shuffled order, so each reads its robot's columns from wherever they are:
+// they are asked for this many robots ahead, so that the reads overlap.
+constexpr std::size_t kMoveAhead = 8;
 
 }  // namespace
 
@@ -62,59 +64,69 @@ void Simulation::ComputeInputs(RobotId r, double* inputs) {
   }
 }
 
+void Simulation::ThinkAndTurn(const RobotId* ids, std::size_t n) {
+  const ControllerShape& shape = world_.controller();
+  // Each part over the n robots at once: their inputs (the landmark bearings as array code),
+  // their first-layer sums, one activation call over them all (see FirstLayerSums), the second
+  // layer likewise; then they turn (see TurnRobots). A robot's result depends on its own state
+  // and the snapshot alone, and the array functions work element by element, so the blocks'
+  // size changes no bit: it only keeps a block's rows in the cache from one part to the next.
+  const std::uint32_t n_in = shape.inputs;
+  for (std::size_t i = 0; i < n; ++i) ComputeInputs(ids[i], inputs_.data() + i * n_in);
+  if (sun_input_column_ != kNoColumn) {
+    double* sun_inputs = inputs_.data() + sun_input_column_;
+    if (state_.gap.stale_sun()) {
+      CopySunReadings(state_.gap, ids, n, sun_inputs, n_in);
+    } else {
+      const Vec2 sun = world_.spec().sun_positions[state_.sun_index];
+      SenseLandmark(world_, state_.robots, ids, n, sun, sun_inputs, n_in, &landmark_scratch_);
+    }
+  }
+  const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
+  for (std::size_t i = 0; i < n; ++i) {
+    FirstLayerSums(shape, state_.robots.Weights(ids[i]).data(), inputs_.data() + i * n_in,
+                   first_sums_.data() + i * first_width);
+  }
+  Activate(first_sums_.data(), n * first_width);
+  const double* outputs = first_sums_.data();
+  if (shape.hidden > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      SecondLayerSums(shape, state_.robots.Weights(ids[i]).data(),
+                      first_sums_.data() + i * shape.hidden,
+                      second_sums_.data() + i * shape.outputs);
+    }
+    Activate(second_sums_.data(), n * shape.outputs);
+    outputs = second_sums_.data();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::memcpy(state_.robots.outputs.data() + std::size_t{ids[i]} * shape.outputs,
+                outputs + i * shape.outputs, shape.outputs * sizeof(double));
+  }
+  if (observes_steps_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      adaptation_->ObserveStep(ids[i], inputs_.data() + i * n_in, outputs + i * shape.outputs);
+    }
+  }
+  TurnRobots(world_, state_.robots, ids, n, outputs + kRotationOutput, shape.outputs,
+             &turn_scratch_);
+}
+
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
   const ControllerShape& shape = world_.controller();
-  // 1. Sense and think, every robot from the same snapshot of the world, and each part over all
-  // of them at once: the inputs of every thinking robot (their landmark bearings as array code),
-  // every robot's first-layer sums, one activation call over them all (see FirstLayerSums), the
-  // second layer likewise; then every robot turns (see TurnRobots).
+  // 1. Sense, think and turn, every robot from the same snapshot of the world (see ThinkAndTurn).
   caches_.RefreshSnapshot(state_.robots.position);
   thinking_.clear();
   for (const ScheduledEvent& e : batch) {
     if (state_.robots.active[e.entity]) thinking_.push_back(e.entity);
   }
-  const std::size_t thinkers = thinking_.size();
-  const std::uint32_t n_in = shape.inputs;
-  for (std::size_t i = 0; i < thinkers; ++i) ComputeInputs(thinking_[i], inputs_.data() + i * n_in);
-  if (sun_input_column_ != kNoColumn) {
+  if (sun_input_column_ != kNoColumn && state_.gap.stale_sun()) {
     const Vec2 sun = world_.spec().sun_positions[state_.sun_index];
-    double* sun_inputs = inputs_.data() + sun_input_column_;
-    if (state_.gap.stale_sun()) {
-      UpdateSunReadings(world_, options_.seed, state_.robots, batch, sun, &state_.gap, &sun_scratch_);
-      CopySunReadings(state_.gap, thinking_.data(), thinkers, sun_inputs, n_in);
-    } else {
-      SenseLandmark(world_, state_.robots, thinking_.data(), thinkers, sun, sun_inputs, n_in,
-                    &landmark_scratch_);
-    }
+    UpdateSunReadings(world_, options_.seed, state_.robots, batch, sun, &state_.gap, &sun_scratch_);
   }
-  const std::uint32_t first_width = shape.hidden > 0 ? shape.hidden : shape.outputs;
-  for (std::size_t i = 0; i < thinkers; ++i) {
-    FirstLayerSums(shape, state_.robots.Weights(thinking_[i]).data(), inputs_.data() + i * n_in,
-                   first_sums_.data() + i * first_width);
+  for (std::size_t begin = 0; begin < thinking_.size(); begin += kThinkBlock) {
+    ThinkAndTurn(thinking_.data() + begin, std::min(kThinkBlock, thinking_.size() - begin));
   }
-  Activate(first_sums_.data(), thinkers * first_width);
-  const double* outputs = first_sums_.data();
-  if (shape.hidden > 0) {
-    for (std::size_t i = 0; i < thinkers; ++i) {
-      SecondLayerSums(shape, state_.robots.Weights(thinking_[i]).data(),
-                      first_sums_.data() + i * shape.hidden,
-                      second_sums_.data() + i * shape.outputs);
-    }
-    Activate(second_sums_.data(), thinkers * shape.outputs);
-    outputs = second_sums_.data();
-  }
-  for (std::size_t i = 0; i < thinkers; ++i) {
-    std::memcpy(state_.robots.outputs.data() + std::size_t{thinking_[i]} * shape.outputs,
-                outputs + i * shape.outputs, shape.outputs * sizeof(double));
-  }
-  if (observes_steps_) {
-    for (std::size_t i = 0; i < thinkers; ++i) {
-      adaptation_->ObserveStep(thinking_[i], inputs_.data() + i * n_in, outputs + i * shape.outputs);
-    }
-  }
-  TurnRobots(world_, state_.robots, thinking_.data(), thinkers, outputs + kRotationOutput,
-             shape.outputs, &turn_scratch_);
   // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,
   // our own stream): the first robot to reach an item gets it.
   order_.clear();
@@ -123,20 +135,26 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     const std::size_t j = state_.step_order_rng.Below(i);
     std::swap(order_[i - 1], order_[j]);
   }
-  for (const RobotId r : order_) {
+  // Without energy nobody dies in the middle of a step, so nothing in the moves reads the
+  // coverage, and the cells are marked after them, in robot id order (VisitCells).
+  const bool visits_after_moves = !state_.energy_phase;
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    if (k + kMoveAhead < order_.size()) PrefetchMove(order_[k + kMoveAhead]);
+    const RobotId r = order_[k];
     if (!state_.robots.active[r]) continue;
     const double* out = state_.robots.outputs.data() + std::size_t{r} * shape.outputs;
     NearbyRobots nearby;
     TranslateRobot(world_, state_.robots, caches_.grid(), r, out[kTranslationOutput],
                    caches_.UsableNearby(r, &nearby));
     caches_.RobotMoved();
-    state_.coverage.Visit(r, state_.robots.position[r]);
+    if (!visits_after_moves) state_.coverage.Visit(r, state_.robots.position[r]);
     ++state_.robots.active_steps[r];
     if (state_.energy_phase) {
       Harvest(r, time);
       ConsumeEnergy(r, time);
     }
   }
+  if (visits_after_moves) VisitCells(thinking_);
   // 3. Poses, next steps and this step's broadcasts.
   const bool radio = world_.spec().radio_radius > 0;
   for (const ScheduledEvent& e : batch) {
@@ -158,6 +176,29 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     if (broadcasting_[r]) Schedule(time, EventRank::kBroadcast, r);
   }
   step_order_.swap(order_);
+}
+
+void Simulation::PrefetchMove(RobotId r) const {
+  const RobotTable& robots = state_.robots;
+  __builtin_prefetch(&robots.active[r]);
+  __builtin_prefetch(&robots.position[r]);
+  __builtin_prefetch(&robots.heading_cos[r]);
+  __builtin_prefetch(&robots.heading_sin[r]);
+  __builtin_prefetch(&robots.outputs[std::size_t{r} * robots.output_count]);
+  __builtin_prefetch(&robots.active_steps[r]);
+  caches_.PrefetchNearby(r);
+}
+
+void Simulation::VisitCells(const std::vector<RobotId>& robots) {
+  // Each robot's set is somewhere of its own in memory: ask for the slot a few robots ahead, so
+  // that the reads overlap instead of waiting one after the other.
+  constexpr std::size_t kAhead = 8;
+  const std::vector<Vec2>& position = state_.robots.position;
+  const std::size_t n = robots.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) state_.coverage.Prefetch(robots[i + kAhead], position[robots[i + kAhead]]);
+    state_.coverage.Visit(robots[i], position[robots[i]]);
+  }
 }
 
 void Simulation::Harvest(RobotId r, Time time) {
@@ -187,56 +228,6 @@ void Simulation::ConsumeEnergy(RobotId r, Time time) {
   if (state_.robots.energy[r] <= 0.0 && world_.spec().energy_per_step > 0.0) Die(r, time);
 }
 
-void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
-  const Time time = batch.front().time;
-  // Senders go in the order they moved in at this time, so that no robot id is privileged when
-  // a capped list fills up (first-met-first-served). The batch holds exactly the robots of the
-  // last step batch that were flagged as broadcasting: nothing runs between the two.
-  MEDEA_CHECK(batch.size() <= step_order_.size());
-  caches_.RefreshSnapshot(state_.robots.position);
-  const NeighbourSnapshot& snapshot = caches_.snapshot();
-  const double radius = world_.spec().radio_radius;
-  const double radius2 = radius * radius;
-  const double* xs = snapshot.xs();
-  const double* ys = snapshot.ys();
-  const RobotId* ids = snapshot.ids();
-  for (RobotId sender : step_order_) {
-    if (!broadcasting_[sender]) continue;
-    broadcasting_[sender] = 0;
-    const Vec2 p = state_.robots.position[sender];
-    const GenomeId genome = state_.robots.genome[sender];
-    // Most receivers already hold this genome: skip them here, before the sort (Receive would
-    // return at once for them, changing nothing).
-    const std::vector<GenomeList>& lists = state_.robots.lists;
-    // The receivers that may still store this genome, then each in robot id order: the order
-    // the log records them in must not depend on how the snapshot's grid happens to sort robots.
-    // (It changes no state: a robot receives at most once per broadcast, and its coin is drawn
-    // from (time, receiver).)
-    receivers_.clear();
-    if (caches_.fuse_sensing_with_radio()) {
-      // The sender's next proximity reading comes from this same snapshot unless a robot moves
-      // first, so one query serves both; ComputeInputs checks the snapshot version.
-      SenseRobot(sender, caches_.ProximitySlot(sender), radius, &receivers_);
-    } else {
-      snapshot.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
-        for (std::uint32_t i = begin; i < end; ++i) {
-          const double dx = xs[i] - p.x;
-          const double dy = ys[i] - p.y;
-          if (dx * dx + dy * dy <= radius2 && ids[i] != sender) receivers_.push_back(ids[i]);
-        }
-      });
-    }
-    std::size_t kept = 0;
-    for (const RobotId receiver : receivers_) {
-      receivers_[kept] = receiver;
-      kept += !lists[receiver].Contains(genome);
-    }
-    receivers_.resize(kept);
-    if (kept > 1) std::sort(receivers_.begin(), receivers_.end());
-    for (const RobotId receiver : receivers_) Receive(receiver, sender, time);
-  }
-}
-
 void Simulation::SenseRobot(RobotId r, double* out, double radio_radius,
                             std::vector<RobotId>* within) {
   const NeighbourSnapshot& snapshot = caches_.snapshot();
@@ -247,23 +238,6 @@ void Simulation::SenseRobot(RobotId r, double* out, double radio_radius,
   NearbyRobots nearby = caches_.NearbySlot(r);
   SenseProximity(world_, state_.robots, snapshot, r, out, radio_radius, within, &nearby);
   caches_.NearbyFilled(r, nearby.count);
-}
-
-void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
-  if (state_.robots.deaf[receiver] || state_.gap.Offline(receiver)) return;
-  GenomeList& list = state_.robots.lists[receiver];
-  const GenomeId id = state_.robots.genome[sender];
-  if (list.Full() || list.Contains(id)) return;
-  // The sender's coin for this transmission, drawn statelessly from (time, receiver) so that the
-  // grid's visiting order cannot change which receiver gets which sigma.
-  const ScenarioSpec& spec = world_.spec();
-  const std::uint64_t bits =
-      RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
-  double sigma = state_.robots.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
-  sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
-  const GenomeSlot weights = state_.robots.ShareGenome(sender);  // copied once per genome
-  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, weights);
-  Emit(ReceptionEvent{time, receiver, sender, id, sigma});
 }
 
 }  // namespace medea

@@ -33,6 +33,7 @@ void SpeedCaches::Configure(const World& world) {
   nearby_ids_.assign(nearby_radius_ > 0 ? std::size_t{n} * NearbyRobots::kRoom : 0, 0);
   nearby_count_.assign(n, 0);
   nearby_version_.assign(n, kNoVersion);
+  broadcast_filter_.Configure(n);
 }
 
 void SpeedCaches::Rebuild(const std::vector<Vec2>& positions) {
@@ -41,6 +42,7 @@ void SpeedCaches::Rebuild(const std::vector<Vec2>& positions) {
   snapshot_stale_ = true;
   std::fill(proximity_version_.begin(), proximity_version_.end(), kNoVersion);
   std::fill(nearby_version_.begin(), nearby_version_.end(), kNoVersion);
+  broadcast_filter_.Reset();
 }
 
 void SpeedCaches::RefreshSnapshot(const std::vector<Vec2>& positions) {

@@ -7,13 +7,15 @@
 //  - the live grid: the robots' current positions (for contact tests during moves);
 //  - the neighbour snapshot: the positions as of its last rebuild, stale once a robot moves;
 //  - each robot's proximity reading, sensed in its broadcast's pass (valid for one snapshot);
-//  - each robot's nearby list, the robots its next move can touch (valid for one snapshot).
+//  - each robot's nearby list, the robots its next move can touch (valid for one snapshot);
+//  - the broadcast filter: the receivers each sender's broadcast cannot change (from the lists).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/broadcast_filter.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/sensors.h"
 #include "engine/spatial_grid.h"
@@ -67,8 +69,21 @@ class SpeedCaches {
     nearby_count_[r] = count;
     nearby_version_[r] = snapshot_version_;
   }
+  // Asks the memory for r's list, for UsableNearby soon after.
+  void PrefetchNearby(RobotId r) const {
+    __builtin_prefetch(&nearby_version_[r]);
+    __builtin_prefetch(&nearby_count_[r]);
+    if (nearby_radius_ > 0) {
+      const RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+      __builtin_prefetch(ids);
+      __builtin_prefetch(ids + 16);
+    }
+  }
   // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
   const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
+
+  // --- The broadcast filter (engine/broadcast_filter.h).
+  BroadcastFilter& broadcast_filter() { return broadcast_filter_; }
 
  private:
   static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
@@ -86,6 +101,7 @@ class SpeedCaches {
   std::vector<RobotId> nearby_ids_;  // robot r's list at [r * NearbyRobots::kRoom ..]
   std::vector<std::uint32_t> nearby_count_;
   std::vector<std::uint64_t> nearby_version_;
+  BroadcastFilter broadcast_filter_;
 };
 
 }  // namespace medea

@@ -1,0 +1,64 @@
+// BroadcastFilter: the receivers a sender's broadcast cannot change, remembered on the sender's
+// side, so that a broadcast skips them without reading their genome lists.
+//
+// Why on the sender's side: most receivers of a broadcast already hold the sender's genome, and
+// asking each of them means reading a list somewhere in memory per receiver; in a large swarm
+// those reads miss the cache and cost more than the rest of the broadcast. A sender's records sit
+// in one cache line of its own.
+//
+// Receive changes nothing at a receiver whose list already holds the sender's genome or is full,
+// and that stays so until the list is cleared. A record is such a (receiver, list epoch) pair,
+// kept for the genome the sender carries; the epoch counts the clears of the receiver's list.
+// Records are direct-mapped by receiver into a few slots, so one can be evicted (the receiver
+// is then handed to Receive, which asks its list: slower, same result), but none is ever wrong:
+// it counts only while the sender's genome and the receiver's epoch are those it was made with.
+// (A genome lives one lifetime, and a list is cleared once a lifetime, so the 32-bit epoch
+// cannot wrap around within a record's life.)
+//
+// Not model state: a speed cache, empty after Configure or Reset, with the same decisions
+// either way.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/ids.h"
+
+namespace medea {
+
+class BroadcastFilter {
+ public:
+  void Configure(std::uint32_t robot_count);
+  void Reset();  // forgets every record
+
+  // r's list was cleared: records of r stop counting.
+  void ListCleared(RobotId r) { ++list_epoch_[r]; }
+
+  // True only if a broadcast of genome by sender changes nothing at receiver.
+  bool Settled(RobotId sender, GenomeId genome, RobotId receiver) const {
+    const Line& line = lines_[sender];
+    return line.genome == genome && line.slots[receiver % kSlots] == Key(receiver);
+  }
+  // Receive found that genome from sender changes nothing at receiver until its list is cleared.
+  void Record(RobotId sender, GenomeId genome, RobotId receiver);
+
+  void Prefetch(RobotId sender) const { __builtin_prefetch(&lines_[sender]); }
+
+ private:
+  static constexpr std::uint32_t kSlots = 7;
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no robot has id 2^32 - 1
+
+  struct alignas(64) Line {
+    GenomeId genome = kNoGenome;
+    std::uint64_t slots[kSlots];  // receiver << 32 | its list epoch, or kEmpty
+  };
+
+  std::uint64_t Key(RobotId receiver) const {
+    return std::uint64_t{receiver} << 32 | list_epoch_[receiver];
+  }
+
+  std::vector<Line> lines_;
+  std::vector<std::uint32_t> list_epoch_;
+};
+
+}  // namespace medea

@@ -1,0 +1,103 @@
+// The broadcasts of the robots that stepped at a time: who hears each sender, then the
+// deliveries into the receivers' genome lists.
+#include <algorithm>
+
+#include "common/check.h"
+#include "engine/simulation.h"
+#include "numeric/random_stream.h"
+
+namespace medea {
+
+void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
+  const Time time = batch.front().time;
+  // The batch holds exactly the robots of the last step batch that were flagged as
+  // broadcasting: nothing runs between the two.
+  MEDEA_CHECK(batch.size() <= step_order_.size());
+  caches_.RefreshSnapshot(state_.robots.position);
+  // 1. Who may still store each sender's genome, sender after sender in robot id order (the
+  // batch's). Nothing here depends on the order, since no list or filter record a sender's
+  // receivers are judged by changes before part 2; this one reads the senders' columns front
+  // to back. heard_ holds, per sender, a count and then that many receivers.
+  heard_.clear();
+  for (const ScheduledEvent& e : batch) {
+    const RobotId sender = e.entity;
+    const std::size_t at = heard_.size();
+    heard_at_[sender] = static_cast<std::uint32_t>(at);
+    heard_.push_back(0);
+    AppendReceivers(sender, &heard_);
+    heard_[at] = static_cast<RobotId>(heard_.size() - at - 1);
+  }
+  // 2. Deliveries. Senders go in the order they moved in at this time, so that no robot id is
+  // privileged when a capped list fills up (first-met-first-served); each sender's receivers in
+  // robot id order: the order the log records them in must not depend on how the snapshot's grid
+  // happens to sort robots. (That changes no state: a robot receives at most once per
+  // broadcast, and its coin is drawn from (time, receiver).)
+  for (RobotId sender : step_order_) {
+    if (!broadcasting_[sender]) continue;
+    broadcasting_[sender] = 0;
+    RobotId* first = heard_.data() + heard_at_[sender] + 1;
+    RobotId* last = first + first[-1];
+    if (last - first > 1) std::sort(first, last);
+    for (const RobotId* receiver = first; receiver != last; ++receiver) {
+      Receive(*receiver, sender, time);
+    }
+  }
+}
+
+void Simulation::AppendReceivers(RobotId sender, std::vector<RobotId>* out) {
+  const std::size_t start = out->size();
+  const double radius = world_.spec().radio_radius;
+  const Vec2 p = state_.robots.position[sender];
+  if (caches_.fuse_sensing_with_radio()) {
+    // The sender's next proximity reading comes from this same snapshot unless a robot moves
+    // first, so one query serves both; ComputeInputs checks the snapshot version.
+    SenseRobot(sender, caches_.ProximitySlot(sender), radius, out);
+  } else {
+    const NeighbourSnapshot& snapshot = caches_.snapshot();
+    const double radius2 = radius * radius;
+    const double* xs = snapshot.xs();
+    const double* ys = snapshot.ys();
+    const RobotId* ids = snapshot.ids();
+    snapshot.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t i = begin; i < end; ++i) {
+        const double dx = xs[i] - p.x;
+        const double dy = ys[i] - p.y;
+        if (dx * dx + dy * dy <= radius2 && ids[i] != sender) out->push_back(ids[i]);
+      }
+    });
+  }
+  // Most receivers already hold this genome: drop the ones the filter knows (Receive would
+  // return at once for them, changing nothing).
+  const BroadcastFilter& filter = caches_.broadcast_filter();
+  const GenomeId genome = state_.robots.genome[sender];
+  std::size_t kept = start;
+  for (std::size_t i = start; i < out->size(); ++i) {
+    const RobotId receiver = (*out)[i];
+    (*out)[kept] = receiver;
+    kept += !filter.Settled(sender, genome, receiver);
+  }
+  out->resize(kept);
+}
+
+void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
+  if (state_.robots.deaf[receiver] || state_.gap.Offline(receiver)) return;
+  GenomeList& list = state_.robots.lists[receiver];
+  const GenomeId id = state_.robots.genome[sender];
+  if (list.Full() || list.Contains(id)) {
+    caches_.broadcast_filter().Record(sender, id, receiver);
+    return;
+  }
+  // The sender's coin for this transmission, drawn statelessly from (time, receiver) so that the
+  // grid's visiting order cannot change which receiver gets which sigma.
+  const ScenarioSpec& spec = world_.spec();
+  const std::uint64_t bits =
+      RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
+  double sigma = state_.robots.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
+  sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
+  const GenomeSlot weights = state_.robots.ShareGenome(sender);  // copied once per genome
+  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, weights);
+  caches_.broadcast_filter().Record(sender, id, receiver);
+  Emit(ReceptionEvent{time, receiver, sender, id, sigma});
+}
+
+}  // namespace medea

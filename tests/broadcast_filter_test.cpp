@@ -1,0 +1,49 @@
+#include <catch2/catch.hpp>
+
+#include "engine/broadcast_filter.h"
+
+using namespace medea;
+
+TEST_CASE("a receiver is settled only once recorded, for that genome and list", "[broadcast_filter]") {
+  BroadcastFilter filter;
+  filter.Configure(20);
+  CHECK_FALSE(filter.Settled(1, 100, 2));
+  filter.Record(1, 100, 2);
+  CHECK(filter.Settled(1, 100, 2));
+  CHECK_FALSE(filter.Settled(1, 101, 2));  // the sender carries another genome now
+  CHECK_FALSE(filter.Settled(3, 100, 2));  // another sender's records are its own
+  CHECK_FALSE(filter.Settled(1, 100, 4));
+  filter.ListCleared(2);
+  CHECK_FALSE(filter.Settled(1, 100, 2));
+  filter.Record(1, 100, 2);
+  CHECK(filter.Settled(1, 100, 2));
+  filter.Reset();
+  CHECK_FALSE(filter.Settled(1, 100, 2));
+}
+
+TEST_CASE("a sender's new genome forgets the records of its old one", "[broadcast_filter]") {
+  BroadcastFilter filter;
+  filter.Configure(20);
+  filter.Record(1, 100, 2);
+  filter.Record(1, 100, 3);
+  filter.Record(1, 101, 4);
+  CHECK(filter.Settled(1, 101, 4));
+  CHECK_FALSE(filter.Settled(1, 101, 2));
+  CHECK_FALSE(filter.Settled(1, 101, 3));
+  CHECK_FALSE(filter.Settled(1, 100, 2));
+}
+
+TEST_CASE("receivers that share a slot evict each other, never pass for each other",
+          "[broadcast_filter]") {
+  BroadcastFilter filter;
+  filter.Configure(40);
+  // Seven slots: receivers 3, 10, 17 and 24 share one.
+  filter.Record(0, 7, 3);
+  filter.Record(0, 7, 5);
+  filter.Record(0, 7, 10);
+  CHECK(filter.Settled(0, 7, 10));
+  CHECK_FALSE(filter.Settled(0, 7, 3));
+  CHECK(filter.Settled(0, 7, 5));
+  CHECK_FALSE(filter.Settled(0, 7, 17));
+  CHECK_FALSE(filter.Settled(0, 7, 24));
+}
