@@ -90,6 +90,7 @@ Breakdown Measure(const Simulation& sim) {
   const SpeedCaches& caches = sim.speed_caches();
   b.Add("speed caches: proximity readings", caches.proximity_bytes());
   b.Add("speed caches: nearby lists", caches.nearby_bytes());
+  b.Add("speed caches: broadcast filter", caches.broadcast_filter().bytes());
   b.Add("event queue", state.queue.bytes());
   b.Add("food, regrowth, (1+1), reality gap",
         Bytes(state.regrow_at) + Bytes(state.one_plus_one.champion_weights) +
@@ -179,7 +180,8 @@ int main(int argc, char** argv) {
   const std::size_t store = (*sim)->robots().genomes->bytes();
   const SpeedCaches& caches = (*sim)->speed_caches();
   peak.Add("speed caches: grid and neighbour snapshot",
-           CachesHeap(**sim) - caches.proximity_bytes() - caches.nearby_bytes());
+           CachesHeap(**sim) - caches.proximity_bytes() - caches.nearby_bytes() -
+               caches.broadcast_filter().bytes());
   std::printf("two_suns, %u robots in %.0f x %.0f px, %u generations, seed %llu, digest %016llx\n",
               o.robots, spec.width, spec.height, o.generations,
               static_cast<unsigned long long>(o.seed),

@@ -34,6 +34,7 @@ medea_test(engine_tests
     coverage_map_test.cpp
     cell_set_test.cpp
     genome_list_test.cpp
+    broadcast_filter_test.cpp
     genome_sharing_test.cpp
     controller_test.cpp
     motion_property_test.cpp

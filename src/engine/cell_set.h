@@ -37,6 +37,14 @@ class CellSet {
     return InsertKey(static_cast<std::uint32_t>(key));
   }
   bool Contains(std::uint64_t cell) const;
+  // Asks the memory for the slot where Insert(cell) starts probing.
+  void Prefetch(std::uint64_t cell) const {
+    if (wide_) {
+      if (!wide_slots_.empty()) __builtin_prefetch(&wide_slots_[Home(cell)]);
+    } else if (size_ > 0 && !keys_.empty() && cell - base_ < kEmptyKey) {
+      __builtin_prefetch(&keys_[Home(cell - base_)]);
+    }
+  }
   std::uint32_t size() const { return size_; }
   // Slots in the table (of 4 bytes, or of 8 once wide).
   std::size_t capacity() const { return wide_ ? wide_slots_.size() : keys_.size(); }
