@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <cstddef>
+#include <cstdint>
+
 #include "engine/broadcast_filter.h"
 
 using namespace medea;
@@ -33,10 +36,10 @@ TEST_CASE("a sender's new genome forgets the records of its old one", "[broadcas
   CHECK_FALSE(filter.Settled(1, 100, 2));
 }
 
-TEST_CASE("receivers that share a slot evict each other, never pass for each other",
+TEST_CASE("in a large swarm receivers that share a slot evict each other, never pass for each other",
           "[broadcast_filter]") {
   BroadcastFilter filter;
-  filter.Configure(40);
+  filter.Configure(BroadcastFilter::kWholeSwarm + 1);
   // Seven slots: receivers 3, 10, 17 and 24 share one.
   filter.Record(0, 7, 3);
   filter.Record(0, 7, 5);
@@ -46,4 +49,15 @@ TEST_CASE("receivers that share a slot evict each other, never pass for each oth
   CHECK(filter.Settled(0, 7, 5));
   CHECK_FALSE(filter.Settled(0, 7, 17));
   CHECK_FALSE(filter.Settled(0, 7, 24));
+}
+
+TEST_CASE("in a small swarm a sender keeps a record of every receiver", "[broadcast_filter]") {
+  const std::uint32_t n = BroadcastFilter::kWholeSwarm;
+  BroadcastFilter filter;
+  filter.Configure(n);
+  for (RobotId receiver = 1; receiver < n; ++receiver) filter.Record(0, 9, receiver);
+  for (RobotId receiver = 1; receiver < n; ++receiver) CHECK(filter.Settled(0, 9, receiver));
+  CHECK_FALSE(filter.Settled(0, 9, 0));
+  CHECK_FALSE(filter.Settled(1, 9, 2));  // the next sender's line is its own
+  CHECK(filter.bytes() >= std::size_t{n} * (n + 1) * sizeof(std::uint64_t));
 }

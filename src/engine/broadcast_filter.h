@@ -9,11 +9,13 @@
 // Receive changes nothing at a receiver whose list already holds the sender's genome or is full,
 // and that stays so until the list is cleared. A record is such a (receiver, list epoch) pair,
 // kept for the genome the sender carries; the epoch counts the clears of the receiver's list.
-// Records are direct-mapped by receiver into a few slots, so one can be evicted (the receiver
-// is then handed to Receive, which asks its list: slower, same result), but none is ever wrong:
-// it counts only while the sender's genome and the receiver's epoch are those it was made with.
-// (A genome lives one lifetime, and a list is cleared once a lifetime, so the 32-bit epoch
-// cannot wrap around within a record's life.)
+// Records are direct-mapped by receiver into the sender's slots, so one can be evicted (the
+// receiver is then judged by its list: slower, same result), but none is ever wrong: it counts
+// only while the sender's genome and the receiver's epoch are those it was made with. (A genome
+// lives one lifetime, and a list is cleared once a lifetime, so the 32-bit epoch cannot wrap
+// around within a record's life.) A swarm of up to kWholeSwarm robots gets a slot per robot, so
+// that its dense clusters, where a sender has dozens of such receivers, evict nothing; a larger
+// swarm gets 7 slots per sender, one cache line with the genome.
 //
 // Not model state: a speed cache, empty after Configure or Reset, with the same decisions
 // either way.
@@ -29,6 +31,13 @@ namespace medea {
 
 class BroadcastFilter {
  public:
+  BroadcastFilter() = default;
+  // The lines point into words_: a copy would point into the original's.
+  BroadcastFilter(const BroadcastFilter&) = delete;
+  BroadcastFilter& operator=(const BroadcastFilter&) = delete;
+  BroadcastFilter(BroadcastFilter&&) = default;
+  BroadcastFilter& operator=(BroadcastFilter&&) = default;
+
   void Configure(std::uint32_t robot_count);
   void Reset();  // forgets every record
 
@@ -37,31 +46,38 @@ class BroadcastFilter {
 
   // True only if a broadcast of genome by sender changes nothing at receiver.
   bool Settled(RobotId sender, GenomeId genome, RobotId receiver) const {
-    const Line& line = lines_[sender];
-    return line.genome == genome && line.slots[receiver % kSlots] == Key(receiver);
+    const std::uint64_t* line = Line(sender);
+    return line[0] == genome && line[1 + receiver % slots_] == Key(receiver);
   }
   // Receive found that genome from sender changes nothing at receiver until its list is cleared.
   void Record(RobotId sender, GenomeId genome, RobotId receiver);
 
   // Heap bytes held, counting capacity.
   std::size_t bytes() const {
-    return lines_.capacity() * sizeof(Line) + list_epoch_.capacity() * sizeof(std::uint32_t);
+    return words_.capacity() * sizeof(std::uint64_t) +
+           list_epoch_.capacity() * sizeof(std::uint32_t);
   }
 
- private:
-  static constexpr std::uint32_t kSlots = 7;
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no robot has id 2^32 - 1
+  static constexpr std::uint32_t kWholeSwarm = 128;
 
-  struct alignas(64) Line {
-    GenomeId genome = kNoGenome;
-    std::uint64_t slots[kSlots];  // receiver << 32 | its list epoch, or kEmpty
-  };
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no robot has id 2^32 - 1
+  static constexpr std::size_t kLineWords = 8;                // 64 bytes
+
+  // A sender's line: its genome (kNoGenome: no records), then slots_ slots of
+  // receiver << 32 | its list epoch, or kEmpty.
+  const std::uint64_t* Line(RobotId sender) const { return first_ + std::size_t{sender} * stride_; }
+  std::uint64_t* Line(RobotId sender) { return first_ + std::size_t{sender} * stride_; }
+  void ClearLine(std::uint64_t* line, GenomeId genome);
 
   std::uint64_t Key(RobotId receiver) const {
     return std::uint64_t{receiver} << 32 | list_epoch_[receiver];
   }
 
-  std::vector<Line> lines_;
+  std::uint32_t slots_ = 1;
+  std::size_t stride_ = kLineWords;  // words per line, whole cache lines
+  std::vector<std::uint64_t> words_;
+  std::uint64_t* first_ = nullptr;   // the first line, on a cache-line boundary in words_
   std::vector<std::uint32_t> list_epoch_;
 };
 

@@ -66,15 +66,17 @@ void Simulation::AppendReceivers(RobotId sender, std::vector<RobotId>* out) {
       }
     });
   }
-  // Most receivers already hold this genome: drop the ones the filter knows (Receive would
-  // return at once for them, changing nothing).
+  // Most receivers already hold this genome: drop them (Receive would return at once for them,
+  // changing nothing). The filter knows most without reading their lists; in a dense cluster a
+  // sender has more such receivers than the filter keeps, and their lists tell the rest.
   const BroadcastFilter& filter = caches_.broadcast_filter();
+  const std::vector<GenomeList>& lists = state_.robots.lists;
   const GenomeId genome = state_.robots.genome[sender];
   std::size_t kept = start;
   for (std::size_t i = start; i < out->size(); ++i) {
     const RobotId receiver = (*out)[i];
     (*out)[kept] = receiver;
-    kept += !filter.Settled(sender, genome, receiver);
+    kept += !filter.Settled(sender, genome, receiver) && !lists[receiver].Contains(genome);
   }
   out->resize(kept);
 }
