@@ -15,9 +15,10 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   MEDEA_CHECK(batch.size() <= step_order_.size());
   caches_.RefreshSnapshot(state_.robots.position);
   // 1. Who may still store each sender's genome, sender after sender in robot id order (the
-  // batch's). Nothing here depends on the order, since no list or filter record a sender's
-  // receivers are judged by changes before part 2; this one reads the senders' columns front
-  // to back. heard_ holds, per sender, a count and then that many receivers.
+  // batch's), which reads the senders' columns front to back. Judging the receivers here
+  // rather than at each sender's delivery changes nothing: a list gains a genome, and the
+  // filter a sender's record, only from that sender's own delivery (a list that fills up
+  // meanwhile is refused by Receive). heard_ holds, per sender, a count and that many receivers.
   heard_.clear();
   for (const ScheduledEvent& e : batch) {
     const RobotId sender = e.entity;
