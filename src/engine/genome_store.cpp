@@ -30,8 +30,7 @@ GenomeSlot GenomeStore::Add(std::span<const double> weights) {
     free_.pop_back();
   }
   references_[slot] = 1;
-  double* to = blocks_[slot / kBlockSlots].get() + std::size_t{slot % kBlockSlots} * weight_count_;
-  std::copy(weights.begin(), weights.end(), to);
+  std::copy(weights.begin(), weights.end(), At(slot));
   return slot;
 }
 

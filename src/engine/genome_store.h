@@ -39,8 +39,7 @@ class GenomeStore {
 
   // Valid while the slot holds a reference.
   std::span<const double> Weights(GenomeSlot slot) const {
-    return {blocks_[slot / kBlockSlots].get() + std::size_t{slot % kBlockSlots} * weight_count_,
-            weight_count_};
+    return {At(slot), weight_count_};
   }
   std::uint32_t References(GenomeSlot slot) const { return references_[slot]; }
 
@@ -53,6 +52,11 @@ class GenomeStore {
   static constexpr GenomeSlot kBlockSlots = 32;
 
  private:
+  // Where slot's weights start.
+  double* At(GenomeSlot slot) const {
+    return blocks_[slot / kBlockSlots].get() + std::size_t{slot % kBlockSlots} * weight_count_;
+  }
+
   std::uint32_t weight_count_ = 0;
   // Slot s at [(s % kBlockSlots) * weight_count_ ..] of block s / kBlockSlots.
   std::vector<std::unique_ptr<double[]>> blocks_;
