@@ -59,11 +59,10 @@ void AddRobotColumns(const RobotTable& t, Breakdown* b) {
   b->Add("robots.genome", Bytes(t.genome));
   b->Add("robots.sigma", Bytes(t.sigma));
   b->Add("robots.depth", Bytes(t.depth));
-  b->Add("robots.weights", Bytes(t.weights));
+  b->Add("robots.weights_slot", Bytes(t.weights_slot));
   b->Add("robots.has_previous", Bytes(t.has_previous));
-  b->Add("robots.previous_weights", Bytes(t.previous_weights));
+  b->Add("robots.previous_slot", Bytes(t.previous_slot));
   b->Add("robots.inactive_generations", Bytes(t.inactive_generations));
-  b->Add("robots.shared_slot + shared_genome", Bytes(t.shared_slot) + Bytes(t.shared_genome));
   b->Add("robots.energy", Bytes(t.energy));
   b->Add("robots.deaf + needs_revival", Bytes(t.deaf) + Bytes(t.needs_revival));
   b->Add("robots.silent_steps", Bytes(t.silent_steps));
@@ -73,8 +72,8 @@ void AddRobotColumns(const RobotTable& t, Breakdown* b) {
   b->Add("robots.steps", Bytes(t.steps));
   b->Add("robots.sequence + epoch", Bytes(t.sequence) + Bytes(t.epoch));
   b->Add("robots.outputs", Bytes(t.outputs));
-  b->Add("robots.genome_rng + selection_rng + mutation_rng",
-         Bytes(t.genome_rng) + Bytes(t.selection_rng) + Bytes(t.mutation_rng));
+  b->Add("robots.genome_draws + selection_draws + mutation_draws",
+         Bytes(t.genome_draws) + Bytes(t.selection_draws) + Bytes(t.mutation_draws));
   std::size_t list_heap = 0;
   for (const GenomeList& list : t.lists) list_heap += list.bytes();
   b->Add("genome lists (objects)", Bytes(t.lists));

@@ -20,8 +20,8 @@ void SampleLivingGenomes(std::uint32_t generation, const Simulation& sim, Living
     const double distance =
         sun ? Length(robots.position[r] - sun_at) : std::numeric_limits<double>::quiet_NaN();
     out->living.push_back({generation, robots.genome[r], r, distance});
-    const double* w = robots.weights.data() + std::size_t{r} * robots.weight_count;
-    out->genomes.values.insert(out->genomes.values.end(), w, w + robots.weight_count);
+    const std::span<const double> w = robots.Weights(r);
+    out->genomes.values.insert(out->genomes.values.end(), w.begin(), w.end());
   }
 }
 

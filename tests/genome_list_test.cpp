@@ -112,27 +112,35 @@ TEST_CASE("a list keeps the weights sent even after the sender takes a new genom
           "[genome_list]") {
   RobotTable robots;
   robots.Resize(2, 3, 1, 0);
+  CHECK(robots.genomes->live() == 1);  // every robot's zero weights, current and previous
+  CHECK(robots.genomes->References(robots.ShareGenome(1)) == 4);
   const std::vector<double> sent = {0.25, -0.5, 0.75};
-  std::copy(sent.begin(), sent.end(), robots.Weights(0).begin());
+  robots.SetWeights(0, sent);
   robots.genome[0] = 10;
   REQUIRE(robots.lists[1].Offer({10, 0, 0.1, 0}, robots.ShareGenome(0)));
-  // A second reception of the same genome shares the same copy.
+  // A second reception of the same genome shares the sender's copy.
   REQUIRE(robots.lists[0].Offer({10, 0, 0.1, 0}, robots.ShareGenome(0)));
-  CHECK(robots.genomes->live() == 1);
-  // The sender's lifetime ends: a new genome, new weights written over its own.
-  robots.ForgetSharedGenome(0);
+  CHECK(robots.genomes->live() == 2);
+  CHECK(robots.genomes->References(robots.ShareGenome(0)) == 3);
+  // The sender's lifetime ends: its genome becomes its previous one, and it takes new weights.
+  robots.RememberAsPrevious(0);
   robots.genome[0] = 11;
-  for (double& w : robots.Weights(0)) w = 0.0;
+  for (double& w : robots.NewWeights(0)) w = 0.0;
   REQUIRE(robots.lists[1].Offer({11, 0, 0.1, 1}, robots.ShareGenome(0)));
   const std::span<const double> kept = robots.lists[1].weights(0);
   CHECK(std::vector<double>(kept.begin(), kept.end()) == sent);
+  const std::span<const double> previous = robots.PreviousWeights(0);
+  CHECK(std::vector<double>(previous.begin(), previous.end()) == sent);
   CHECK(robots.lists[1].weights(1)[0] == 0.0);
-  CHECK(robots.genomes->live() == 2);
+  CHECK(robots.genomes->live() == 3);
   robots.lists[0].Clear();
   robots.lists[1].Clear();
-  CHECK(robots.genomes->live() == 1);  // the sender's current genome only
-  robots.ForgetSharedGenome(0);
-  CHECK(robots.genomes->live() == 0);
+  // The zeros, robot 0's previous genome and its new weights.
+  CHECK(robots.genomes->live() == 3);
+  robots.SetWeights(1, sent);
+  CHECK(robots.genomes->live() == 4);
+  robots.RememberAsPrevious(1);  // the zeros go: nothing refers to them any more
+  CHECK(robots.genomes->live() == 3);
 }
 
 TEST_CASE("the duplicate check agrees with a scan of the list over random receptions",

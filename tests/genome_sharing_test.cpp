@@ -28,18 +28,37 @@ std::map<GenomeId, std::vector<double>> BirthWeights(const std::vector<Event>& e
   return out;
 }
 
-// Each slot's reference count is the number of entries that refer to it plus the robots that
-// share it, and the store holds no slot that nothing refers to.
+// Each slot's reference count is the number of entries that refer to it plus the robots whose
+// current or previous weights it holds, and the store holds no slot that nothing refers to.
 void CheckReferences(const RobotTable& robots) {
   std::map<GenomeSlot, std::uint32_t> holders;
   for (const GenomeList& list : robots.lists) {
     for (std::size_t i = 0; i < list.size(); ++i) ++holders[list.slot(i)];
   }
   for (RobotId r = 0; r < robots.count; ++r) {
-    if (robots.shared_slot[r] != kNoSlot) ++holders[robots.shared_slot[r]];
+    ++holders[robots.weights_slot[r]];
+    ++holders[robots.previous_slot[r]];
   }
   for (const auto& [slot, count] : holders) REQUIRE(robots.genomes->References(slot) == count);
   CHECK(robots.genomes->live() == holders.size());
+}
+
+// The entries whose genome some robot carries refer to that robot's own slot.
+void CheckCarriedEntriesShareTheRobotsSlot(const RobotTable& robots) {
+  std::map<GenomeId, GenomeSlot> carried;
+  for (RobotId r = 0; r < robots.count; ++r) {
+    if (robots.genome[r] != kNoGenome) carried[robots.genome[r]] = robots.weights_slot[r];
+  }
+  std::size_t shared = 0;
+  for (const GenomeList& list : robots.lists) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto found = carried.find(list.entry(i).id);
+      if (found == carried.end()) continue;
+      REQUIRE(list.slot(i) == found->second);
+      ++shared;
+    }
+  }
+  CHECK(shared > 0);
 }
 
 std::size_t DistinctListGenomes(const RobotTable& robots) {
@@ -77,7 +96,8 @@ TEST_CASE("every list entry refers to the weights its genome was born with", "[g
         }
       }
       CheckReferences(robots);
-      CHECK(robots.genomes->live() <= robots.count + DistinctListGenomes(robots));
+      CheckCarriedEntriesShareTheRobotsSlot(robots);
+      CHECK(robots.genomes->live() <= 2 * robots.count + DistinctListGenomes(robots));
     }
   }
   CHECK(entries_seen > 100);
@@ -94,8 +114,9 @@ TEST_CASE("a restored run keeps one copy per genome its lists hold", "[genome_st
   std::unique_ptr<Simulation> restored = testing::RestoreSimulation(spec, 5, nullptr, state);
   const RobotTable& robots = restored->robots();
   REQUIRE(DistinctListGenomes(robots) > 0);
-  CHECK(robots.genomes->live() == DistinctListGenomes(robots));
+  CHECK(robots.genomes->live() == original->robots().genomes->live());
   CheckReferences(robots);
+  CheckCarriedEntriesShareTheRobotsSlot(robots);
   CHECK(restored->StateDigest() == original->StateDigest());
   original->Run();
   restored->Run();

@@ -16,6 +16,12 @@ void GenomeStore::Configure(std::uint32_t weight_count) {
 
 GenomeSlot GenomeStore::Add(std::span<const double> weights) {
   MEDEA_CHECK(weights.size() == weight_count_);
+  const GenomeSlot slot = AddBlank();
+  std::copy(weights.begin(), weights.end(), At(slot));
+  return slot;
+}
+
+GenomeSlot GenomeStore::AddBlank() {
   GenomeSlot slot;
   if (free_.empty()) {
     MEDEA_CHECK(references_.size() < kNoSlot);
@@ -30,7 +36,6 @@ GenomeSlot GenomeStore::Add(std::span<const double> weights) {
     free_.pop_back();
   }
   references_[slot] = 1;
-  std::copy(weights.begin(), weights.end(), At(slot));
   return slot;
 }
 

@@ -1,11 +1,12 @@
-// GenomeStore: the weights of the genomes that genome lists refer to, each kept once.
+// GenomeStore: the weights of every genome a robot carries or a genome list refers to, each kept
+// once.
 //
-// A genome's weights never change once it is born, so every list that received it can refer to
-// one copy instead of holding its own. The copy is made when the sender first hands the genome
-// on; the sender keeps one reference to it while it carries that genome, and each list entry
-// holds one more. A slot is freed when its last reference goes and is reused by the next Add
-// (last freed, first reused), so the store holds at most one slot per robot plus one per
-// distinct genome that lists still refer to. Which slot a genome gets changes nothing a run
+// A genome's weights never change once it is born, so the robot that carries it and every list
+// that received it refer to one copy instead of holding their own. The robot holds one
+// reference to its current weights and one to its previous genome's, and each list entry holds
+// one more. A slot is freed when its last reference goes and is reused by the next Add (last
+// freed, first reused), so the store holds at most two slots per robot plus one per distinct
+// genome that lists still refer to and no robot carries any more. Which slot a genome gets changes nothing a run
 // computes: slots never reach the log, the digest or a snapshot.
 //
 // The weights live in blocks of kBlockSlots slots that never move: the store grows a block at a
@@ -33,6 +34,10 @@ class GenomeStore {
   // Copies weights into a free slot, which the caller holds one reference to.
   // REQUIRES: weights.size() == weight_count.
   GenomeSlot Add(std::span<const double> weights);
+  // A free slot whose weights the caller, holding its one reference, writes through Fill before
+  // anything else reads it.
+  GenomeSlot AddBlank();
+  std::span<double> Fill(GenomeSlot slot) { return {At(slot), weight_count_}; }
   void Retain(GenomeSlot slot);
   // Drops one reference; the slot is free once none is left.
   void Release(GenomeSlot slot);

@@ -14,7 +14,13 @@ bool SameBits(std::span<const double> a, std::span<const double> b) {
 }  // namespace
 
 ListRestore::ListRestore(RobotTable& robots) : robots_(robots) {
-  for (RobotId r = 0; r < robots_.count; ++r) robots_.ForgetSharedGenome(r);
+  // The entries of a genome a robot still carries refer to the robot's slot, as in the run.
+  for (RobotId r = 0; r < robots_.count; ++r) {
+    if (robots_.genome[r] == kNoGenome) continue;
+    if (!slot_of_.emplace(robots_.genome[r], robots_.weights_slot[r]).second) continue;
+    robots_.genomes->Retain(robots_.weights_slot[r]);
+    held_.push_back(robots_.weights_slot[r]);
+  }
 }
 
 bool ListRestore::Add(GenomeList& list, const GenomeCopy& copy, std::span<const double> weights) {
@@ -33,17 +39,7 @@ bool ListRestore::Add(GenomeList& list, const GenomeCopy& copy, std::span<const 
 }
 
 ListRestore::~ListRestore() {
-  GenomeStore& store = *robots_.genomes;
-  for (RobotId r = 0; r < robots_.count; ++r) {
-    const auto found = slot_of_.find(robots_.genome[r]);
-    if (found == slot_of_.end() || !SameBits(store.Weights(found->second), robots_.Weights(r))) {
-      continue;
-    }
-    store.Retain(found->second);
-    robots_.shared_slot[r] = found->second;
-    robots_.shared_genome[r] = robots_.genome[r];
-  }
-  for (GenomeSlot slot : held_) store.Release(slot);
+  for (GenomeSlot slot : held_) robots_.genomes->Release(slot);
 }
 
 }  // namespace medea

@@ -1,10 +1,10 @@
 // ListRestore: refills the genome lists and their store from a snapshot's entries.
 //
 // A snapshot writes each entry's weights in full (its layout predates the store). Reading them
-// back, the entries of one genome id share one slot again, as they did in the run: an id names
-// one set of weights for good, so a second entry of the id with other weights is a damaged
-// snapshot. Each robot whose current genome some list holds shares that slot too, so a restored
-// run keeps as few copies as the uninterrupted one.
+// back, the entries of one genome id share one slot again, as they did in the run, and the
+// entries of a genome a robot carries share that robot's slot: an id names one set of weights
+// for good, so an entry of the id with other weights is a damaged snapshot. A restored run
+// therefore keeps as few copies as the uninterrupted one.
 #pragma once
 
 #include <span>
@@ -19,12 +19,11 @@ namespace medea {
 
 class ListRestore {
  public:
-  // REQUIRES: robots' genome and weights columns are restored already.
+  // REQUIRES: robots' genome ids and weights are restored already.
   explicit ListRestore(RobotTable& robots);
   ListRestore(const ListRestore&) = delete;
   ListRestore& operator=(const ListRestore&) = delete;
-  // Gives each robot the slot of its genome if a list holds it, and drops this object's own
-  // references, so that each slot ends with one reference per holder.
+  // Drops this object's own references, so that each slot ends with one per holder.
   ~ListRestore();
 
   // Appends an entry to list; false if the snapshot contradicts itself (a repeated id in one

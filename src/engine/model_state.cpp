@@ -25,8 +25,7 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
     d.Add(robots.depth[r]);
     d.AddDoubles(robots.Weights(r));
     d.Add(robots.has_previous[r]);
-    d.AddDoubles({robots.previous_weights.data() + std::size_t{r} * robots.weight_count,
-                  robots.weight_count});
+    d.AddDoubles(robots.PreviousWeights(r));
     d.Add(robots.inactive_generations[r]);
     d.AddDouble(robots.energy[r]);
     d.Add(robots.deaf[r]);
@@ -43,9 +42,9 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
     d.Add(static_cast<std::uint64_t>(robots.period[r]));
     d.Add(robots.steps[r]);
     d.Add(robots.epoch[r]);
-    d.Add(robots.genome_rng[r].counter());
-    d.Add(robots.selection_rng[r].counter());
-    d.Add(robots.mutation_rng[r].counter());
+    d.Add(robots.genome_draws[r]);
+    d.Add(robots.selection_draws[r]);
+    d.Add(robots.mutation_draws[r]);
     const GenomeList& list = robots.lists[r];
     d.Add(list.size());
     for (std::size_t i = 0; i < list.size(); ++i) {

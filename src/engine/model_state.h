@@ -27,9 +27,8 @@ struct ModelState {
   EventQueue queue;                  // every event scheduled and not yet handled
   std::uint32_t global_sequence = 0;  // sequence counter of global events
   // Some columns of the table are not state: heading_cos and heading_sin follow heading
-  // (RobotTable::SetHeading), outputs hold the step under way only, and shared_slot and
-  // shared_genome only say where a robot's genome is copied in the genome store, whose
-  // contents are the lists' weights.
+  // (RobotTable::SetHeading), outputs hold the step under way only, and the slots only say
+  // where in the genome store a robot's weights and the lists' are.
   RobotTable robots;
   OnePlusOneTable one_plus_one;  // the (1+1) algorithms only: empty in a mEDEA run
   FoodField food;

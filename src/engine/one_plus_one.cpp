@@ -52,7 +52,7 @@ void OnePlusOne::RandomChampion(RobotId r, Time time, BirthCause cause) {
   RobotTable& robots = state.robots;
   OnePlusOneTable& o = state.one_plus_one;
   RandomStream& rng = o.genome_rng[r];
-  for (double& w : robots.Weights(r)) w = Bounded(spec_.sigma_initial * rng.Normal());
+  for (double& w : robots.NewWeights(r)) w = Bounded(spec_.sigma_initial * rng.Normal());
   robots.depth[r] = 0;
   host_->SetActive(r, true);
   host_->EmitBirth(r, time, kNoGenome, cause);
@@ -89,7 +89,7 @@ void OnePlusOne::RunChampionAgain(RobotId r) {
   ModelState& state = host_->model();
   OnePlusOneTable& o = state.one_plus_one;
   const std::span<const double> champion = o.ChampionWeights(r);
-  std::copy(champion.begin(), champion.end(), state.robots.Weights(r).begin());
+  state.robots.SetWeights(r, champion);
   state.robots.genome[r] = o.champion[r];
   state.robots.depth[r] = o.champion_depth[r];
   o.evaluating_champion[r] = 1;
@@ -100,7 +100,7 @@ void OnePlusOne::BearChallenger(RobotId r, Time time) {
   RobotTable& robots = state.robots;
   OnePlusOneTable& o = state.one_plus_one;
   const std::span<const double> champion = o.ChampionWeights(r);
-  std::span<double> child = robots.Weights(r);
+  const std::span<double> child = robots.NewWeights(r);
   const double sigma = robots.sigma[r];
   RandomStream& rng = o.mutation_rng[r];
   for (std::size_t m = 0; m < child.size(); ++m) child[m] = Bounded(champion[m] + sigma * rng.Normal());

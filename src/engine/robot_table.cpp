@@ -1,5 +1,7 @@
 #include "engine/robot_table.h"
 
+#include <algorithm>
+
 #include "common/check.h"
 #include "numeric/det_math.h"
 
@@ -18,16 +20,20 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   genome.assign(count, kNoGenome);
   sigma.assign(count, 0.0);
   depth.assign(count, 0);
-  weights.assign(std::size_t{count} * weight_count, 0.0);
   has_previous.assign(count, 0);
-  previous_weights.assign(std::size_t{count} * weight_count, 0.0);
   inactive_generations.assign(count, 0);
   lists.clear();
   lists.resize(count);
   genomes->Configure(weight_count);
   for (GenomeList& list : lists) list.Configure(genomes.get(), max_list_size);
-  shared_slot.assign(count, kNoSlot);
-  shared_genome.assign(count, kNoGenome);
+  // Every robot starts with zero weights, current and previous, all in one slot.
+  const GenomeSlot zeros = genomes->AddBlank();
+  const std::span<double> blank = genomes->Fill(zeros);
+  std::fill(blank.begin(), blank.end(), 0.0);
+  weights_slot.assign(count, zeros);
+  previous_slot.assign(count, zeros);
+  for (std::uint32_t i = 0; i < 2 * count; ++i) genomes->Retain(zeros);
+  genomes->Release(zeros);
   energy.assign(count, 0.0);
   deaf.assign(count, 0);
   needs_revival.assign(count, 0);
@@ -40,27 +46,37 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   sequence.assign(count, 0);
   epoch.assign(count, 0);
   outputs.assign(std::size_t{count} * output_count, 0.0);
-  genome_rng.assign(count, RandomStream{});
-  selection_rng.assign(count, RandomStream{});
-  mutation_rng.assign(count, RandomStream{});
+  genome_draws.assign(count, 0);
+  selection_draws.assign(count, 0);
+  mutation_draws.assign(count, 0);
 }
 
-GenomeSlot RobotTable::ShareGenome(RobotId r) {
-  MEDEA_CHECK(genome[r] != kNoGenome);
-  // Keyed by the id, not by a flag cleared at every change: a genome id names one set of
-  // weights for good, so a copy made under this id is still right.
-  if (shared_genome[r] == genome[r]) return shared_slot[r];
-  ForgetSharedGenome(r);
-  shared_slot[r] = genomes->Add(Weights(r));
-  shared_genome[r] = genome[r];
-  return shared_slot[r];
+std::span<double> RobotTable::NewWeights(RobotId r) {
+  genomes->Release(weights_slot[r]);
+  weights_slot[r] = genomes->AddBlank();
+  return genomes->Fill(weights_slot[r]);
 }
 
-void RobotTable::ForgetSharedGenome(RobotId r) {
-  if (shared_slot[r] == kNoSlot) return;
-  genomes->Release(shared_slot[r]);
-  shared_slot[r] = kNoSlot;
-  shared_genome[r] = kNoGenome;
+void RobotTable::SetWeights(RobotId r, std::span<const double> w) {
+  MEDEA_CHECK(w.size() == weight_count);
+  const std::span<double> out = NewWeights(r);
+  std::copy(w.begin(), w.end(), out.begin());
+}
+
+void RobotTable::RememberAsPrevious(RobotId r) {
+  genomes->Retain(weights_slot[r]);
+  genomes->Release(previous_slot[r]);
+  previous_slot[r] = weights_slot[r];
+  has_previous[r] = 1;
+}
+
+RobotStream RobotTable::Stream(RandomPurpose purpose, RobotId r) {
+  std::vector<std::uint64_t>* draws = nullptr;
+  if (purpose == RandomPurpose::kInitialGenome) draws = &genome_draws;
+  if (purpose == RandomPurpose::kSelection) draws = &selection_draws;
+  if (purpose == RandomPurpose::kMutation) draws = &mutation_draws;
+  MEDEA_CHECK(draws != nullptr);
+  return RobotStream(stream_seed, purpose, r, (*draws)[r]);
 }
 
 void RobotTable::SetHeading(RobotId r, double h) {

@@ -11,6 +11,7 @@
 #include "common/time.h"
 #include "engine/genome_list.h"
 #include "engine/genome_store.h"
+#include "engine/robot_stream.h"
 #include "geometry/vec2.h"
 #include "numeric/random_stream.h"
 
@@ -36,22 +37,20 @@ struct RobotTable {
   std::vector<GenomeId> genome;
   std::vector<double> sigma;
   std::vector<std::uint32_t> depth;
-  std::vector<double> weights;  // count x weight_count
 
-  // The last genome the robot carried while active, for kin tournament selection.
+  // Every robot's weights live in the genome store: its current ones (still there once it goes
+  // inactive, zeros before its first genome) and the last genome it carried while active, for
+  // kin tournament selection (zeros until then). Each slot holds one reference of the robot's;
+  // a genome's weights never change once born, so lists that receive it share the same slot.
+  std::unique_ptr<GenomeStore> genomes = std::make_unique<GenomeStore>();
+  std::vector<GenomeSlot> weights_slot;
   std::vector<std::uint8_t> has_previous;
-  std::vector<double> previous_weights;  // count x weight_count
+  std::vector<GenomeSlot> previous_slot;
 
   std::vector<std::uint32_t> inactive_generations;  // consecutive generations spent inactive
 
-  // The weights the lists refer to. Behind a pointer so that the lists' pointer to it survives
-  // moving the table.
-  std::unique_ptr<GenomeStore> genomes = std::make_unique<GenomeStore>();
+  // Each list points at the store, which sits behind a pointer so that moving the table keeps it.
   std::vector<GenomeList> lists;
-  // Not state: the store's copy of each robot's current genome, made when it first sends it
-  // (shared_slot, holding one reference; kNoSlot before), and that genome's id.
-  std::vector<GenomeSlot> shared_slot;
-  std::vector<GenomeId> shared_genome;
 
   // Energy (docs/model.md, "Food and energy").
   std::vector<double> energy;
@@ -76,28 +75,30 @@ struct RobotTable {
   // Controller outputs of the current step (count x output_count).
   std::vector<double> outputs;
 
-  // Per-robot random streams.
-  std::vector<RandomStream> genome_rng;
-  std::vector<RandomStream> selection_rng;
-  std::vector<RandomStream> mutation_rng;
+  // Per-robot random streams, held as their counters alone: a stream's draws are a pure function
+  // of (seed, purpose, robot, counter), so Stream rebuilds the rest when it is needed.
+  std::uint64_t stream_seed = 0;
+  std::vector<std::uint64_t> genome_draws;     // RandomPurpose::kInitialGenome
+  std::vector<std::uint64_t> selection_draws;  // RandomPurpose::kSelection
+  std::vector<std::uint64_t> mutation_draws;   // RandomPurpose::kMutation
 
   void SetHeading(RobotId r, double h);
 
-  std::span<double> Weights(RobotId r) {
-    return {weights.data() + std::size_t{r} * weight_count, weight_count};
+  std::span<const double> Weights(RobotId r) const { return genomes->Weights(weights_slot[r]); }
+  std::span<const double> PreviousWeights(RobotId r) const {
+    return genomes->Weights(previous_slot[r]);
   }
-  std::span<const double> Weights(RobotId r) const {
-    return {weights.data() + std::size_t{r} * weight_count, weight_count};
-  }
-  std::span<double> PreviousWeights(RobotId r) {
-    return {previous_weights.data() + std::size_t{r} * weight_count, weight_count};
-  }
+  // r takes new weights: a fresh slot, to be filled through the span before anything reads it.
+  std::span<double> NewWeights(RobotId r);
+  // Copies other weights in as r's, as NewWeights does.
+  void SetWeights(RobotId r, std::span<const double> weights);
+  // r's current weights become its previous genome's (has_previous set).
+  void RememberAsPrevious(RobotId r);
+  // r's stream for purpose: kInitialGenome, kSelection or kMutation.
+  RobotStream Stream(RandomPurpose purpose, RobotId r);
 
-  // The store's slot for r's current genome, copying its weights there the first time.
-  // REQUIRES: r carries a genome.
-  GenomeSlot ShareGenome(RobotId r);
-  // r's genome changes (or goes): the store may free the copy once no list refers to it.
-  void ForgetSharedGenome(RobotId r);
+  // The store's slot for r's current weights, for a list entry to refer to.
+  GenomeSlot ShareGenome(RobotId r) const { return weights_slot[r]; }
 };
 
 }  // namespace medea

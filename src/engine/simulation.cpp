@@ -210,11 +210,10 @@ void Simulation::SeedStreams() {
   const std::uint64_t seed = options_.seed;
   RobotTable& robots = state_.robots;
   state_.step_order_rng = RandomStream(seed, RandomPurpose::kStepOrder, 0);
-  for (RobotId id = 0; id < robots.count; ++id) {
-    robots.genome_rng[id] = RandomStream(seed, RandomPurpose::kInitialGenome, id);
-    robots.selection_rng[id] = RandomStream(seed, RandomPurpose::kSelection, id);
-    robots.mutation_rng[id] = RandomStream(seed, RandomPurpose::kMutation, id);
-  }
+  robots.stream_seed = seed;
+  robots.genome_draws.assign(robots.count, 0);
+  robots.selection_draws.assign(robots.count, 0);
+  robots.mutation_draws.assign(robots.count, 0);
 }
 
 // Random genomes, or the injected ones; genome ids in robot id order.
@@ -227,7 +226,7 @@ void Simulation::GiveFirstGenomes() {
       continue;
     }
     const InjectedGenome& g = options_.initial_genomes[id];
-    std::copy(g.weights.begin(), g.weights.end(), robots.Weights(id).begin());
+    robots.SetWeights(id, g.weights);
     robots.sigma[id] = g.sigma;
     robots.depth[id] = g.depth;
     SetActive(id, true);

@@ -78,11 +78,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
   GenomeList& list = state_.robots.lists[r];
   const bool was_active = state_.robots.active[r] != 0;
   const GenomeId ended = was_active ? state_.robots.genome[r] : kNoGenome;
-  if (was_active) {
-    std::span<const double> w = state_.robots.Weights(r);
-    std::copy(w.begin(), w.end(), state_.robots.PreviousWeights(r).begin());
-    state_.robots.has_previous[r] = 1;
-  }
+  if (was_active) state_.robots.RememberAsPrevious(r);
   if (state_.robots.deaf[r]) {
     // The generation after a death (commons): from now on the robot listens.
     MEDEA_CHECK(list.empty());
@@ -101,8 +97,9 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     const std::size_t chosen = Select(r, &method);
     const GenomeCopy& parent = list.entry(chosen);
     const std::span<const double> parent_weights = list.weights(chosen);
-    std::span<double> child = state_.robots.Weights(r);
-    RandomStream& rng = state_.robots.mutation_rng[r];
+    const std::span<double> child = state_.robots.NewWeights(r);
+    RobotStream mutation_stream = state_.robots.Stream(RandomPurpose::kMutation, r);
+    RandomStream& rng = *mutation_stream;
     if (options_.mutate) {
       for (std::size_t m = 0; m < child.size(); ++m) {
         const double w = parent_weights[m] + parent.sigma * rng.Normal();
@@ -120,7 +117,6 @@ void Simulation::EndGeneration(RobotId r, Time time) {
   } else {
     state_.robots.inactive_generations[r] = was_active ? 0 : state_.robots.inactive_generations[r] + 1;
     SetActive(r, false);
-    state_.robots.ForgetSharedGenome(r);
     state_.robots.genome[r] = kNoGenome;
     Emit(InactiveEvent{time, r, ended, state_.robots.inactive_generations[r]});
     const std::uint32_t restart_after = spec.restart_after_inactive_generations;
@@ -138,13 +134,10 @@ void Simulation::Die(RobotId r, Time time) {
   const ScenarioSpec& spec = world_.spec();
   Emit(DeathEvent{time, r, state_.robots.genome[r]});
   // The genome it loses is its previous active genome, for kin tournament selection later.
-  std::span<const double> w = state_.robots.Weights(r);
-  std::copy(w.begin(), w.end(), state_.robots.PreviousWeights(r).begin());
-  state_.robots.has_previous[r] = 1;
+  state_.robots.RememberAsPrevious(r);
   // The clock restarts at death (commons): the lifetime, with the genome it carried, ends now.
   if (spec.death == DeathRule::kDeafThenListen) EndLifetime(r, time);
   SetActive(r, false);
-  state_.robots.ForgetSharedGenome(r);
   state_.robots.genome[r] = kNoGenome;
   // Refilled at once (commons), keeping the level unspent until it revives, or at its revival.
   state_.robots.energy[r] = spec.refill == RefillRule::kAtDeath ? spec.energy_revival : 0.0;
@@ -186,7 +179,8 @@ void Simulation::CheckExtinction(Time time) {
 
 std::size_t Simulation::Select(RobotId r, SelectionKind* method) {
   const GenomeList& list = state_.robots.lists[r];
-  RandomStream& rng = state_.robots.selection_rng[r];
+  RobotStream selection_stream = state_.robots.Stream(RandomPurpose::kSelection, r);
+  RandomStream& rng = *selection_stream;
   const ScenarioSpec& spec = world_.spec();
   if (spec.selection == SelectionMethod::kRandom || !state_.robots.has_previous[r]) {
     *method = SelectionKind::kRandom;
@@ -216,8 +210,9 @@ std::size_t Simulation::Select(RobotId r, SelectionKind* method) {
 }
 
 void Simulation::GiveRandomGenome(RobotId r, Time time, BirthCause cause) {
-  RandomStream& rng = state_.robots.genome_rng[r];
-  for (double& w : state_.robots.Weights(r)) w = rng.Uniform(-1.0, 1.0);
+  RobotStream genome_stream = state_.robots.Stream(RandomPurpose::kInitialGenome, r);
+  RandomStream& rng = *genome_stream;
+  for (double& w : state_.robots.NewWeights(r)) w = rng.Uniform(-1.0, 1.0);
   state_.robots.sigma[r] = world_.spec().sigma_initial;
   state_.robots.depth[r] = 0;
   SetActive(r, true);
@@ -225,7 +220,6 @@ void Simulation::GiveRandomGenome(RobotId r, Time time, BirthCause cause) {
 }
 
 void Simulation::EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cause) {
-  state_.robots.ForgetSharedGenome(r);
   state_.robots.genome[r] = state_.next_genome_id++;
   if (sink_ == nullptr) return;
   const std::span<const double> w = state_.robots.Weights(r);

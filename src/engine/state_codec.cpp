@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -81,6 +82,33 @@ void TransferStream(Io& io, RandomStream& stream) {
   if constexpr (Io::kReading) stream.set_counter(counter);
 }
 
+// A robot's weights, each robot's in turn, as one column of count x weight_count values: the
+// layout of the column the table held before its weights moved into the genome store. Read
+// back, a row equal bit for bit to the robot's slot in same_as shares that slot, as the run did
+// (an inactive robot's previous genome is its current one).
+template <typename Io>
+void WeightRows(Io& io, RobotTable& r, std::vector<GenomeSlot>& slots,
+                const std::vector<GenomeSlot>* same_as, std::vector<double>& row) {
+  io.Count(std::uint64_t{r.count} * r.weight_count, std::uint64_t{r.count} * r.weight_count);
+  row.resize(r.weight_count);
+  GenomeStore& store = *r.genomes;
+  for (RobotId id = 0; id < r.count; ++id) {
+    if constexpr (Io::kReading) {
+      for (double& w : row) io.Value(w);
+      store.Release(slots[id]);
+      if (same_as != nullptr && std::memcmp(store.Weights((*same_as)[id]).data(), row.data(),
+                                            row.size() * sizeof(double)) == 0) {
+        slots[id] = (*same_as)[id];
+        store.Retain(slots[id]);
+      } else {
+        slots[id] = store.Add(row);
+      }
+    } else {
+      for (const double w : store.Weights(slots[id])) io.Value(w);
+    }
+  }
+}
+
 template <typename Io>
 void TransferQueue(Io& io, EventQueue& queue) {
   std::vector<ScheduledEvent> pending;
@@ -156,9 +184,10 @@ void TransferRobots(Io& io, RobotTable& r) {
   Column(io, r.genome);
   Column(io, r.sigma);
   Column(io, r.depth);
-  Column(io, r.weights);
+  std::vector<double> row;
+  WeightRows(io, r, r.weights_slot, nullptr, row);
   Column(io, r.has_previous);
-  Column(io, r.previous_weights);
+  WeightRows(io, r, r.previous_slot, &r.weights_slot, row);
   Column(io, r.inactive_generations);
   Column(io, r.energy);
   Column(io, r.deaf);
@@ -172,9 +201,9 @@ void TransferRobots(Io& io, RobotTable& r) {
   Column(io, r.sequence);
   Column(io, r.epoch);
   Column(io, r.outputs);
-  for (RandomStream& s : r.genome_rng) TransferStream(io, s);
-  for (RandomStream& s : r.selection_rng) TransferStream(io, s);
-  for (RandomStream& s : r.mutation_rng) TransferStream(io, s);
+  for (std::uint64_t& counter : r.genome_draws) io.Value(counter);
+  for (std::uint64_t& counter : r.selection_draws) io.Value(counter);
+  for (std::uint64_t& counter : r.mutation_draws) io.Value(counter);
   std::vector<double> weights;
   if constexpr (Io::kReading) {
     ListRestore restore(r);
