@@ -36,6 +36,7 @@ medea_test(engine_tests
     genome_list_test.cpp
     broadcast_filter_test.cpp
     genome_sharing_test.cpp
+    robot_stream_test.cpp
     controller_test.cpp
     motion_property_test.cpp
     sensors_test.cpp
