@@ -68,7 +68,7 @@ void CheckWalks(double width, double height, std::uint32_t robots, int steps, in
 
 TEST_CASE("a cell set holds what std::set holds, through growth and clears") {
   std::mt19937_64 rng(5);
-  CellSet set;
+  CellSet set(250000);  // the largest arena's columns: its 6.25e10 cells
   std::set<std::uint64_t> brute;
   for (int round = 0; round < 4; ++round) {
     // Clustered cells (many repeats) and far ones (the high bits of large arenas).
@@ -80,12 +80,12 @@ TEST_CASE("a cell set holds what std::set holds, through growth and clears") {
     for (std::uint64_t cell : brute) CHECK(set.Contains(cell));
     CHECK_FALSE(set.Contains(62500000000ULL));
     CHECK(set.Sorted() == std::vector<std::uint64_t>(brute.begin(), brute.end()));
-    CHECK(set.capacity() * 3 >= set.size() * 4);
+    CHECK(set.capacity() * 7 >= set.size() * 8);
     const std::size_t capacity = set.capacity();
     set.Clear();
     brute.clear();
     CHECK(set.size() == 0);
-    CHECK(set.capacity() == capacity);
+    CHECK(set.capacity() <= capacity);
     CHECK(set.Sorted().empty());
   }
 }

@@ -1,12 +1,12 @@
 #include "engine/cell_set.h"
 
 #include <algorithm>
-#include <bit>
+#include <cstring>
+#include <new>
+#include <utility>
 
 namespace medea {
 namespace {
-
-constexpr std::size_t kFirstCapacity = 16;
 
 // splitmix64's finaliser: a bijection on 64-bit words.
 std::uint64_t Mix(std::uint64_t x) {
@@ -20,34 +20,150 @@ std::uint64_t Mix(std::uint64_t x) {
 
 }  // namespace
 
-bool CellSet::Contains(std::uint64_t cell) const {
-  if (size_ == 0) return false;
-  if (wide_) {
-    for (std::size_t i = Home(cell);; i = (i + 1) & mask_) {
-      if (wide_slots_[i] == cell) return true;
-      if (wide_slots_[i] == kEmpty) return false;
-    }
+CellSet::CellSet(CellSet&& other) noexcept
+    : slots_(std::exchange(other.slots_, nullptr)),
+      origin_x_(other.origin_x_),
+      origin_y_(other.origin_y_),
+      columns_(other.columns_),
+      size_(std::exchange(other.size_, 0)),
+      capacity_(std::exchange(other.capacity_, 0)),
+      width_(std::exchange(other.width_, 2)) {}
+
+CellSet& CellSet::operator=(CellSet&& other) noexcept {
+  if (this != &other) {
+    Free();
+    slots_ = std::exchange(other.slots_, nullptr);
+    origin_x_ = other.origin_x_;
+    origin_y_ = other.origin_y_;
+    columns_ = other.columns_;
+    size_ = std::exchange(other.size_, 0);
+    capacity_ = std::exchange(other.capacity_, 0);
+    width_ = std::exchange(other.width_, 2);
   }
-  const std::uint64_t key = cell - base_;
-  if (key >= kEmptyKey) return false;  // every cell of a narrow set has a key
-  for (std::size_t i = Home(key);; i = (i + 1) & mask_) {
-    if (keys_[i] == key) return true;
-    if (keys_[i] == kEmptyKey) return false;
+  return *this;
+}
+
+template <typename Key>
+bool CellSet::ContainsKey(Key key) const {
+  const Key* slots = static_cast<const Key*>(slots_);
+  for (std::size_t i = Home(key);; i = Next(i)) {
+    if (slots[i] == key) return true;
+    if (slots[i] == EmptyKey<Key>()) return false;
   }
 }
 
-void CellSet::Clear() {
-  std::size_t capacity = this->capacity();
-  // A lifetime that would have fitted in a quarter of the table at the load limit.
-  if (capacity > kFirstCapacity && 16 * std::size_t{size_} <= 3 * capacity) capacity /= 2;
-  if (wide_ || capacity != keys_.size()) {
-    // Fresh storage of the new capacity (the old is freed, not kept beside it).
-    std::vector<std::uint32_t>(capacity, kEmptyKey).swap(keys_);
-    std::vector<std::uint64_t>().swap(wide_slots_);
-    wide_ = false;
-    if (capacity != 0) SetCapacity(capacity);
+bool CellSet::Contains(std::uint64_t cell) const {
+  if (size_ == 0) return false;
+  if (width_ == 2) {
+    const std::uint64_t row = cell / columns_;
+    if (row > 0xFFFFFFFF) return false;  // no cell of the set is that far
+    const std::uint32_t key = ShortKey(static_cast<std::uint32_t>(cell % columns_),
+                                       static_cast<std::uint32_t>(row));
+    return key < kEmpty16 && ContainsKey<std::uint16_t>(static_cast<std::uint16_t>(key));
+  }
+  if (width_ == 4) {
+    const std::uint64_t key = KeyOf(cell);
+    return key < kEmpty32 && ContainsKey<std::uint32_t>(static_cast<std::uint32_t>(key));
+  }
+  return cell != kEmpty64 && ContainsKey<std::uint64_t>(cell);
+}
+
+template <typename F>
+void CellSet::ForEachCell(F f) const {
+  const std::size_t n = capacity();
+  if (width_ == 2) {
+    const auto* slots = static_cast<const std::uint16_t*>(slots_);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slots[i] != kEmpty16) f(CellOfShortKey(slots[i]));
+    }
+  } else if (width_ == 4) {
+    const auto* slots = static_cast<const std::uint32_t*>(slots_);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slots[i] != kEmpty32) f(CellOfKey(slots[i]));
+    }
   } else {
-    std::fill(keys_.begin(), keys_.end(), kEmptyKey);
+    const auto* slots = static_cast<const std::uint64_t*>(slots_);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slots[i] != kEmpty64) f(slots[i]);
+    }
+  }
+}
+
+bool CellSet::InsertSlow(std::uint64_t cell) {
+  if (width_ == 2) {
+    // The 4-byte keys, unless a cell of the set or this one lies too far for them too.
+    bool fits = cell - Origin() + kBias < kEmpty32;
+    ForEachCell([&](std::uint64_t c) { fits = fits && c - Origin() + kBias < kEmpty32; });
+    Rebuild(fits ? 4 : 8, capacity_);
+  }
+  if (width_ == 4) {
+    const std::uint64_t key = KeyOf(cell);
+    if (key < kEmpty32) return InsertKey<std::uint32_t>(static_cast<std::uint32_t>(key));
+    Rebuild(8, capacity());
+  }
+  return InsertKey<std::uint64_t>(cell);
+}
+
+void CellSet::Rebuild(int width, std::size_t capacity) {
+  // The keys as they are when the width stays, else the cells, to be keyed at the new width.
+  const bool same_width = width == width_;
+  std::vector<std::uint64_t> held;
+  held.reserve(size_);
+  if (same_width && width_ == 2) {
+    const auto* slots = static_cast<const std::uint16_t*>(slots_);
+    for (std::size_t i = 0; i < this->capacity(); ++i) {
+      if (slots[i] != kEmpty16) held.push_back(slots[i]);
+    }
+  } else {
+    ForEachCell([&](std::uint64_t c) { held.push_back(c); });
+  }
+  Allocate(width, capacity);
+  for (std::uint64_t value : held) {
+    const std::uint64_t key = same_width && width_ == 2 ? value : KeyOf(value);
+    if (width_ == 2) {
+      InsertKey<std::uint16_t>(static_cast<std::uint16_t>(key));
+    } else if (width_ == 4) {
+      InsertKey<std::uint32_t>(static_cast<std::uint32_t>(key));
+    } else {
+      InsertKey<std::uint64_t>(key);
+    }
+  }
+}
+
+void CellSet::Allocate(int width, std::size_t capacity) {
+  Free();
+  slots_ = ::operator new(capacity * static_cast<std::size_t>(width));
+  std::memset(slots_, 0xFF, capacity * static_cast<std::size_t>(width));  // every key empty
+  width_ = static_cast<std::uint8_t>(width);
+  capacity_ = static_cast<std::uint32_t>(capacity);
+  size_ = 0;
+}
+
+void CellSet::Free() {
+  ::operator delete(slots_);
+  slots_ = nullptr;
+  capacity_ = 0;
+}
+
+std::size_t CellSet::Fit(std::size_t cells) {
+  const std::size_t fit = (8 * cells + 6) / 7;  // the least capacity with 8 cells <= 7 capacity
+  return std::max(kGranule, (fit + kGranule - 1) / kGranule * kGranule);
+}
+
+std::size_t CellSet::Grown(std::size_t capacity) {
+  return Fit(capacity + capacity / 2);
+}
+
+void CellSet::Clear() {
+  std::size_t capacity = capacity_;
+  capacity = std::min(capacity, Fit(size_ / 2));
+  if (capacity == 0) {
+    Free();
+    width_ = 2;
+  } else if (width_ != 2 || capacity != this->capacity()) {
+    Allocate(2, capacity);  // fresh storage of the new capacity (the old is freed, not kept)
+  } else {
+    std::memset(slots_, 0xFF, capacity * 2);
   }
   size_ = 0;
 }
@@ -55,82 +171,15 @@ void CellSet::Clear() {
 std::vector<std::uint64_t> CellSet::Sorted() const {
   std::vector<std::uint64_t> cells;
   cells.reserve(size_);
-  if (wide_) {
-    for (std::uint64_t slot : wide_slots_) {
-      if (slot != kEmpty) cells.push_back(slot);
-    }
-  } else {
-    for (std::uint32_t key : keys_) {
-      if (key != kEmptyKey) cells.push_back(base_ + key);
-    }
-  }
+  ForEachCell([&](std::uint64_t c) { cells.push_back(c); });
   std::sort(cells.begin(), cells.end());
   return cells;
 }
 
 std::uint64_t CellSet::OrderFreeHash() const {
   std::uint64_t sum = 0;
-  if (wide_) {
-    for (std::uint64_t slot : wide_slots_) {
-      if (slot != kEmpty) sum += Mix(slot);
-    }
-  } else {
-    for (std::uint32_t key : keys_) {
-      if (key != kEmptyKey) sum += Mix(base_ + key);
-    }
-  }
+  ForEachCell([&](std::uint64_t c) { sum += Mix(c); });
   return sum;
-}
-
-void CellSet::SetCapacity(std::size_t capacity) {
-  mask_ = capacity - 1;
-  shift_ = 64 - std::countr_zero(capacity);
-}
-
-void CellSet::GrowKeys() {
-  std::vector<std::uint32_t> old = std::move(keys_);
-  const std::size_t capacity = old.empty() ? kFirstCapacity : 2 * old.size();
-  keys_.assign(capacity, kEmptyKey);
-  SetCapacity(capacity);
-  size_ = 0;
-  for (std::uint32_t key : old) {
-    if (key != kEmptyKey) InsertKey(key);
-  }
-}
-
-void CellSet::MakeWide() {
-  std::vector<std::uint32_t> old;
-  old.swap(keys_);
-  const std::size_t capacity = std::max(kFirstCapacity, old.size());
-  wide_slots_.assign(capacity, kEmpty);
-  SetCapacity(capacity);
-  wide_ = true;
-  size_ = 0;
-  for (std::uint32_t key : old) {
-    if (key != kEmptyKey) InsertWide(base_ + key);
-  }
-}
-
-bool CellSet::InsertWide(std::uint64_t cell) {
-  if (Crowded()) {
-    std::vector<std::uint64_t> old = std::move(wide_slots_);
-    const std::size_t capacity = 2 * old.size();
-    wide_slots_.assign(capacity, kEmpty);
-    SetCapacity(capacity);
-    size_ = 0;
-    for (std::uint64_t c : old) {
-      if (c != kEmpty) InsertWide(c);
-    }
-  }
-  for (std::size_t i = Home(cell);; i = (i + 1) & mask_) {
-    std::uint64_t& slot = wide_slots_[i];
-    if (slot == cell) return false;
-    if (slot == kEmpty) {
-      slot = cell;
-      ++size_;
-      return true;
-    }
-  }
 }
 
 }  // namespace medea

@@ -8,7 +8,9 @@ namespace medea {
 void CoverageMap::Configure(double width, double height, std::uint32_t robot_count) {
   nx_ = std::max(1, static_cast<int>(std::ceil(width / kCoverageCell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(height / kCoverageCell)));
-  cells_.assign(robot_count, CellSet{});
+  cells_.clear();
+  cells_.reserve(robot_count);
+  for (std::uint32_t r = 0; r < robot_count; ++r) cells_.emplace_back(static_cast<std::uint32_t>(nx_));
   last_cell_.assign(robot_count, kNoCell);
 }
 

@@ -35,15 +35,18 @@ class CoverageMap {
   // cell: a robot moves at most a few px per step, so it is often still in the cell it marked
   // last, and the check then skips the probe of its set.
   void Visit(RobotId r, Vec2 p) {
-    const std::uint64_t cell = CellOf(p);
+    const std::uint32_t x = Column(p);
+    const std::uint32_t y = Row(p);
+    const std::uint64_t cell = Cell(x, y);
     if (cell == last_cell_[r]) return;
     last_cell_[r] = cell;
-    cells_[r].Insert(cell);
+    cells_[r].Insert(x, y);
   }
   // Asks the memory for what Visit(r, p) will read, without changing anything.
   void Prefetch(RobotId r, Vec2 p) const {
-    const std::uint64_t cell = CellOf(p);
-    if (cell != last_cell_[r]) cells_[r].Prefetch(cell);
+    const std::uint32_t x = Column(p);
+    const std::uint32_t y = Row(p);
+    if (Cell(x, y) != last_cell_[r]) cells_[r].Prefetch(x, y);
   }
   std::uint32_t visited(RobotId r) const { return cells_[r].size(); }
   void Clear(RobotId r);  // a new lifetime starts
@@ -52,12 +55,7 @@ class CoverageMap {
     return static_cast<std::uint64_t>(nx_) * static_cast<std::uint64_t>(ny_);
   }
   // The cell of p, row-major (cy * columns + cx).
-  std::uint64_t CellOf(Vec2 p) const {
-    const int cx = ClampedCell(p.x / kCoverageCell, nx_);
-    const int cy = ClampedCell(p.y / kCoverageCell, ny_);
-    return static_cast<std::uint64_t>(cy) * static_cast<std::uint64_t>(nx_) +
-           static_cast<std::uint64_t>(cx);
-  }
+  std::uint64_t CellOf(Vec2 p) const { return Cell(Column(p), Row(p)); }
   // Robot r's visited cells (row-major indices cy * columns + cx), for the digest and snapshots.
   const CellSet& cells(RobotId r) const { return cells_[r]; }
 
@@ -69,12 +67,22 @@ class CoverageMap {
   std::size_t bytes() const;
 
  private:
+  std::uint32_t Column(Vec2 p) const {
+    return static_cast<std::uint32_t>(ClampedCell(p.x / kCoverageCell, nx_));
+  }
+  std::uint32_t Row(Vec2 p) const {
+    return static_cast<std::uint32_t>(ClampedCell(p.y / kCoverageCell, ny_));
+  }
+  std::uint64_t Cell(std::uint32_t x, std::uint32_t y) const {
+    return std::uint64_t{y} * static_cast<std::uint64_t>(nx_) + x;
+  }
+
   int nx_ = 1;
   int ny_ = 1;
   std::vector<CellSet> cells_;
   // Per robot: the cell it marked last in this lifetime, or kNoCell.
   std::vector<std::uint64_t> last_cell_;
-  static constexpr std::uint64_t kNoCell = CellSet::kEmpty;
+  static constexpr std::uint64_t kNoCell = ~std::uint64_t{0};  // no cell of any grid
 };
 
 }  // namespace medea
