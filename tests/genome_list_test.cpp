@@ -187,3 +187,34 @@ TEST_CASE("the store grows a block at a time and never moves a slot's weights", 
   CHECK(store.Weights(first)[66] == 0.25);
   CHECK(store.Weights(held.back())[0] == 0.25);
 }
+
+TEST_CASE("a list's entries take 28 bytes, its hash at most 3/4 full, its room what it used",
+          "[genome_list]") {
+  GenomeStore store;
+  store.Configure(1);
+  GenomeList list;
+  list.Configure(&store, 0);
+  const std::vector<double> w = {0.5};
+  const GenomeSlot slot = store.Add(w);
+  for (GenomeId id = 1; id <= 6; ++id) REQUIRE(list.Offer({id, 2, 0.25, 3}, slot));
+  // 6 entries in room for 8 (a vector's doubling), 6 ids in 8 places (3/4 full).
+  CHECK(list.bytes() == 8 * 28 + 8 * 8);
+  REQUIRE(list.Offer({7, 2, 0.25, 3}, slot));
+  CHECK(list.bytes() == 8 * 28 + 16 * 8);  // the 7th id would fill more than 3/4
+  for (GenomeId id = 8; id <= 40; ++id) REQUIRE(list.Offer({id, 2, 0.25, 3}, slot));
+  CHECK(list.bytes() == 64 * 28 + 64 * 8);
+  list.Clear();
+  CHECK(list.bytes() == 64 * 28 + 64 * 8);  // a generation like it needs the room again
+  for (GenomeId id = 41; id <= 43; ++id) REQUIRE(list.Offer({id, 2, 0.25, 3}, slot));
+  list.Clear();
+  CHECK(list.bytes() == 6 * 28 + 8 * 8);  // room for twice the 3 entries, the smallest hash
+  CHECK(store.References(slot) == 1);
+  for (GenomeId id = 100; id <= 120; ++id) REQUIRE(list.Offer({id, 4, 0.5, 1}, slot));
+  for (GenomeId id = 100; id <= 120; ++id) CHECK(list.Contains(id));
+  CHECK_FALSE(list.Contains(99));
+  CHECK(list.entry(20).id == 120);
+  CHECK(list.entry(20).sender == 4);
+  CHECK(list.entry(20).sigma == 0.5);
+  CHECK(list.entry(20).depth == 1);
+  CHECK(list.slot(20) == slot);
+}

@@ -12,7 +12,6 @@ void GenomeList::Configure(GenomeStore* store, std::uint32_t max_size) {
   store_ = store;
   max_size_ = max_size;
   entries_.clear();
-  slots_.clear();
   table_.clear();
 }
 
@@ -32,20 +31,21 @@ bool GenomeList::Contains(GenomeId id) const {
   }
 }
 
-void GenomeList::Grow() {
-  const std::size_t size = std::max(kMinTable, 2 * table_.size());
-  table_.assign(size, kNoGenome);
-  const std::size_t mask = size - 1;
-  for (const GenomeCopy& copy : entries_) {
-    std::size_t i = Home(copy.id);
+void GenomeList::Rehash(std::size_t table_size) {
+  std::vector<GenomeId>(table_size, kNoGenome).swap(table_);
+  const std::size_t mask = table_size - 1;
+  for (const Entry& e : entries_) {
+    std::size_t i = Home(e.id);
     while (table_[i] != kNoGenome) i = (i + 1) & mask;
-    table_[i] = copy.id;
+    table_[i] = e.id;
   }
 }
 
 bool GenomeList::Offer(const GenomeCopy& copy, GenomeSlot slot) {
   if (Full() || copy.id == kNoGenome) return false;
-  if (2 * (entries_.size() + 1) > table_.size()) Grow();
+  if (table_.empty() || Crowded(entries_.size() + 1, table_.size())) {
+    Rehash(std::max(kMinTable, 2 * table_.size()));
+  }
   const std::size_t mask = table_.size() - 1;
   std::size_t i = Home(copy.id);
   for (; table_[i] != kNoGenome; i = (i + 1) & mask) {
@@ -53,22 +53,33 @@ bool GenomeList::Offer(const GenomeCopy& copy, GenomeSlot slot) {
   }
   table_[i] = copy.id;
   store_->Retain(slot);
-  entries_.push_back(copy);
-  slots_.push_back(slot);
+  entries_.push_back(Entry{copy.id, copy.sigma, copy.sender, copy.depth, slot});
   return true;
 }
 
 void GenomeList::Clear() {
-  for (GenomeSlot slot : slots_) store_->Release(slot);
+  for (const Entry& e : entries_) store_->Release(e.slot);
+  ShrinkForNextGeneration();
   entries_.clear();
-  slots_.clear();
-  // Keep the table's room for the next generation, which meets about as many genomes.
   std::fill(table_.begin(), table_.end(), kNoGenome);
 }
 
+void GenomeList::ShrinkForNextGeneration() {
+  const std::size_t used = entries_.size();
+  if (entries_.capacity() > kMinEntries && 4 * used <= entries_.capacity()) {
+    // Fresh storage with room for twice this generation's entries (the old is freed).
+    std::vector<Entry> fresh;
+    fresh.reserve(2 * used);
+    entries_.swap(fresh);
+  }
+  // The smallest table with room for twice this generation's entries, if smaller.
+  std::size_t table = kMinTable;
+  while (Crowded(2 * used, table)) table *= 2;
+  if (table < table_.size()) std::vector<GenomeId>(table, kNoGenome).swap(table_);
+}
+
 std::size_t GenomeList::bytes() const {
-  return entries_.capacity() * sizeof(GenomeCopy) + slots_.capacity() * sizeof(GenomeSlot) +
-         table_.capacity() * sizeof(GenomeId);
+  return entries_.capacity() * sizeof(Entry) + table_.capacity() * sizeof(GenomeId);
 }
 
 }  // namespace medea

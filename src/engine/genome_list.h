@@ -8,8 +8,14 @@
 // weights never change once born, so one copy serves every list that received it).
 //
 // The ids are also kept in a small open-addressing hash, so that "is this genome here already"
-// costs O(1) on average whatever the list's length. The hash has room for twice the most entries
-// the list has held, so it grows with the list and never with the swarm.
+// costs O(1) on average whatever the list's length. The hash is at most three quarters full
+// (eight ids fill a cache line, so a probe seldom leaves the line it starts in), so it grows with
+// the list and never with the swarm.
+//
+// Memory: an entry takes 28 bytes (GenomeCopy's 24 without its padding, and the slot), plus 8 to
+// 16 in the hash. Clear keeps the room for the next generation, which meets about as many genomes,
+// but gives back room that this generation used under a quarter of, so that a list follows its
+// recent generations rather than its largest (a clustered swarm hears many more).
 #pragma once
 
 #include <cstdint>
@@ -50,10 +56,13 @@ class GenomeList {
 
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
-  const GenomeCopy& entry(std::size_t i) const { return entries_[i]; }
-  GenomeSlot slot(std::size_t i) const { return slots_[i]; }
+  GenomeCopy entry(std::size_t i) const {
+    const Entry& e = entries_[i];
+    return GenomeCopy{e.id, e.sender, e.sigma, e.depth};
+  }
+  GenomeSlot slot(std::size_t i) const { return entries_[i].slot; }
   // Valid while the entry is in the list (the store never moves a slot it holds).
-  std::span<const double> weights(std::size_t i) const { return store_->Weights(slots_[i]); }
+  std::span<const double> weights(std::size_t i) const { return store_->Weights(slot(i)); }
   // Drops every entry and its reference.
   void Clear();
 
@@ -61,16 +70,29 @@ class GenomeList {
   std::size_t bytes() const;
 
  private:
-  static constexpr std::size_t kMinTable = 8;  // slots; a power of two
+  static constexpr std::size_t kMinTable = 8;    // slots; a power of two
+  static constexpr std::size_t kMinEntries = 8;  // room Clear never gives back
+
+#pragma pack(push, 4)
+  struct Entry {
+    GenomeId id;
+    double sigma;
+    RobotId sender;
+    std::uint32_t depth;
+    GenomeSlot slot;
+  };
+#pragma pack(pop)
+  static_assert(sizeof(Entry) == 28);
 
   std::size_t Home(GenomeId id) const;
-  void Grow();
+  static bool Crowded(std::size_t entries, std::size_t table) { return 4 * entries > 3 * table; }
+  void Rehash(std::size_t table_size);
+  void ShrinkForNextGeneration();
 
   GenomeStore* store_ = nullptr;
   std::uint32_t max_size_ = 0;
-  std::vector<GenomeCopy> entries_;
-  std::vector<GenomeSlot> slots_;  // parallel to entries_
-  // The entries' ids, linear probing, kNoGenome where empty; at most half full.
+  std::vector<Entry> entries_;
+  // The entries' ids, linear probing, kNoGenome where empty; at most three quarters full.
   std::vector<GenomeId> table_;
 };
 
