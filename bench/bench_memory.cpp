@@ -112,6 +112,29 @@ std::size_t CachesHeap(const Simulation& sim) {
   return held;
 }
 
+// How the containers use their room at the sample: the event queue's buckets, the coverage
+// sets by key width, the genome lists.
+void PrintCensus(const Simulation& sim) {
+  const ModelState& state = sim.model_state();
+  const EventQueue::Census q = state.queue.BucketCensus();
+  std::printf("event queue: %zu buckets with storage, %zu events in %zu slots (largest %zu)\n",
+              q.buckets, q.events, q.slots, q.largest);
+  std::size_t sets[9] = {}, cells[9] = {}, slots[9] = {};
+  for (RobotId r = 0; r < state.robots.count; ++r) {
+    const CellSet& set = state.coverage.cells(r);
+    sets[set.width()] += 1;
+    cells[set.width()] += set.size();
+    slots[set.width()] += set.capacity();
+  }
+  for (int width : {2, 4, 8}) {
+    std::printf("coverage sets of %d-byte keys: %zu, %zu cells in %zu slots\n", width,
+                sets[width], cells[width], slots[width]);
+  }
+  std::size_t entries = 0;
+  for (const GenomeList& list : state.robots.lists) entries += list.size();
+  std::printf("genome lists: %zu entries\n", entries);
+}
+
 struct Options {
   std::uint32_t robots = 10000;
   std::uint32_t generations = 3;
@@ -169,6 +192,7 @@ int main(int argc, char** argv) {
     const std::size_t heap = HeapInUse() - heap_before;
     Breakdown b = Measure(**sim);
     if (b.total > peak.total) {
+      PrintCensus(**sim);
       peak = std::move(b);
       peak_heap = heap;
       peak_generation = g;

@@ -142,11 +142,72 @@ TEST_CASE("the queue's storage stays that of a few steps over many generations",
     }
     most = std::max(most, q.bytes());
   }
-  // The ring's vectors, and five buckets' storage of at most 3 n events each (a step's steps and
-  // broadcasts, with a generation's ends) rounded up to a power of two, whatever the number of
-  // generations: without freeing what buckets leave idle, each generation end left one more such
-  // storage behind (1,056,768 bytes here, 2,039,808 after 20 generations).
-  const std::size_t ring = 1024 * sizeof(std::vector<ScheduledEvent>);
+  // The ring's vectors, and three buckets' storage of 16-byte events, rounded up to powers of
+  // two: room for n events for two steps, and for 2 n in the bucket of a generation end (its
+  // ends and the steps due then), whatever the number of generations. Without freeing what
+  // buckets leave idle, each generation end left one more storage behind (2,039,808 bytes after
+  // 20 generations with 24-byte events); without the reuse of a drained step's storage for its
+  // broadcasts, a bucket needed room for 2 n events every step, and 3 n at a generation end.
+  const std::size_t ring = 1024 * 3 * sizeof(void*);
   INFO("most bytes " << most);
-  CHECK(most <= ring + 5 * 4096 * sizeof(ScheduledEvent));
+  CHECK(most == ring + (2048 + 2 * 1024) * 16);
+}
+
+TEST_CASE("a step's broadcasts reuse the storage its moves leave", "[queue]") {
+  EventQueue q;
+  const std::size_t ring = q.bytes();
+  for (std::uint32_t r = 0; r < 100; ++r) q.Push({5 * kStep, EventRank::kRobotStep, r, 0, 0});
+  CHECK(q.bytes() == ring + 128 * 16);  // 100 events of 16 bytes, doubled up to 128
+  std::vector<ScheduledEvent> batch;
+  q.PopBatch(&batch);
+  REQUIRE(batch.size() == 100);
+  for (std::uint32_t r = 100; r-- > 0;) q.Push({5 * kStep, EventRank::kBroadcast, r, 0, 0});
+  CHECK(q.bytes() == ring + 128 * 16);  // the same storage, pushed in reverse and sorted on insert
+  q.PopBatch(&batch);
+  REQUIRE(batch.size() == 100);
+  for (std::uint32_t r = 0; r < 100; ++r) CHECK(batch[r].entity == r);
+  const EventQueue::Census census = q.BucketCensus();
+  CHECK(census.buckets == 1);
+  CHECK(census.events == 0);
+  CHECK(census.slots == 128);
+}
+
+TEST_CASE("events come back with every field, at every offset in a step and round the ring",
+          "[queue]") {
+  // Extreme entities, sequences and tokens, offsets 0 and kStep - 1 within a step, over a window
+  // that the ring wraps round several times; against a sort of the same events.
+  std::vector<ScheduledEvent> events;
+  for (std::uint32_t i = 0; i < 4000; ++i) {
+    const Time step = static_cast<Time>(i % 5) * 997 + static_cast<Time>(i / 5);
+    const Time offset = i % 3 == 0 ? 0 : (i % 3 == 1 ? kStep - 1 : i % kStep);
+    const auto entity = i % 7 == 0 ? ~std::uint32_t{0} - i % 2 : i % 11;
+    const auto sequence = i % 13 == 0 ? ~std::uint32_t{0} - i : i;
+    events.push_back({step * kStep + offset, static_cast<EventRank>(i % 6), entity, sequence,
+                      ~std::uint32_t{0} - 3 * i});
+  }
+  std::vector<ScheduledEvent> expected = events;
+  std::sort(expected.begin(), expected.end(), EventBefore);
+  EventQueue q;
+  std::mt19937_64 rng(3);
+  std::shuffle(events.begin(), events.end(), rng);
+  for (const ScheduledEvent& e : events) q.Push(e);  // beyond the window: the overflow heap
+  std::vector<ScheduledEvent> popped;
+  while (!q.Empty()) {
+    if (popped.size() == 2500) {
+      // Mid-run, the pending events as a snapshot sees them (unpacked from any ring position).
+      const std::vector<ScheduledEvent> pending = q.Pending();
+      REQUIRE(pending.size() == expected.size() - popped.size());
+      CHECK(pending.front().time == expected[popped.size()].time);
+      CHECK(pending.back().token == expected.back().token);
+    }
+    popped.push_back(q.Pop());
+  }
+  REQUIRE(popped.size() == expected.size());
+  for (std::size_t i = 0; i < popped.size(); ++i) {
+    REQUIRE(popped[i].time == expected[i].time);
+    REQUIRE(popped[i].rank == expected[i].rank);
+    REQUIRE(popped[i].entity == expected[i].entity);
+    REQUIRE(popped[i].sequence == expected[i].sequence);
+    REQUIRE(popped[i].token == expected[i].token);
+  }
 }

@@ -22,45 +22,72 @@ void EventQueue::PushOverflow(ScheduledEvent event) {
   std::push_heap(overflow_.begin(), overflow_.end(), After{});
 }
 
-void EventQueue::InsertInOrder(std::vector<ScheduledEvent>* slot, ScheduledEvent event) {
+void EventQueue::InsertInOrder(Bucket* slot, RingEvent event) {
   auto pos = std::upper_bound(slot->begin() + static_cast<std::ptrdiff_t>(head_), slot->end(),
-                              event, EventBefore);
+                              event, RingBefore);
   slot->insert(pos, event);
 }
 
-void EventQueue::PassOnStorage(std::vector<ScheduledEvent>* drained) {
+void EventQueue::PassOnStorage(Bucket* drained) {
   // While bucket t is current, the handlers fill bucket t + 1 (every robot's next step); bucket
   // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this swap a step wrote
   // its events into storage last used kBucketCount steps earlier, long evicted from the cache
   // (stores that miss: docs/performance.md, "Event queue"). The swap changes no bucket's
   // contents: both are empty.
-  std::vector<ScheduledEvent>& next =
-      buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
-  if (!next.empty()) return;
+  Bucket& next = buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
+  if (!next.empty()) {
+    // Bucket t + 2 already holds events (a generation's ends, say) and storage of its own: the
+    // drained storage would lie idle for kBucketCount steps, so it is freed.
+    Bucket().swap(*drained);
+    return;
+  }
   next.swap(*drained);
   // What the swap brought back is idle storage (a bucket that once held a generation's ends, say)
   // that nothing will fill for a while: freed, so that such storage does not pile up across the
   // ring. In the steady state it has no capacity and this frees nothing.
-  std::vector<ScheduledEvent>().swap(*drained);
+  Bucket().swap(*drained);
+}
+
+void EventQueue::ReuseDrainedCurrent() {
+  Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  if (head_ < slot.size()) return;
+  // Still current and still sorted (it is empty): pushes at the batch's time append to it.
+  slot.clear();
+  head_ = 0;
 }
 
 std::size_t EventQueue::bytes() const {
-  std::size_t total = buckets_.capacity() * sizeof(std::vector<ScheduledEvent>);
-  for (const std::vector<ScheduledEvent>& slot : buckets_) {
-    total += slot.capacity() * sizeof(ScheduledEvent);
-  }
+  std::size_t total = buckets_.capacity() * sizeof(Bucket);
+  for (const Bucket& slot : buckets_) total += slot.capacity() * sizeof(RingEvent);
   return total + overflow_.capacity() * sizeof(ScheduledEvent);
+}
+
+EventQueue::Census EventQueue::BucketCensus() const {
+  Census census;
+  for (const Bucket& slot : buckets_) {
+    if (slot.capacity() == 0) continue;
+    ++census.buckets;
+    census.events += slot.size();
+    census.slots += slot.capacity();
+    census.largest = std::max(census.largest, slot.capacity());
+  }
+  return census;
 }
 
 std::vector<ScheduledEvent> EventQueue::Pending() const {
   std::vector<ScheduledEvent> pending;
   pending.reserve(size_);
   for (std::size_t b = 0; b < kBucketCount; ++b) {
-    const std::vector<ScheduledEvent>& slot = buckets_[b];
-    // Only the current bucket has popped events, before head_.
-    const bool current = b == static_cast<std::size_t>(cursor_) % kBucketCount;
-    pending.insert(pending.end(), slot.begin() + static_cast<std::ptrdiff_t>(current ? head_ : 0),
-                   slot.end());
+    const Bucket& slot = buckets_[b];
+    // Only the current bucket has popped events, before head_. The window holds the buckets
+    // cursor_ to cursor_ + kBucketCount - 1, so ring index b is that of one absolute bucket.
+    const std::size_t current_index = static_cast<std::size_t>(cursor_) % kBucketCount;
+    const bool current = b == current_index;
+    const std::int64_t bucket =
+        cursor_ + static_cast<std::int64_t>((b + kBucketCount - current_index) % kBucketCount);
+    for (std::size_t i = current ? head_ : 0; i < slot.size(); ++i) {
+      pending.push_back(Unpack(slot[i], bucket));
+    }
   }
   pending.insert(pending.end(), overflow_.begin(), overflow_.end());
   MEDEA_CHECK(pending.size() == size_);
@@ -81,12 +108,12 @@ void EventQueue::PullOverflow() {
 void EventQueue::SettleCurrent() {
   MEDEA_CHECK(size_ > 0);
   for (;;) {
-    std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+    Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
     if (head_ < slot.size()) {
       if (!current_sorted_) {
         // A bucket filled by one batch (every robot's next step) usually arrives in order.
         const auto begin = slot.begin() + static_cast<std::ptrdiff_t>(head_);
-        if (!std::is_sorted(begin, slot.end(), EventBefore)) std::sort(begin, slot.end(), EventBefore);
+        if (!std::is_sorted(begin, slot.end(), RingBefore)) std::sort(begin, slot.end(), RingBefore);
         current_sorted_ = true;
       }
       return;
@@ -109,37 +136,40 @@ void EventQueue::SettleCurrent() {
 
 const ScheduledEvent& EventQueue::Top() {
   SettleCurrent();
-  return buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_];
+  top_ = Unpack(buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_], cursor_);
+  return top_;
 }
 
 ScheduledEvent EventQueue::Pop() {
   SettleCurrent();
-  const ScheduledEvent event = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_];
+  const ScheduledEvent event =
+      Unpack(buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_], cursor_);
   ++head_;
   --ring_size_;
   --size_;
   last_popped_ = event;
+  ReuseDrainedCurrent();
   return event;
 }
 
 void EventQueue::PopBatch(std::vector<ScheduledEvent>* batch) {
   batch->clear();
-  const ScheduledEvent first = Pop();
-  batch->push_back(first);
+  SettleCurrent();
   // Peek only inside the current bucket: the cursor must not move past the batch's time, since
   // the batch's handlers may still push events at that time with a later rank. A drained bucket
-  // means the next event lies in a later bucket, hence at a later time.
-  // Find the end of the run first, then copy it in one go.
-  const std::vector<ScheduledEvent>& slot =
-      buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
-  std::size_t end = head_;
-  while (end < slot.size() && slot[end].time == first.time && slot[end].rank == first.rank) ++end;
-  const auto from = slot.begin() + static_cast<std::ptrdiff_t>(head_);
-  batch->insert(batch->end(), from, from + static_cast<std::ptrdiff_t>(end - head_));
+  // means the next event lies in a later bucket, hence at a later time. Events of one bucket
+  // share (time, rank) exactly when they share their key's top 32 bits.
+  const Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  const std::uint64_t time_and_rank = slot[head_].key >> 32;
+  std::size_t end = head_ + 1;
+  while (end < slot.size() && slot[end].key >> 32 == time_and_rank) ++end;
+  batch->reserve(end - head_);
+  for (std::size_t i = head_; i < end; ++i) batch->push_back(Unpack(slot[i], cursor_));
   ring_size_ -= end - head_;
   size_ -= end - head_;
   head_ = end;
   last_popped_ = batch->back();
+  ReuseDrainedCurrent();
 }
 
 }  // namespace medea

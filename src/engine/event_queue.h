@@ -28,6 +28,12 @@
 // becomes current; pushes into the current bucket are inserted in order. In the common case
 // (every robot steps every step) a push is an append and nothing is allocated once the buckets
 // have grown to their working size.
+//
+// Memory: a bucket holds its events in 16 bytes each (RingEvent: the time as its offset within
+// the bucket's step, packed with the rank and the entity into one word that compares in key
+// order), not the 24 of a ScheduledEvent. A current bucket drained by a batch is emptied at once,
+// so the batch's own follow-ups (the broadcasts after the moves) reuse its storage instead of
+// doubling it: a step's bucket needs room for one event per robot, not two.
 #pragma once
 
 #include <cstddef>
@@ -94,6 +100,14 @@ class EventQueue {
   std::size_t size() const { return size_; }
   // Heap bytes held: the buckets and the overflow heap, counting capacity.
   std::size_t bytes() const;
+  // The buckets holding storage, and how many events and slots they hold (for bench_memory).
+  struct Census {
+    std::size_t buckets = 0;
+    std::size_t events = 0;
+    std::size_t slots = 0;
+    std::size_t largest = 0;  // slots of the largest bucket
+  };
+  Census BucketCensus() const;
 
   // REQUIRES: !Empty().
   const ScheduledEvent& Top();
@@ -106,6 +120,32 @@ class EventQueue {
  private:
   static constexpr std::size_t kBucketCount = 1024;
 
+  // An event of the ring, its bucket implied. key = offset << 40 | rank << 32 | entity, where
+  // offset = time - bucket * kStep, in [0, kStep): within a bucket, (key, sequence) orders
+  // events exactly as EventBefore does.
+  struct RingEvent {
+    std::uint64_t key = 0;
+    std::uint32_t sequence = 0;
+    std::uint32_t token = 0;
+  };
+  static_assert(sizeof(RingEvent) == 16);
+  static_assert(kStep <= (1 << 24), "a bucket's offsets must fit in the key's top 24 bits");
+  static bool RingBefore(const RingEvent& a, const RingEvent& b) {
+    if (a.key != b.key) return a.key < b.key;
+    return a.sequence < b.sequence;
+  }
+  static RingEvent Pack(const ScheduledEvent& e, std::int64_t bucket) {
+    const auto offset = static_cast<std::uint64_t>(e.time - bucket * kStep);
+    return RingEvent{offset << 40 | std::uint64_t{static_cast<std::uint8_t>(e.rank)} << 32 | e.entity,
+                     e.sequence, e.token};
+  }
+  static ScheduledEvent Unpack(const RingEvent& e, std::int64_t bucket) {
+    return ScheduledEvent{bucket * kStep + static_cast<Time>(e.key >> 40),
+                          static_cast<EventRank>((e.key >> 32) & 0xFF),
+                          static_cast<std::uint32_t>(e.key), e.sequence, e.token};
+  }
+  using Bucket = std::vector<RingEvent>;
+
   static std::int64_t BucketOf(Time time) {
     MEDEA_CHECK(time >= 0);
     return time / kStep;
@@ -113,41 +153,43 @@ class EventQueue {
   void SettleCurrent();  // makes buckets_[cursor_] non-empty, sorted and current
   void PullOverflow();
   // Gives the storage of a drained bucket (hot in the cache) to the bucket filled next.
-  void PassOnStorage(std::vector<ScheduledEvent>* drained);
+  void PassOnStorage(Bucket* drained);
   void PushOverflow(ScheduledEvent event);
   // REQUIRES: bucket == BucketOf(event.time), within the window.
   void InsertIntoRing(ScheduledEvent event, std::int64_t bucket) {
-    std::vector<ScheduledEvent>& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
+    Bucket& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
     ++ring_size_;
+    const RingEvent packed = Pack(event, bucket);
     // The current bucket, once sorted, stays sorted: an event before its last one goes in
     // order (the common case, an event after every other one, is an append).
-    if (bucket == cursor_ && current_sorted_ && !slot.empty() && EventBefore(event, slot.back())) {
-      InsertInOrder(&slot, event);
+    if (bucket == cursor_ && current_sorted_ && !slot.empty() && RingBefore(packed, slot.back())) {
+      InsertInOrder(&slot, packed);
     } else {
-      Append(&slot, event);
+      Append(&slot, packed);
     }
   }
   // Stores the event field by field from registers. The callers build events from scalars; a
   // reference parameter kept the event on the stack, and the block copy of push_back then loaded
   // 8 or 16 bytes written by narrower stores, which cannot be store-forwarded: a stall that
   // showed in profiles of the step handler (docs/performance.md, "Event queue").
-  static void Append(std::vector<ScheduledEvent>* slot, ScheduledEvent event) {
-    ScheduledEvent& copy = slot->emplace_back();
-    copy.time = event.time;
-    copy.rank = event.rank;
-    copy.entity = event.entity;
+  static void Append(Bucket* slot, RingEvent event) {
+    RingEvent& copy = slot->emplace_back();
+    copy.key = event.key;
     copy.sequence = event.sequence;
     copy.token = event.token;
   }
-  void InsertInOrder(std::vector<ScheduledEvent>* slot, ScheduledEvent event);
+  void InsertInOrder(Bucket* slot, RingEvent event);
+  // Empties the current bucket once drained, keeping it current (see "Memory" above).
+  void ReuseDrainedCurrent();
 
-  std::vector<std::vector<ScheduledEvent>> buckets_;
+  std::vector<Bucket> buckets_;
   std::vector<ScheduledEvent> overflow_;  // min-heap on EventBefore, beyond the window
   std::int64_t cursor_ = 0;               // absolute bucket number of the current bucket
   std::size_t head_ = 0;                  // next unpopped index in the current bucket
   bool current_sorted_ = false;
   std::size_t ring_size_ = 0;             // events in the ring, the current bucket included
   std::size_t size_ = 0;
+  ScheduledEvent top_;  // what Top() returned last, unpacked
   // Before any pop, a key before every event's (the earliest time), so that Push needs no
   // "popped yet" test.
   ScheduledEvent last_popped_{std::numeric_limits<Time>::min(), EventRank::kEnvironmentChange, 0, 0,
