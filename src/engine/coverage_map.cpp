@@ -10,7 +10,8 @@ void CoverageMap::Configure(double width, double height, std::uint32_t robot_cou
   ny_ = std::max(1, static_cast<int>(std::ceil(height / kCoverageCell)));
   cells_.clear();
   cells_.reserve(robot_count);
-  for (std::uint32_t r = 0; r < robot_count; ++r) cells_.emplace_back(static_cast<std::uint32_t>(nx_));
+  const auto columns = static_cast<std::uint32_t>(nx_);
+  for (std::uint32_t r = 0; r < robot_count; ++r) cells_.emplace_back(columns);
   last_cell_.assign(robot_count, kNoCell);
 }
 

@@ -113,7 +113,9 @@ void EventQueue::SettleCurrent() {
       if (!current_sorted_) {
         // A bucket filled by one batch (every robot's next step) usually arrives in order.
         const auto begin = slot.begin() + static_cast<std::ptrdiff_t>(head_);
-        if (!std::is_sorted(begin, slot.end(), RingBefore)) std::sort(begin, slot.end(), RingBefore);
+        if (!std::is_sorted(begin, slot.end(), RingBefore)) {
+          std::sort(begin, slot.end(), RingBefore);
+        }
         current_sorted_ = true;
       }
       return;

@@ -136,8 +136,8 @@ class EventQueue {
   }
   static RingEvent Pack(const ScheduledEvent& e, std::int64_t bucket) {
     const auto offset = static_cast<std::uint64_t>(e.time - bucket * kStep);
-    return RingEvent{offset << 40 | std::uint64_t{static_cast<std::uint8_t>(e.rank)} << 32 | e.entity,
-                     e.sequence, e.token};
+    const std::uint64_t rank = static_cast<std::uint8_t>(e.rank);
+    return RingEvent{offset << 40 | rank << 32 | e.entity, e.sequence, e.token};
   }
   static ScheduledEvent Unpack(const RingEvent& e, std::int64_t bucket) {
     return ScheduledEvent{bucket * kStep + static_cast<Time>(e.key >> 40),
