@@ -8,7 +8,9 @@
 //   build/bench/bench_memory [--robots N] [--generations G] [--seed S]
 //
 // Lists and coverage sets are fullest late in a generation, so the components are sampled one
-// step before each generation end and the sample with the largest sum is printed. The grid and
+// step before each generation end and the sample with the largest sum is printed; each sample
+// that is the largest so far also prints a census of the containers (the event queue's buckets
+// with storage, the coverage sets by key width, the lists' entries). The grid and
 // the neighbour snapshot keep their vectors private: their bytes are the allocator's count for
 // a SpeedCaches built on the same world and positions, less the caches this program reads; it is
 // built once the peak RSS has been read, so that it does not raise it.
