@@ -49,6 +49,8 @@ class BroadcastFilter {
     const std::uint64_t* line = Line(sender);
     return line[0] == genome && line[1 + receiver % slots_] == Key(receiver);
   }
+  // Asks the memory for what Settled reads of receiver's (its sender's line is read in order).
+  void PrefetchKey(RobotId receiver) const { __builtin_prefetch(&list_epoch_[receiver]); }
   // Receive found that genome from sender changes nothing at receiver until its list is cleared.
   void Record(RobotId sender, GenomeId genome, RobotId receiver);
 

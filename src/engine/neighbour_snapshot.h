@@ -52,6 +52,26 @@ class NeighbourSnapshot {
     }
   }
 
+  // Asks the memory for what ForEachRunAround(p, radius) and a filter over its runs will read,
+  // without changing anything, in two stages for a query some robots ahead: first the index
+  // entries of its rows, then (once those have arrived) the rows' entries in every array. The
+  // sparse index has no table to read ahead; its first stage does nothing.
+  void PrefetchIndexAround(Vec2 p, double radius) const {
+    if (sparse_) return;
+    const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
+    const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
+    for (int cy = y0; cy <= y1; ++cy) {
+      __builtin_prefetch(&cell_start_[CellKey(x0, cy)]);
+      __builtin_prefetch(&cell_start_[CellKey(x1, cy) + 1]);
+    }
+  }
+  void PrefetchRowsAround(Vec2 p, double radius) const {
+    ForEachRunAround(p, radius, [this](std::uint32_t begin, std::uint32_t end) {
+      PrefetchSlots(begin);
+      PrefetchSlots(end - 1);
+    });
+  }
+
   // Entries past the last robot, far away: vector loops may read up to kPadding - 1 entries
   // past the end of a run (in the float copies and the ids; the double arrays are not padded,
   // and the AVX-512 kernel reads them with masked loads).
@@ -75,6 +95,13 @@ class NeighbourSnapshot {
   std::uint32_t CellKey(int cx, int cy) const {
     return static_cast<std::uint32_t>(cy) * static_cast<std::uint32_t>(layout_.nx) +
            static_cast<std::uint32_t>(cx);
+  }
+  void PrefetchSlots(std::uint32_t slot) const {
+    __builtin_prefetch(&fxs_[slot]);
+    __builtin_prefetch(&fys_[slot]);
+    __builtin_prefetch(&xs_[slot]);
+    __builtin_prefetch(&ys_[slot]);
+    __builtin_prefetch(&ids_[slot]);
   }
   void RebuildDense(const std::vector<Vec2>& positions);
   void RebuildSparse(const std::vector<Vec2>& positions);

@@ -143,9 +143,17 @@ class Simulation final : private AdaptationHost {
   // Part 1 of a step for n of its thinking robots (at most kThinkBlock).
   void ThinkAndTurn(const RobotId* ids, std::size_t n);
   void HandleBroadcasts(const std::vector<ScheduledEvent>& batch);
-  // Appends the robots within sender's radio range whose lists its genome may still change
-  // (and senses sender's next proximity reading on the way when the two queries fuse).
-  void AppendReceivers(RobotId sender, std::vector<RobotId>* out);
+  // Appends the robots within sender's radio range (and senses sender's next proximity reading
+  // on the way when the two queries fuse).
+  void AppendHeard(RobotId sender, std::vector<RobotId>* out);
+  // Drops from sender's receivers in heard_ those whose lists its genome cannot change.
+  void DropSettled(RobotId sender);
+  // The radius of AppendHeard's snapshot query.
+  double HeardQueryRadius() const;
+  // Ask the memory for what AppendHeard (its snapshot index, or its rows) and DropSettled will
+  // read for sender, without changing anything.
+  void PrefetchHeard(RobotId sender, bool rows) const;
+  void PrefetchJudged(RobotId sender) const;
   void ComputeInputs(RobotId r, double* inputs);
   // SenseProximity for r, with r's nearby list when lists are on.
   void SenseRobot(RobotId r, double* out, double radio_radius, std::vector<RobotId>* within);

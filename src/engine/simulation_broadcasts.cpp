@@ -8,27 +8,46 @@
 
 namespace medea {
 
+namespace {
+
+// The senders go in robot id order, but the snapshot rows around each and the receivers' lists
+// are anywhere in memory in a large swarm: they are asked for this many senders ahead, so that
+// the reads overlap. Sensing asks for its rows' index first (twice as far ahead), then the rows.
+constexpr std::size_t kSenseAhead = 4;
+constexpr std::size_t kJudgeAhead = 8;
+
+}  // namespace
+
 void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
   // The batch holds exactly the robots of the last step batch that were flagged as
   // broadcasting: nothing runs between the two.
   MEDEA_CHECK(batch.size() <= step_order_.size());
   caches_.RefreshSnapshot(state_.robots.position);
-  // 1. Who may still store each sender's genome, sender after sender in robot id order (the
-  // batch's), which reads the senders' columns front to back. Judging the receivers here
-  // rather than at each sender's delivery changes nothing: a list gains a genome, and the
-  // filter a sender's record, only from that sender's own delivery (a list that fills up
-  // meanwhile is refused by Receive). heard_ holds, per sender, a count and that many receivers.
+  // 1. Who hears each sender, sender after sender in robot id order (the batch's), which reads
+  // the senders' columns front to back. heard_ holds, per sender, a count and that many
+  // receivers.
   heard_.clear();
-  for (const ScheduledEvent& e : batch) {
-    const RobotId sender = e.entity;
+  const std::size_t n = batch.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j + 2 * kSenseAhead < n) PrefetchHeard(batch[j + 2 * kSenseAhead].entity, false);
+    if (j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity, true);
+    const RobotId sender = batch[j].entity;
     const std::size_t at = heard_.size();
     heard_at_[sender] = static_cast<std::uint32_t>(at);
     heard_.push_back(0);
-    AppendReceivers(sender, &heard_);
+    AppendHeard(sender, &heard_);
     heard_[at] = static_cast<RobotId>(heard_.size() - at - 1);
   }
-  // 2. Deliveries. Senders go in the order they moved in at this time, so that no robot id is
+  // 2. Of those, who may still store the sender's genome. Judging the receivers here rather
+  // than at each sender's delivery changes nothing: a list gains a genome, and the filter a
+  // sender's record, only from that sender's own delivery (a list that fills up meanwhile is
+  // refused by Receive).
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j + kJudgeAhead < n) PrefetchJudged(batch[j + kJudgeAhead].entity);
+    DropSettled(batch[j].entity);
+  }
+  // 3. Deliveries. Senders go in the order they moved in at this time, so that no robot id is
   // privileged when a capped list fills up (first-met-first-served); each sender's receivers in
   // robot id order: the order the log records them in must not depend on how the snapshot's grid
   // happens to sort robots. (That changes no state: a robot receives at most once per
@@ -45,41 +64,73 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   }
 }
 
-void Simulation::AppendReceivers(RobotId sender, std::vector<RobotId>* out) {
-  const std::size_t start = out->size();
+double Simulation::HeardQueryRadius() const {
+  // SenseProximity's query reaches further than the radio when the two fuse.
+  const ScenarioSpec& spec = world_.spec();
+  return caches_.fuse_sensing_with_radio() ? spec.sensor_range + 2 * world_.robot_radius()
+                                           : spec.radio_radius;
+}
+
+void Simulation::PrefetchHeard(RobotId sender, bool rows) const {
+  const Vec2 p = state_.robots.position[sender];
+  if (rows) {
+    caches_.snapshot().PrefetchRowsAround(p, HeardQueryRadius());
+  } else {
+    caches_.snapshot().PrefetchIndexAround(p, HeardQueryRadius());
+  }
+}
+
+void Simulation::AppendHeard(RobotId sender, std::vector<RobotId>* out) {
   const double radius = world_.spec().radio_radius;
   const Vec2 p = state_.robots.position[sender];
   if (caches_.fuse_sensing_with_radio()) {
     // The sender's next proximity reading comes from this same snapshot unless a robot moves
     // first, so one query serves both; ComputeInputs checks the snapshot version.
     SenseRobot(sender, caches_.ProximitySlot(sender), radius, out);
-  } else {
-    const NeighbourSnapshot& snapshot = caches_.snapshot();
-    const double radius2 = radius * radius;
-    const double* xs = snapshot.xs();
-    const double* ys = snapshot.ys();
-    const RobotId* ids = snapshot.ids();
-    snapshot.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const double dx = xs[i] - p.x;
-        const double dy = ys[i] - p.y;
-        if (dx * dx + dy * dy <= radius2 && ids[i] != sender) out->push_back(ids[i]);
-      }
-    });
+    return;
   }
+  const NeighbourSnapshot& snapshot = caches_.snapshot();
+  const double radius2 = radius * radius;
+  const double* xs = snapshot.xs();
+  const double* ys = snapshot.ys();
+  const RobotId* ids = snapshot.ids();
+  snapshot.ForEachRunAround(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const double dx = xs[i] - p.x;
+      const double dy = ys[i] - p.y;
+      if (dx * dx + dy * dy <= radius2 && ids[i] != sender) out->push_back(ids[i]);
+    }
+  });
+}
+
+void Simulation::PrefetchJudged(RobotId sender) const {
+  const RobotId* first = heard_.data() + heard_at_[sender] + 1;
+  const RobotId* last = first + first[-1];
+  const BroadcastFilter& filter = caches_.broadcast_filter();
+  const GenomeList* lists = state_.robots.lists.data();
+  for (const RobotId* receiver = first; receiver != last; ++receiver) {
+    filter.PrefetchKey(*receiver);
+    // Contains reads the list object's table pointers, at its end.
+    __builtin_prefetch(reinterpret_cast<const char*>(lists + *receiver + 1) - 1);
+  }
+}
+
+void Simulation::DropSettled(RobotId sender) {
   // Most receivers already hold this genome: drop them (Receive would return at once for them,
   // changing nothing). The filter knows most without reading their lists; in a dense cluster a
   // sender has more such receivers than the filter keeps, and their lists tell the rest.
+  RobotId* first = heard_.data() + heard_at_[sender] + 1;
+  RobotId* last = first + first[-1];
   const BroadcastFilter& filter = caches_.broadcast_filter();
   const std::vector<GenomeList>& lists = state_.robots.lists;
   const GenomeId genome = state_.robots.genome[sender];
-  std::size_t kept = start;
-  for (std::size_t i = start; i < out->size(); ++i) {
-    const RobotId receiver = (*out)[i];
-    (*out)[kept] = receiver;
+  RobotId* kept = first;
+  for (const RobotId* i = first; i != last; ++i) {
+    const RobotId receiver = *i;
+    *kept = receiver;
     kept += !filter.Settled(sender, genome, receiver) && !lists[receiver].Contains(genome);
   }
-  out->resize(kept);
+  first[-1] = static_cast<RobotId>(kept - first);
 }
 
 void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {

@@ -17,8 +17,9 @@ constexpr int kTranslationOutput = 0;
 constexpr int kRotationOutput = 1;
 constexpr int kHarvestOutput = 2;
 // The moves go in a shuffled order, so each reads its robot's columns from wherever they are:
-// they are asked for this many robots ahead, so that the reads overlap.
-constexpr std::size_t kMoveAhead = 8;
+// they are asked for this many robots ahead, so that the reads overlap; then, half as far
+// ahead, once its nearby list has arrived, the positions of the robots in it.
+constexpr std::size_t kMoveAhead = 16;
 
 }  // namespace
 
@@ -140,6 +141,9 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const bool visits_after_moves = !state_.energy_phase;
   for (std::size_t k = 0; k < order_.size(); ++k) {
     if (k + kMoveAhead < order_.size()) PrefetchMove(order_[k + kMoveAhead]);
+    if (k + kMoveAhead / 2 < order_.size()) {
+      caches_.PrefetchNearbyPositions(order_[k + kMoveAhead / 2], state_.robots.position);
+    }
     const RobotId r = order_[k];
     if (!state_.robots.active[r]) continue;
     const double* out = state_.robots.outputs.data() + std::size_t{r} * shape.outputs;
@@ -187,12 +191,13 @@ void Simulation::PrefetchMove(RobotId r) const {
   __builtin_prefetch(&robots.outputs[std::size_t{r} * robots.output_count]);
   __builtin_prefetch(&robots.active_steps[r]);
   caches_.PrefetchNearby(r);
+  caches_.grid().Prefetch(r);
 }
 
 void Simulation::VisitCells(const std::vector<RobotId>& robots) {
   // Each robot's set is somewhere of its own in memory: ask for the slot a few robots ahead, so
   // that the reads overlap instead of waiting one after the other.
-  constexpr std::size_t kAhead = 8;
+  constexpr std::size_t kAhead = 32;
   const std::vector<Vec2>& position = state_.robots.position;
   const std::size_t n = robots.size();
   for (std::size_t i = 0; i < n; ++i) {

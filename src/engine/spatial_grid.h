@@ -36,6 +36,11 @@ class SpatialGrid {
 
   void Insert(RobotId robot, Vec2 p);  // REQUIRES: robot is not in the grid
   void Move(RobotId robot, Vec2 p);    // REQUIRES: robot was inserted
+  // Asks the memory for what Move(robot, ...) reads and writes of robot's own.
+  void Prefetch(RobotId robot) const {
+    __builtin_prefetch(&bucket_of_robot_[robot]);
+    __builtin_prefetch(&position_[robot]);
+  }
   // Whether cells share hashed buckets (for tests; answers do not depend on it).
   bool hashed() const { return bucket_shift_ != 0; }
 

@@ -11,6 +11,7 @@
 //  - the broadcast filter: the receivers each sender's broadcast cannot change (from the lists).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +35,7 @@ class SpeedCaches {
 
   // --- Positions. The one invalidation: a robot moved, so the snapshot is stale.
   SpatialGrid& grid() { return grid_; }
+  const SpatialGrid& grid() const { return grid_; }
   void RobotMoved() { snapshot_stale_ = true; }
   // Rebuilds the snapshot if a robot moved since the last rebuild.
   void RefreshSnapshot(const std::vector<Vec2>& positions);
@@ -78,6 +80,14 @@ class SpeedCaches {
       __builtin_prefetch(ids);
       __builtin_prefetch(ids + 16);
     }
+  }
+  // Asks the memory for the positions of the robots in r's list, once the list itself has
+  // arrived (PrefetchNearby some time before), when the list can be used now.
+  void PrefetchNearbyPositions(RobotId r, const std::vector<Vec2>& positions) const {
+    if (nearby_radius_ == 0 || nearby_version_[r] != snapshot_version_) return;
+    const std::uint32_t count = std::min(nearby_count_[r], NearbyRobots::kCapacity);
+    const RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+    for (std::uint32_t i = 0; i < count; ++i) __builtin_prefetch(&positions[ids[i]]);
   }
   // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
   const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);
