@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/prefetch_line.h"
 
 namespace medea {
 
@@ -50,7 +51,7 @@ class BroadcastFilter {
     return line[0] == genome && line[1 + receiver % slots_] == Key(receiver);
   }
   // Asks the memory for what Settled reads of receiver's (its sender's line is read in order).
-  void PrefetchKey(RobotId receiver) const { __builtin_prefetch(&list_epoch_[receiver]); }
+  void PrefetchKey(RobotId receiver) const { PrefetchLine(&list_epoch_[receiver]); }
   // Receive found that genome from sender changes nothing at receiver until its list is cleared.
   void Record(RobotId sender, GenomeId genome, RobotId receiver);
 

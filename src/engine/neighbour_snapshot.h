@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/prefetch_line.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
@@ -61,8 +62,8 @@ class NeighbourSnapshot {
     const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
     const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
     for (int cy = y0; cy <= y1; ++cy) {
-      __builtin_prefetch(&cell_start_[CellKey(x0, cy)]);
-      __builtin_prefetch(&cell_start_[CellKey(x1, cy) + 1]);
+      PrefetchLine(&cell_start_[CellKey(x0, cy)]);
+      PrefetchLine(&cell_start_[CellKey(x1, cy) + 1]);
     }
   }
   void PrefetchRowsAround(Vec2 p, double radius) const {
@@ -97,11 +98,11 @@ class NeighbourSnapshot {
            static_cast<std::uint32_t>(cx);
   }
   void PrefetchSlots(std::uint32_t slot) const {
-    __builtin_prefetch(&fxs_[slot]);
-    __builtin_prefetch(&fys_[slot]);
-    __builtin_prefetch(&xs_[slot]);
-    __builtin_prefetch(&ys_[slot]);
-    __builtin_prefetch(&ids_[slot]);
+    PrefetchLine(&fxs_[slot]);
+    PrefetchLine(&fys_[slot]);
+    PrefetchLine(&xs_[slot]);
+    PrefetchLine(&ys_[slot]);
+    PrefetchLine(&ids_[slot]);
   }
   void RebuildDense(const std::vector<Vec2>& positions);
   void RebuildSparse(const std::vector<Vec2>& positions);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/check.h"
+#include "engine/prefetch_line.h"
 #include "engine/simulation.h"
 #include "numeric/random_stream.h"
 
@@ -111,7 +112,7 @@ void Simulation::PrefetchJudged(RobotId sender) const {
   for (const RobotId* receiver = first; receiver != last; ++receiver) {
     filter.PrefetchKey(*receiver);
     // Contains reads the list object's table pointers, at its end.
-    __builtin_prefetch(reinterpret_cast<const char*>(lists + *receiver + 1) - 1);
+    PrefetchLine(reinterpret_cast<const char*>(lists + *receiver + 1) - 1);
   }
 }
 

@@ -5,6 +5,7 @@
 #include "common/check.h"
 #include "engine/food_rules.h"
 #include "engine/motion.h"
+#include "engine/prefetch_line.h"
 #include "engine/reality_gap.h"
 #include "engine/sensors.h"
 #include "engine/simulation.h"
@@ -184,12 +185,12 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
 
 void Simulation::PrefetchMove(RobotId r) const {
   const RobotTable& robots = state_.robots;
-  __builtin_prefetch(&robots.active[r]);
-  __builtin_prefetch(&robots.position[r]);
-  __builtin_prefetch(&robots.heading_cos[r]);
-  __builtin_prefetch(&robots.heading_sin[r]);
-  __builtin_prefetch(&robots.outputs[std::size_t{r} * robots.output_count]);
-  __builtin_prefetch(&robots.active_steps[r]);
+  PrefetchLine(&robots.active[r]);
+  PrefetchLine(&robots.position[r]);
+  PrefetchLine(&robots.heading_cos[r]);
+  PrefetchLine(&robots.heading_sin[r]);
+  PrefetchLine(&robots.outputs[std::size_t{r} * robots.output_count]);
+  PrefetchLine(&robots.active_steps[r]);
   caches_.PrefetchNearby(r);
   caches_.grid().Prefetch(r);
 }

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/prefetch_line.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
@@ -38,8 +39,8 @@ class SpatialGrid {
   void Move(RobotId robot, Vec2 p);    // REQUIRES: robot was inserted
   // Asks the memory for what Move(robot, ...) reads and writes of robot's own.
   void Prefetch(RobotId robot) const {
-    __builtin_prefetch(&bucket_of_robot_[robot]);
-    __builtin_prefetch(&position_[robot]);
+    PrefetchLine(&bucket_of_robot_[robot]);
+    PrefetchLine(&position_[robot]);
   }
   // Whether cells share hashed buckets (for tests; answers do not depend on it).
   bool hashed() const { return bucket_shift_ != 0; }

@@ -18,6 +18,7 @@
 #include "common/ids.h"
 #include "engine/broadcast_filter.h"
 #include "engine/neighbour_snapshot.h"
+#include "engine/prefetch_line.h"
 #include "engine/sensors.h"
 #include "engine/spatial_grid.h"
 #include "engine/world.h"
@@ -73,12 +74,12 @@ class SpeedCaches {
   }
   // Asks the memory for r's list, for UsableNearby soon after.
   void PrefetchNearby(RobotId r) const {
-    __builtin_prefetch(&nearby_version_[r]);
-    __builtin_prefetch(&nearby_count_[r]);
+    PrefetchLine(&nearby_version_[r]);
+    PrefetchLine(&nearby_count_[r]);
     if (nearby_radius_ > 0) {
       const RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
-      __builtin_prefetch(ids);
-      __builtin_prefetch(ids + 16);
+      PrefetchLine(ids);
+      PrefetchLine(ids + 16);
     }
   }
   // Asks the memory for the positions of the robots in r's list, once the list itself has
@@ -87,7 +88,7 @@ class SpeedCaches {
     if (nearby_radius_ == 0 || nearby_version_[r] != snapshot_version_) return;
     const std::uint32_t count = std::min(nearby_count_[r], NearbyRobots::kCapacity);
     const RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
-    for (std::uint32_t i = 0; i < count; ++i) __builtin_prefetch(&positions[ids[i]]);
+    for (std::uint32_t i = 0; i < count; ++i) PrefetchLine(&positions[ids[i]]);
   }
   // r's list, or null when it cannot be used now (none, from an older snapshot, or overflowed).
   const NearbyRobots* UsableNearby(RobotId r, NearbyRobots* storage);

@@ -1,0 +1,19 @@
+// PrefetchLine: asks the memory for the cache line holding p, without waiting for it and
+// without changing anything.
+//
+// Why not __builtin_prefetch alone: GCC 12 with link-time optimisation (our Release build)
+// drops it, and _mm_prefetch with it, from the final code, leaving no prefetch instruction in
+// the program; an asm statement survives. Clang keeps the builtin, and other targets get it.
+#pragma once
+
+namespace medea {
+
+[[gnu::always_inline]] inline void PrefetchLine(const void* p) {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#else
+  __builtin_prefetch(p);
+#endif
+}
+
+}  // namespace medea
