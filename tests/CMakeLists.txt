@@ -118,3 +118,7 @@ add_test(NAME layering_check_refuses_forbidden_includes
 medea_test(analysis_tests
   SOURCES consensus_test.cpp genome_space_test.cpp track_test.cpp
   LIBS medea_analysis medea_log)
+
+# The engine's prefetches reach the program (tests/build_checks/prefetch_instructions.sh says why).
+add_test(NAME prefetch_instructions
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_checks/prefetch_instructions.sh $<TARGET_FILE:medea>)
