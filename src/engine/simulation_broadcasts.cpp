@@ -16,6 +16,8 @@ namespace {
 // the reads overlap. Sensing asks for its rows' index first (twice as far ahead), then the rows.
 constexpr std::size_t kSenseAhead = 4;
 constexpr std::size_t kJudgeAhead = 8;
+// A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
+constexpr std::size_t kAskAheadFrom = 4096;
 
 }  // namespace
 
@@ -30,9 +32,12 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   // receivers.
   heard_.clear();
   const std::size_t n = batch.size();
+  const bool ask_ahead = n >= kAskAheadFrom;
   for (std::size_t j = 0; j < n; ++j) {
-    if (j + 2 * kSenseAhead < n) PrefetchHeard(batch[j + 2 * kSenseAhead].entity, false);
-    if (j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity, true);
+    if (ask_ahead && j + 2 * kSenseAhead < n) {
+      PrefetchHeard(batch[j + 2 * kSenseAhead].entity, false);
+    }
+    if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity, true);
     const RobotId sender = batch[j].entity;
     const std::size_t at = heard_.size();
     heard_at_[sender] = static_cast<std::uint32_t>(at);
@@ -45,7 +50,7 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   // sender's record, only from that sender's own delivery (a list that fills up meanwhile is
   // refused by Receive).
   for (std::size_t j = 0; j < n; ++j) {
-    if (j + kJudgeAhead < n) PrefetchJudged(batch[j + kJudgeAhead].entity);
+    if (ask_ahead && j + kJudgeAhead < n) PrefetchJudged(batch[j + kJudgeAhead].entity);
     DropSettled(batch[j].entity);
   }
   // 3. Deliveries. Senders go in the order they moved in at this time, so that no robot id is

@@ -21,6 +21,8 @@ constexpr int kHarvestOutput = 2;
 // they are asked for this many robots ahead, so that the reads overlap; then, half as far
 // ahead, once its nearby list has arrived, the positions of the robots in it.
 constexpr std::size_t kMoveAhead = 16;
+// A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
+constexpr std::size_t kAskAheadFrom = 4096;
 
 }  // namespace
 
@@ -140,9 +142,10 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   // Without energy nobody dies in the middle of a step, so nothing in the moves reads the
   // coverage, and the cells are marked after them, in robot id order (VisitCells).
   const bool visits_after_moves = !state_.energy_phase;
+  const bool ask_ahead = order_.size() >= kAskAheadFrom;
   for (std::size_t k = 0; k < order_.size(); ++k) {
-    if (k + kMoveAhead < order_.size()) PrefetchMove(order_[k + kMoveAhead]);
-    if (k + kMoveAhead / 2 < order_.size()) {
+    if (ask_ahead && k + kMoveAhead < order_.size()) PrefetchMove(order_[k + kMoveAhead]);
+    if (ask_ahead && k + kMoveAhead / 2 < order_.size()) {
       caches_.PrefetchNearbyPositions(order_[k + kMoveAhead / 2], state_.robots.position);
     }
     const RobotId r = order_[k];
