@@ -28,6 +28,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/prefetch_line.h"
+
 namespace medea {
 
 class CellSet {
@@ -62,7 +64,7 @@ class CellSet {
   void Prefetch(std::uint32_t x, std::uint32_t y) const {
     if (size_ == 0) return;
     const std::uint64_t key = width_ == 2 ? ShortKey(x, y) : KeyOf(Cell(x, y));
-    __builtin_prefetch(static_cast<const char*>(slots_) + Home(key) * width_);
+    PrefetchLine(static_cast<const char*>(slots_) + Home(key) * width_);
   }
   std::uint32_t size() const { return size_; }
   // Slots in the table.
