@@ -11,6 +11,22 @@
 
 using namespace medea;
 
+namespace {
+
+// A list over a store of one-weight genomes, and one genome's slot to offer it.
+struct OneWeightList {
+  explicit OneWeightList(std::uint32_t max_size) {
+    store.Configure(1);
+    list.Configure(&store, max_size);
+    slot = store.Add(std::vector<double>{0.5});
+  }
+  GenomeStore store;  // declared first: it outlives the list
+  GenomeList list;
+  GenomeSlot slot = kNoSlot;
+};
+
+}  // namespace
+
 TEST_CASE("the first reception of a genome id is kept", "[genome_list]") {
   GenomeStore store;
   store.Configure(3);
@@ -32,12 +48,9 @@ TEST_CASE("the first reception of a genome id is kept", "[genome_list]") {
 }
 
 TEST_CASE("a capped list refuses new genomes once full", "[genome_list]") {
-  GenomeStore store;
-  store.Configure(1);
-  GenomeList list;
-  list.Configure(&store, 2);
-  const std::vector<double> w = {0.0};
-  const GenomeSlot slot = store.Add(w);
+  OneWeightList capped(2);
+  GenomeList& list = capped.list;
+  const GenomeSlot slot = capped.slot;
   REQUIRE(list.Offer({1, 0, 0.1, 0}, slot));
   REQUIRE(list.Offer({2, 0, 0.1, 0}, slot));
   REQUIRE(list.Full());
@@ -198,12 +211,10 @@ TEST_CASE("the store grows a block at a time and never moves a slot's weights", 
 
 TEST_CASE("a list's entries take 28 bytes, its hash at most 3/4 full, its room what it used",
           "[genome_list]") {
-  GenomeStore store;
-  store.Configure(1);
-  GenomeList list;
-  list.Configure(&store, 0);
-  const std::vector<double> w = {0.5};
-  const GenomeSlot slot = store.Add(w);
+  OneWeightList unbounded(0);
+  GenomeList& list = unbounded.list;
+  const GenomeStore& store = unbounded.store;
+  const GenomeSlot slot = unbounded.slot;
   for (GenomeId id = 1; id <= 6; ++id) REQUIRE(list.Offer({id, 2, 0.25, 3}, slot));
   // 6 entries in room for 8 (a vector's doubling), 6 ids in 8 places (3/4 full).
   CHECK(list.bytes() == 8 * 28 + 8 * 8);
