@@ -55,6 +55,7 @@ add_library(medea_engine STATIC
   engine/simulation.cpp
   engine/simulation_broadcasts.cpp
   engine/simulation_lifetimes.cpp
+  engine/simulation_moves.cpp
   engine/simulation_steps.cpp
   engine/spatial_grid.cpp
   engine/speed_caches.cpp

@@ -182,6 +182,8 @@ void Simulation::Allocate() {
   state_.gap.Configure(spec.gap, n);
   caches_.Configure(world_);
   thinking_.reserve(n);
+  moved_alone_.assign(n, 0);
+  crowded_.reserve(n);
   inputs_.assign(kThinkBlock * shape.inputs, 0.0);
   std::size_t column = 0;
   for (InputGroup group : spec.inputs) {

@@ -157,6 +157,13 @@ class Simulation final : private AdaptationHost {
   void ComputeInputs(RobotId r, double* inputs);
   // SenseProximity for r, with r's nearby list when lists are on.
   void SenseRobot(RobotId r, double* out, double radio_radius, std::vector<RobotId>* within);
+  // Moves (simulation_moves.cpp): order_ becomes the batch's robots in the step's shuffled
+  // order; the robots move, harvest and consume.
+  void ShuffleStepOrder(const std::vector<ScheduledEvent>& batch);
+  void MoveRobots(Time time);
+  // Moves the thinking robots with nobody nearby, in id order, and flags them in moved_alone_.
+  void MoveAloneRobots();
+  void MoveInOrder(const std::vector<RobotId>& order, Time time);
   // Asks the memory for what r's move reads, without changing anything.
   void PrefetchMove(RobotId r) const;
   // Marks the cells the robots stand in, in the order given.
@@ -202,6 +209,9 @@ class Simulation final : private AdaptationHost {
   // and layers' sums (then activations) of a block of them, robot after robot.
   static constexpr std::size_t kThinkBlock = 64;
   std::vector<RobotId> thinking_;
+  // Scratch of MoveRobots: the robots that moved alone, and the others in the shuffled order.
+  std::vector<std::uint8_t> moved_alone_;
+  std::vector<RobotId> crowded_;
   std::vector<double> inputs_;
   std::vector<double> first_sums_;
   std::vector<double> second_sums_;

@@ -1,11 +1,10 @@
-// One control step of the robots due at a time: sense, think, move, harvest, consume.
+// One control step of the robots due at a time: sense, think and turn; then the moves
+// (simulation_moves.cpp); then poses, next steps and broadcasts.
 #include <algorithm>
 #include <cstring>
 
 #include "common/check.h"
-#include "engine/food_rules.h"
 #include "engine/motion.h"
-#include "engine/prefetch_line.h"
 #include "engine/reality_gap.h"
 #include "engine/sensors.h"
 #include "engine/simulation.h"
@@ -14,15 +13,7 @@
 namespace medea {
 namespace {
 
-constexpr int kTranslationOutput = 0;
 constexpr int kRotationOutput = 1;
-constexpr int kHarvestOutput = 2;
-// The moves go in a shuffled order, so each reads its robot's columns from wherever they are:
-// they are asked for this many robots ahead, so that the reads overlap; then, half as far
-// ahead, once its nearby list has arrived, the positions of the robots in it.
-constexpr std::size_t kMoveAhead = 16;
-// A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
-constexpr std::size_t kAskAheadFrom = 4096;
 
 }  // namespace
 
@@ -117,7 +108,6 @@ void Simulation::ThinkAndTurn(const RobotId* ids, std::size_t n) {
 
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
-  const ControllerShape& shape = world_.controller();
   // 1. Sense, think and turn, every robot from the same snapshot of the world (see ThinkAndTurn).
   caches_.RefreshSnapshot(state_.robots.position);
   thinking_.clear();
@@ -131,38 +121,9 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   for (std::size_t begin = 0; begin < thinking_.size(); begin += kThinkBlock) {
     ThinkAndTurn(thinking_.data() + begin, std::min(kThinkBlock, thinking_.size() - begin));
   }
-  // 2. Move, harvest and consume one by one, in an order shuffled for this step (Fisher-Yates,
-  // our own stream): the first robot to reach an item gets it.
-  order_.clear();
-  for (const ScheduledEvent& e : batch) order_.push_back(e.entity);
-  for (std::size_t i = order_.size(); i > 1; --i) {
-    const std::size_t j = state_.step_order_rng.Below(i);
-    std::swap(order_[i - 1], order_[j]);
-  }
-  // Without energy nobody dies in the middle of a step, so nothing in the moves reads the
-  // coverage, and the cells are marked after them, in robot id order (VisitCells).
-  const bool visits_after_moves = !state_.energy_phase;
-  const bool ask_ahead = order_.size() >= kAskAheadFrom;
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    if (ask_ahead && k + kMoveAhead < order_.size()) PrefetchMove(order_[k + kMoveAhead]);
-    if (ask_ahead && k + kMoveAhead / 2 < order_.size()) {
-      caches_.PrefetchNearbyPositions(order_[k + kMoveAhead / 2], state_.robots.position);
-    }
-    const RobotId r = order_[k];
-    if (!state_.robots.active[r]) continue;
-    const double* out = state_.robots.outputs.data() + std::size_t{r} * shape.outputs;
-    NearbyRobots nearby;
-    TranslateRobot(world_, state_.robots, caches_.grid(), r, out[kTranslationOutput],
-                   caches_.UsableNearby(r, &nearby));
-    caches_.RobotMoved();
-    if (!visits_after_moves) state_.coverage.Visit(r, state_.robots.position[r]);
-    ++state_.robots.active_steps[r];
-    if (state_.energy_phase) {
-      Harvest(r, time);
-      ConsumeEnergy(r, time);
-    }
-  }
-  if (visits_after_moves) VisitCells(thinking_);
+  // 2. Move, harvest and consume (simulation_moves.cpp).
+  ShuffleStepOrder(batch);
+  MoveRobots(time);
   // 3. Poses, next steps and this step's broadcasts.
   const bool radio = world_.spec().radio_radius > 0;
   for (const ScheduledEvent& e : batch) {
@@ -184,57 +145,6 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
     if (broadcasting_[r]) Schedule(time, EventRank::kBroadcast, r);
   }
   step_order_.swap(order_);
-}
-
-void Simulation::PrefetchMove(RobotId r) const {
-  const RobotTable& robots = state_.robots;
-  PrefetchLine(&robots.active[r]);
-  PrefetchLine(&robots.position[r]);
-  PrefetchLine(&robots.heading_cos[r]);
-  PrefetchLine(&robots.heading_sin[r]);
-  PrefetchLine(&robots.outputs[std::size_t{r} * robots.output_count]);
-  PrefetchLine(&robots.active_steps[r]);
-  caches_.PrefetchNearby(r);
-  caches_.grid().Prefetch(r);
-}
-
-void Simulation::VisitCells(const std::vector<RobotId>& robots) {
-  // Each robot's set is somewhere of its own in memory: ask for the slot a few robots ahead, so
-  // that the reads overlap instead of waiting one after the other.
-  constexpr std::size_t kAhead = 32;
-  const std::vector<Vec2>& position = state_.robots.position;
-  const std::size_t n = robots.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + kAhead < n) state_.coverage.Prefetch(robots[i + kAhead], position[robots[i + kAhead]]);
-    state_.coverage.Visit(robots[i], position[robots[i]]);
-  }
-}
-
-void Simulation::Harvest(RobotId r, Time time) {
-  const ScenarioSpec& spec = world_.spec();
-  contacts_.clear();
-  state_.food.AvailableWithin(state_.robots.position[r], spec.food_radius, &contacts_);
-  for (const FoodId item : contacts_) {
-    const double h =
-        world_.controller().outputs > kHarvestOutput
-            ? 0.5 * (state_.robots.outputs[std::size_t{r} * world_.controller().outputs + kHarvestOutput] + 1.0)
-            : 1.0;
-    const HarvestOutcome got = ComputeHarvest(spec, state_.robots.energy[r], h);
-    if (!(got.amount > 0.0)) continue;  // nothing taken: the item stays
-    state_.robots.energy[r] += got.gained;
-    state_.robots.harvested[r] += got.gained;
-    state_.food.SetAvailable(item, false);
-    state_.regrow_at[item] = time + RegrowDelay(spec, got.amount, state_.active_count, state_.lag_max);
-    Schedule(state_.regrow_at[item], EventRank::kFoodRegrow, item);
-    Emit(HarvestEvent{time, r, item, got.amount, got.gained, got.altruism_cost, state_.regrow_at[item]});
-  }
-}
-
-void Simulation::ConsumeEnergy(RobotId r, Time time) {
-  const double used = std::min(state_.robots.energy[r], world_.spec().energy_per_step);
-  state_.robots.energy[r] -= used;
-  state_.robots.consumed[r] += used;
-  if (state_.robots.energy[r] <= 0.0 && world_.spec().energy_per_step > 0.0) Die(r, time);
 }
 
 void Simulation::SenseRobot(RobotId r, double* out, double radio_radius,
