@@ -12,7 +12,9 @@ bool DiscCollides(const World& world, const SpatialGrid& grid, Vec2 p, RobotId s
 void MoveRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
                double translation, double rotation) {
   robots.SetHeading(self, dm::WrapAngle(robots.heading[self] + rotation * world.w_max_rad()));
-  TranslateRobot(world, robots, grid, self, translation);
+  if (TranslateRobot(world, robots, &grid, self, translation, nullptr)) {
+    grid.Move(self, robots.position[self]);
+  }
 }
 
 void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std::size_t n,
@@ -52,7 +54,7 @@ bool DiscCollidesAmong(const World& world, const std::vector<Vec2>& positions,
 
 }  // namespace
 
-void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
+bool TranslateRobot(const World& world, RobotTable& robots, const SpatialGrid* grid, RobotId self,
                     double translation, const NearbyRobots* nearby) {
   const Vec2 dir{robots.heading_cos[self], robots.heading_sin[self]};
   const double speed = translation * world.spec().v_max;
@@ -61,13 +63,13 @@ void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, R
   for (double v = speed; v * sign > 0; v -= sign) {
     const Vec2 to = from + v * dir;
     const bool collides = nearby != nullptr ? DiscCollidesAmong(world, robots.position, *nearby, to)
-                                            : DiscCollides(world, grid, to, self);
+                                            : DiscCollides(world, *grid, to, self);
     if (!collides) {
       robots.position[self] = to;
-      grid.Move(self, to);
-      return;
+      return true;
     }
   }
+  return false;
 }
 
 }  // namespace medea

@@ -32,8 +32,10 @@ struct TurnScratch {
 void TurnRobots(const World& world, RobotTable& robots, const RobotId* ids, std::size_t n,
                 const double* rotations, std::size_t stride, TurnScratch* scratch);
 // With `nearby`, the contact tests look only at its robots (a superset of every robot this move
-// can touch: see Simulation's nearby lists), otherwise they ask the grid; the answer is the same.
-void TranslateRobot(const World& world, RobotTable& robots, SpatialGrid& grid, RobotId self,
-                    double translation, const NearbyRobots* nearby = nullptr);
+// can touch: see Simulation's nearby lists), otherwise they ask `grid`, which must hold every
+// robot's current position; the answer is the same. Moves self in the robot table only, and
+// returns whether it moved: updating the grid is the caller's.
+bool TranslateRobot(const World& world, RobotTable& robots, const SpatialGrid* grid, RobotId self,
+                    double translation, const NearbyRobots* nearby);
 
 }  // namespace medea

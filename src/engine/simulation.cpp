@@ -95,9 +95,9 @@ Result<Ok> Simulation::PlaceRobots() {
     bool placed = false;
     for (int attempt = 0; attempt < kPlacementAttempts && !placed; ++attempt) {
       const Vec2 p{rng.Uniform(r, spec.width - r), rng.Uniform(r, spec.height - r)};
-      if (!DiscCollides(world_, caches_.grid(), p, id)) {
+      if (!DiscCollides(world_, caches_.LiveGrid(state_.robots.position), p, id)) {
         state_.robots.position[id] = p;
-        caches_.grid().Insert(id, p);
+        caches_.PlaceInGrid(id, p);
         state_.coverage.Visit(id, p);
         placed = true;
       }

@@ -66,8 +66,7 @@ void Simulation::MoveAloneRobots() {
     if (nearby == nullptr || nearby->count != 0) continue;
     moved_alone_[r] = 1;
     const double translation = state_.robots.outputs[std::size_t{r} * outputs + kTranslationOutput];
-    TranslateRobot(world_, state_.robots, caches_.grid(), r, translation, nearby);
-    caches_.RobotMoved();
+    caches_.RobotMoved(r, TranslateRobot(world_, state_.robots, nullptr, r, translation, nearby));
     ++state_.robots.active_steps[r];
   }
 }
@@ -83,10 +82,10 @@ void Simulation::MoveInOrder(const std::vector<RobotId>& order, Time time) {
     const RobotId r = order[k];
     if (!state_.robots.active[r]) continue;
     const double translation = state_.robots.outputs[std::size_t{r} * outputs + kTranslationOutput];
-    NearbyRobots nearby;
-    TranslateRobot(world_, state_.robots, caches_.grid(), r, translation,
-                   caches_.UsableNearby(r, &nearby));
-    caches_.RobotMoved();
+    NearbyRobots storage;
+    const NearbyRobots* nearby = caches_.UsableNearby(r, &storage);
+    const SpatialGrid* grid = nearby ? nullptr : &caches_.LiveGrid(state_.robots.position);
+    caches_.RobotMoved(r, TranslateRobot(world_, state_.robots, grid, r, translation, nearby));
     ++state_.robots.active_steps[r];
     if (state_.energy_phase) {
       state_.coverage.Visit(r, state_.robots.position[r]);
@@ -105,7 +104,6 @@ void Simulation::PrefetchMove(RobotId r) const {
   PrefetchLine(&robots.outputs[std::size_t{r} * robots.output_count]);
   PrefetchLine(&robots.active_steps[r]);
   caches_.PrefetchNearby(r);
-  caches_.grid().Prefetch(r);
 }
 
 void Simulation::VisitCells(const std::vector<RobotId>& robots) {

@@ -24,7 +24,6 @@
 #include <vector>
 
 #include "common/ids.h"
-#include "engine/prefetch_line.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
 
@@ -37,11 +36,6 @@ class SpatialGrid {
 
   void Insert(RobotId robot, Vec2 p);  // REQUIRES: robot is not in the grid
   void Move(RobotId robot, Vec2 p);    // REQUIRES: robot was inserted
-  // Asks the memory for what Move(robot, ...) reads and writes of robot's own.
-  void Prefetch(RobotId robot) const {
-    PrefetchLine(&bucket_of_robot_[robot]);
-    PrefetchLine(&position_[robot]);
-  }
   // Whether cells share hashed buckets (for tests; answers do not depend on it).
   bool hashed() const { return bucket_shift_ != 0; }
 

@@ -16,6 +16,9 @@ void SpeedCaches::Configure(const World& world) {
   const double min_cell = MinGridCell(spec.width, spec.height);
   grid_cell_ = std::max(4 * r, min_cell);
   grid_.Reset(width_, height_, grid_cell_, n);
+  grid_behind_.assign(n, 0);
+  grid_behind_robots_.clear();
+  grid_behind_robots_.reserve(n);
   // Snapshot cells of one sensor reach: a sensing query (the square of half-side reach) covers
   // 2 or 3 rows of 2 or 3 cells. Each row costs a few operations and the vector filter is cheap
   // per candidate, so larger cells cost little and smaller ones add rows to every query
@@ -39,10 +42,21 @@ void SpeedCaches::Configure(const World& world) {
 void SpeedCaches::Rebuild(const std::vector<Vec2>& positions) {
   grid_.Reset(width_, height_, grid_cell_, robot_count_);
   for (RobotId r = 0; r < positions.size(); ++r) grid_.Insert(r, positions[r]);
+  std::fill(grid_behind_.begin(), grid_behind_.end(), 0);
+  grid_behind_robots_.clear();
   snapshot_stale_ = true;
   std::fill(proximity_version_.begin(), proximity_version_.end(), kNoVersion);
   std::fill(nearby_version_.begin(), nearby_version_.end(), kNoVersion);
   broadcast_filter_.Reset();
+}
+
+const SpatialGrid& SpeedCaches::LiveGrid(const std::vector<Vec2>& positions) {
+  for (const RobotId r : grid_behind_robots_) {
+    grid_.Move(r, positions[r]);
+    grid_behind_[r] = 0;
+  }
+  grid_behind_robots_.clear();
+  return grid_;
 }
 
 void SpeedCaches::RefreshSnapshot(const std::vector<Vec2>& positions) {

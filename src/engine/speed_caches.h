@@ -34,10 +34,24 @@ class SpeedCaches {
   // snapshot is stale after it.
   void Rebuild(const std::vector<Vec2>& positions);
 
-  // --- Positions. The one invalidation: a robot moved, so the snapshot is stale.
-  SpatialGrid& grid() { return grid_; }
-  const SpatialGrid& grid() const { return grid_; }
-  void RobotMoved() { snapshot_stale_ = true; }
+  // --- Positions. The live grid holds the robots' current positions, for the contact tests of
+  // placement and of the moves without a nearby list. A move only records its robot
+  // (RobotMoved), and LiveGrid applies the recorded moves before it answers: a swarm whose
+  // moves all have lists spends nothing on the grid, and one that needs it spends at most one
+  // grid update per move, as updating it at every move would. (The grid's answers depend on the
+  // positions alone, not on the order it learnt them in: spatial_grid.h.)
+  const SpatialGrid& LiveGrid(const std::vector<Vec2>& positions);
+  // REQUIRES: r is not in the grid yet.
+  void PlaceInGrid(RobotId r, Vec2 p) { grid_.Insert(r, p); }
+  // r's move is done (whether it moved or was blocked): the snapshot is stale, and if r moved,
+  // the grid is behind.
+  void RobotMoved(RobotId r, bool moved) {
+    snapshot_stale_ = true;
+    if (moved && !grid_behind_[r]) {
+      grid_behind_[r] = 1;
+      grid_behind_robots_.push_back(r);
+    }
+  }
   // Rebuilds the snapshot if a robot moved since the last rebuild.
   void RefreshSnapshot(const std::vector<Vec2>& positions);
   const NeighbourSnapshot& snapshot() const { return snapshot_; }
@@ -108,6 +122,8 @@ class SpeedCaches {
   std::uint32_t robot_count_ = 0;
   double width_ = 0, height_ = 0, grid_cell_ = 0;
   SpatialGrid grid_;
+  std::vector<std::uint8_t> grid_behind_;   // per robot: moved since the grid learnt its position
+  std::vector<RobotId> grid_behind_robots_;  // those robots
   NeighbourSnapshot snapshot_;
   bool snapshot_stale_ = true;
   std::uint64_t snapshot_version_ = 0;  // rebuilds so far
