@@ -59,5 +59,40 @@ TEST_CASE("in a small swarm a sender keeps a record of every receiver", "[broadc
   for (RobotId receiver = 1; receiver < n; ++receiver) CHECK(filter.Settled(0, 9, receiver));
   CHECK_FALSE(filter.Settled(0, 9, 0));
   CHECK_FALSE(filter.Settled(1, 9, 2));  // the next sender's line is its own
-  CHECK(filter.bytes() >= std::size_t{n} * (n + 1) * sizeof(std::uint64_t));
+  // A bit per receiver after the sender's genome, not a slot of 8 bytes.
+  CHECK(filter.bytes() <= std::size_t{n} * (1 + n / 64) * sizeof(std::uint64_t) + 64);
+}
+
+TEST_CASE("in a small swarm a cleared list forgets its robot's records, and only them",
+          "[broadcast_filter]") {
+  BroadcastFilter filter;
+  filter.Configure(100);
+  for (RobotId receiver : {2u, 65u, 99u}) {
+    filter.Record(1, 100, receiver);
+    filter.Record(70, 200, receiver);
+  }
+  filter.ListCleared(65);
+  CHECK_FALSE(filter.Settled(1, 100, 65));
+  CHECK_FALSE(filter.Settled(70, 200, 65));
+  CHECK(filter.Settled(1, 100, 2));
+  CHECK(filter.Settled(1, 100, 99));
+  CHECK(filter.Settled(70, 200, 2));
+  CHECK(filter.Settled(70, 200, 99));
+  filter.Record(70, 200, 65);
+  CHECK(filter.Settled(70, 200, 65));
+  CHECK_FALSE(filter.Settled(1, 100, 65));
+}
+
+TEST_CASE("an empty slot matches no receiver, whatever genome is asked about", "[broadcast_filter]") {
+  for (const std::uint32_t n : {20u, BroadcastFilter::kWholeSwarm + 1}) {
+    BroadcastFilter filter;
+    filter.Configure(n);
+    // A sender without records carries kNoGenome in its line: only the slot can say no.
+    CHECK_FALSE(filter.Settled(1, kNoGenome, 2));
+    CHECK_FALSE(filter.Settled(1, kNoGenome, 0));
+    filter.Record(1, 5, 2);
+    filter.ListCleared(2);
+    CHECK_FALSE(filter.Settled(1, 5, 2));
+    CHECK_FALSE(filter.Settled(1, 5, 3));
+  }
 }

@@ -4,18 +4,21 @@
 // Why on the sender's side: most receivers of a broadcast already hold the sender's genome, and
 // asking each of them means reading a list somewhere in memory per receiver; in a large swarm
 // those reads miss the cache and cost more than the rest of the broadcast. A sender's records sit
-// in one cache line of its own.
+// together in a line of its own.
 //
 // Receive changes nothing at a receiver whose list already holds the sender's genome or is full,
-// and that stays so until the list is cleared. A record is such a (receiver, list epoch) pair,
-// kept for the genome the sender carries; the epoch counts the clears of the receiver's list.
-// Records are direct-mapped by receiver into the sender's slots, so one can be evicted (the
-// receiver is then judged by its list: slower, same result), but none is ever wrong: it counts
-// only while the sender's genome and the receiver's epoch are those it was made with. (A genome
-// lives one lifetime, and a list is cleared once a lifetime, so the 32-bit epoch cannot wrap
-// around within a record's life.) A swarm of up to kWholeSwarm robots gets a slot per robot, so
-// that its dense clusters, where a sender has dozens of such receivers, evict nothing; a larger
-// swarm gets 7 slots per sender, one cache line with the genome.
+// and that stays so until the list is cleared. A record says so for a receiver, kept for the
+// genome the sender carries, and none is ever wrong: it counts only while the sender carries that
+// genome and the receiver's list has not been cleared since.
+//
+// A swarm of up to kWholeSwarm robots gets a bit per receiver in each sender's line, so that its
+// dense clusters, where a sender has dozens of such receivers, lose no record; a cleared list
+// clears its robot's bit in every line (a few words per sender, once a lifetime). A larger swarm
+// gets 7 slots per sender, one cache line with the genome, each slot a (receiver, list epoch)
+// pair, direct-mapped by receiver, where the epoch counts the clears of the receiver's list: a
+// record can be evicted (the receiver is then judged by its list: slower, same result), and one
+// of an earlier epoch no longer counts. (A genome lives one lifetime, and a list is cleared once
+// a lifetime, so the 32-bit epoch cannot wrap around within a record's life.)
 //
 // Not model state: a speed cache, empty after Configure or Reset, with the same decisions
 // either way.
@@ -43,15 +46,25 @@ class BroadcastFilter {
   void Reset();  // forgets every record
 
   // r's list was cleared: records of r stop counting.
-  void ListCleared(RobotId r) { ++list_epoch_[r]; }
+  void ListCleared(RobotId r) {
+    if (whole_swarm_) {
+      ForgetReceiver(r);
+    } else {
+      ++list_epoch_[r];
+    }
+  }
 
   // True only if a broadcast of genome by sender changes nothing at receiver.
   bool Settled(RobotId sender, GenomeId genome, RobotId receiver) const {
     const std::uint64_t* line = Line(sender);
-    return line[0] == genome && line[1 + receiver % slots_] == Key(receiver);
+    if (line[0] != genome) return false;
+    return whole_swarm_ ? (line[1 + receiver / 64] & Bit(receiver)) != 0
+                        : line[1 + receiver % kSharedSlots] == Key(receiver);
   }
   // Asks the memory for what Settled reads of receiver's (its sender's line is read in order).
-  void PrefetchKey(RobotId receiver) const { PrefetchLine(&list_epoch_[receiver]); }
+  void PrefetchKey(RobotId receiver) const {
+    if (!whole_swarm_) PrefetchLine(&list_epoch_[receiver]);
+  }
   // Receive found that genome from sender changes nothing at receiver until its list is cleared.
   void Record(RobotId sender, GenomeId genome, RobotId receiver);
 
@@ -66,22 +79,28 @@ class BroadcastFilter {
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no robot has id 2^32 - 1
   static constexpr std::size_t kLineWords = 8;                // 64 bytes
+  static constexpr std::uint32_t kSharedSlots = 7;            // a larger swarm's, per sender
 
-  // A sender's line: its genome (kNoGenome: no records), then slots_ slots of
-  // receiver << 32 | its list epoch, or kEmpty.
+  // A sender's line: its genome (kNoGenome: no records), then in a whole swarm a bit per
+  // receiver, or else kSharedSlots slots of receiver << 32 | its list epoch, or kEmpty.
   const std::uint64_t* Line(RobotId sender) const { return first_ + std::size_t{sender} * stride_; }
   std::uint64_t* Line(RobotId sender) { return first_ + std::size_t{sender} * stride_; }
   void ClearLine(std::uint64_t* line, GenomeId genome);
+  void ForgetReceiver(RobotId r);  // clears r's bit in every line of a whole swarm
+
+  static std::uint64_t Bit(RobotId receiver) { return std::uint64_t{1} << (receiver % 64); }
 
   std::uint64_t Key(RobotId receiver) const {
     return std::uint64_t{receiver} << 32 | list_epoch_[receiver];
   }
 
-  std::uint32_t slots_ = 1;
-  std::size_t stride_ = kLineWords;  // words per line, whole cache lines
+  bool whole_swarm_ = true;
+  std::uint32_t robot_count_ = 0;
+  std::size_t slot_words_ = 0;  // the words of a line after its genome
+  std::size_t stride_ = 1;      // words per line
   std::vector<std::uint64_t> words_;
   std::uint64_t* first_ = nullptr;   // the first line, on a cache-line boundary in words_
-  std::vector<std::uint32_t> list_epoch_;
+  std::vector<std::uint32_t> list_epoch_;  // a larger swarm's only
 };
 
 }  // namespace medea
