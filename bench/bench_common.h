@@ -1,6 +1,9 @@
 // Shared pieces of the benchmark programs: load a shipped scenario, time one run.
 #pragma once
 
+#include <sys/mman.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -111,6 +114,32 @@ inline double StatusKb(const std::string& field) {
     }
   }
   return 0;
+}
+
+// Maps every page of the files the process maps (its code, its libraries' code and read-only
+// data) into its page tables, so that the RSS read before a run already counts them. A forked
+// child does not inherit its parent's mappings of file pages: without this, the child's run would
+// fault in code its parent held resident and count it as the run's memory, though it is shared
+// with every process that runs it and the same for 100 robots as for 100,000. The same goes for
+// code that no earlier work in the process ran.
+inline void MakeMappedFilesResident() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    std::istringstream fields(line);
+    std::string range, perms, offset, device, inode, path;
+    fields >> range >> perms >> offset >> device >> inode >> path;
+    if (path.empty() || path[0] != '/' || perms[0] != 'r') continue;
+    const std::size_t dash = range.find('-');
+    const std::uintptr_t begin = std::stoull(range.substr(0, dash), nullptr, 16);
+    const std::uintptr_t end = std::stoull(range.substr(dash + 1), nullptr, 16);
+    // Errors other than an old kernel's are pages past a file's end: nothing to map there.
+    if (madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_READ) != 0 &&
+        errno == EINVAL) {
+      std::fprintf(stderr, "madvise(MADV_POPULATE_READ) unsupported: RSS figures count code\n");
+      return;
+    }
+  }
 }
 
 // Runs spec with seed to its end, into sink (may be null), and times it.

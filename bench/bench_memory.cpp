@@ -2,8 +2,9 @@
 // (the arenas of bench_scale). Prints the heap bytes of every component, counting vector
 // capacity: each RobotTable column, the genome lists and the genome store, the coverage sets,
 // the speed caches, the event queue; then the heap the allocator reports in use, and the peak
-// resident memory above what the process held before the run, so that what the components do
-// not account for shows as "the rest" and nothing hides.
+// resident memory above what the process held before the run (its mapped files, its code,
+// counted as held before: bench::MakeMappedFilesResident), so that what the components do not
+// account for shows as "the rest" and nothing hides.
 //
 //   build/bench/bench_memory [--robots N] [--generations G] [--seed S]
 //
@@ -171,6 +172,7 @@ void Print(const Breakdown& b, double robots) {
 int main(int argc, char** argv) {
   const Options o = ParseOptions(argc, argv);
   const ScenarioSpec spec = bench::TwoSunsAtConstantDensity(o.robots, o.generations);
+  bench::MakeMappedFilesResident();
   const double rss_before_kb = bench::StatusKb("VmRSS");
   const std::size_t heap_before = HeapInUse();
   Result<World> world = World::Compile(spec);

@@ -3,8 +3,9 @@
 // the same robots per px^2; each size runs the same generations, without a sink, in a child
 // process of its own, so that its peak memory (VmHWM) is its own. Prints per size: the arena,
 // robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
-// resident memory and the bytes per robot above what the process held before the run; of
-// those, the genome store's (the weights genome lists share, at its peak) and the others.
+// resident memory and the bytes per robot above what the process held before the run (the files
+// it maps, its code, counted as held before: bench::MakeMappedFilesResident); of those, the
+// genome store's (the weights genome lists share, at its peak) and the others.
 // `build/bench/bench_memory` breaks the bytes per robot down by component.
 //
 // --sparse runs sparse arenas instead, each a square far larger than its swarm needs (4 robots
@@ -70,6 +71,7 @@ std::vector<Case> SparseCases() {
 void RunCase(const Case& c, const Options& o) {
   const std::uint32_t robots = c.robots;
   const ScenarioSpec spec = bench::TwoSunsIn(robots, c.width, c.height, o.generations);
+  bench::MakeMappedFilesResident();
   const double rss_before_kb = bench::StatusKb("VmRSS");
   bench::Timed best;
   double cpu_total = 0;
