@@ -16,7 +16,8 @@
 //                           [--seed S] [--min-cpu SECONDS]
 //
 // A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
-// to it, and its fastest run is printed (small sizes are otherwise too short to time).
+// to it, and its fastest run is printed (small sizes are otherwise too short to time); its
+// memory is that of its first run, the one a process that runs it once would see.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -75,14 +76,16 @@ void RunCase(const Case& c, const Options& o) {
   const double rss_before_kb = bench::StatusKb("VmRSS");
   bench::Timed best;
   double cpu_total = 0;
+  double hwm_kb = 0;
   int runs = 0;
   do {
     const bench::Timed t = bench::TimeRun(spec, o.seed, nullptr);
+    // The memory is the first run's: later runs reuse a heap laid out by the runs before them.
+    if (runs == 0) hwm_kb = bench::StatusKb("VmHWM");
     if (runs == 0 || t.cpu_seconds < best.cpu_seconds) best = t;
     cpu_total += t.cpu_seconds;
     ++runs;
   } while (cpu_total < o.min_cpu);
-  const double hwm_kb = bench::StatusKb("VmHWM");
   const double per_robot = (hwm_kb - rss_before_kb) * 1024 / robots;
   const double store_per_robot = static_cast<double>(best.store_bytes) / robots;
   std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  "
