@@ -148,7 +148,7 @@ TEST_CASE("the queue's storage stays that of a few steps over many generations",
   // buckets leave idle, each generation end left one more storage behind (2,039,808 bytes after
   // 20 generations with 24-byte events); without the reuse of a drained step's storage for its
   // broadcasts, a bucket needed room for 2 n events every step, and 3 n at a generation end.
-  const std::size_t ring = 1024 * 3 * sizeof(void*);
+  const std::size_t ring = 512 * 3 * sizeof(void*);  // a bucket per step of the window
   INFO("most bytes " << most);
   CHECK(most == ring + (2048 + 2 * 1024) * 16);
 }

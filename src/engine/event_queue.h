@@ -118,7 +118,10 @@ class EventQueue {
   void PopBatch(std::vector<ScheduledEvent>* batch);
 
  private:
-  static constexpr std::size_t kBucketCount = 1024;
+  // The window covers a lifetime of every shipped scenario (400 steps), so that generation ends,
+  // pushed a lifetime ahead, go into the ring; a longer lifetime's go through the heap, one push
+  // and one pull per robot and generation. Every bucket costs a vector's header, used or not.
+  static constexpr std::size_t kBucketCount = 512;
 
   // An event of the ring, its bucket implied. key = offset << 40 | rank << 32 | entity, where
   // offset = time - bucket * kStep, in [0, kStep): within a bucket, (key, sequence) orders
