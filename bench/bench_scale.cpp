@@ -3,8 +3,9 @@
 // the same robots per px^2; each size runs the same generations, without a sink, in a child
 // process of its own, so that its peak memory (VmHWM) is its own. Prints per size: the arena,
 // robot-steps, microseconds per robot-step (CPU time of the run, and wall time), the peak
-// resident memory and the bytes per robot above what the process held before the run; of
-// those, the genome store's (the weights genome lists share, at its peak) and the others.
+// resident memory and the bytes per robot above what the process held before the run (the files
+// it maps, its code, counted as held before: bench::MakeMappedFilesResident); of those, the
+// genome store's (the weights genome lists share, at its peak) and the others.
 // `build/bench/bench_memory` breaks the bytes per robot down by component.
 //
 // --sparse runs sparse arenas instead, each a square far larger than its swarm needs (4 robots
@@ -15,7 +16,8 @@
 //                           [--seed S] [--min-cpu SECONDS]
 //
 // A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
-// to it, and its fastest run is printed (small sizes are otherwise too short to time).
+// to it, and its fastest run is printed (small sizes are otherwise too short to time); its
+// memory is that of its first run, the one a process that runs it once would see.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -70,17 +72,20 @@ std::vector<Case> SparseCases() {
 void RunCase(const Case& c, const Options& o) {
   const std::uint32_t robots = c.robots;
   const ScenarioSpec spec = bench::TwoSunsIn(robots, c.width, c.height, o.generations);
+  bench::MakeMappedFilesResident();
   const double rss_before_kb = bench::StatusKb("VmRSS");
   bench::Timed best;
   double cpu_total = 0;
+  double hwm_kb = 0;
   int runs = 0;
   do {
     const bench::Timed t = bench::TimeRun(spec, o.seed, nullptr);
+    // The memory is the first run's: later runs reuse a heap laid out by the runs before them.
+    if (runs == 0) hwm_kb = bench::StatusKb("VmHWM");
     if (runs == 0 || t.cpu_seconds < best.cpu_seconds) best = t;
     cpu_total += t.cpu_seconds;
     ++runs;
   } while (cpu_total < o.min_cpu);
-  const double hwm_kb = bench::StatusKb("VmHWM");
   const double per_robot = (hwm_kb - rss_before_kb) * 1024 / robots;
   const double store_per_robot = static_cast<double>(best.store_bytes) / robots;
   std::printf("%8u  %8.0f x %-8.0f  %12.0f  %9.3f  %9.3f  %8.1f  %8.0f  %8.0f  %8.0f  %4d  "
