@@ -20,6 +20,11 @@ constexpr std::size_t kMoveAhead = 16;
 // A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
 constexpr std::size_t kAskAheadFrom = 4096;
 
+// Robot r's translation output, of the step it thought in.
+double Translation(const RobotTable& robots, RobotId r) {
+  return robots.outputs[std::size_t{r} * robots.output_count + kTranslationOutput];
+}
+
 }  // namespace
 
 void Simulation::ShuffleStepOrder(const std::vector<ScheduledEvent>& batch) {
@@ -59,20 +64,18 @@ void Simulation::MoveAloneRobots() {
   // symmetric, being filled by one distance test from one snapshot, and a robot without a list
   // tests the grid, where this robot is beyond contact distance before its move and after).
   // Its move therefore gives the same result whichever robots have moved before it.
-  const std::uint32_t outputs = world_.controller().outputs;
   for (const RobotId r : thinking_) {
     NearbyRobots storage;
     const NearbyRobots* nearby = caches_.UsableNearby(r, &storage);
     if (nearby == nullptr || nearby->count != 0) continue;
     moved_alone_[r] = 1;
-    const double translation = state_.robots.outputs[std::size_t{r} * outputs + kTranslationOutput];
+    const double translation = Translation(state_.robots, r);
     caches_.RobotMoved(r, TranslateRobot(world_, state_.robots, nullptr, r, translation, nearby));
     ++state_.robots.active_steps[r];
   }
 }
 
 void Simulation::MoveInOrder(const std::vector<RobotId>& order, Time time) {
-  const std::uint32_t outputs = world_.controller().outputs;
   const bool ask_ahead = order.size() >= kAskAheadFrom;
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (ask_ahead && k + kMoveAhead < order.size()) PrefetchMove(order[k + kMoveAhead]);
@@ -81,7 +84,7 @@ void Simulation::MoveInOrder(const std::vector<RobotId>& order, Time time) {
     }
     const RobotId r = order[k];
     if (!state_.robots.active[r]) continue;
-    const double translation = state_.robots.outputs[std::size_t{r} * outputs + kTranslationOutput];
+    const double translation = Translation(state_.robots, r);
     NearbyRobots storage;
     const NearbyRobots* nearby = caches_.UsableNearby(r, &storage);
     const SpatialGrid* grid = nearby ? nullptr : &caches_.LiveGrid(state_.robots.position);

@@ -1,6 +1,6 @@
-// A uniform grid of the robots' current positions, kept up to date move by move, for the
-// contact tests of motion (the still-world queries of sensing and broadcast read the
-// NeighbourSnapshot instead).
+// A uniform grid of the robots' positions, for the contact tests of placement and motion
+// (SpeedCaches::LiveGrid brings it up to date with the moves before each test; the still-world
+// queries of sensing and broadcast read the NeighbourSnapshot instead).
 //
 // Layout: each cell is the head of an intrusive doubly linked list through per-robot arrays,
 // and the positions live in one per-robot array. A contact query touches about four cells,
