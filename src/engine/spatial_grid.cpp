@@ -8,12 +8,13 @@ namespace medea {
 
 namespace {
 
-// One bucket per cell up to this many cells per robot (512 bytes; and this many in any case,
-// 256 KB): the cells' own buckets keep neighbouring cells close in memory, and only Reset passes
-// over them. Past it, hashed buckets, at least this many per robot, so that a bucket seldom
-// holds another cell's robot.
-constexpr std::uint64_t kCellsPerRobotUnhashed = 128;
-constexpr std::uint64_t kCellsUnhashed = 65536;
+// One bucket per cell up to this many cells per robot (and this many in any case): with so few
+// cells their heads cost less than the robots' arrays. Past it, hashed buckets, at least this
+// many per robot, so that a bucket seldom holds another cell's robot. Cells of two diameters at
+// the shipped density are tens per robot, so every shipped arena is hashed: its memory follows
+// the robots, and the contact tests measured as fast (docs/performance.md, "Memory per robot").
+constexpr std::uint64_t kCellsPerRobotUnhashed = 8;
+constexpr std::uint64_t kCellsUnhashed = 1024;
 constexpr std::uint64_t kBucketsPerRobot = 4;
 constexpr std::uint64_t kGoldenRatio64 = 0x9E3779B97F4A7C15;  // 2^64 / golden ratio, odd
 

@@ -2,14 +2,14 @@
 // (SpeedCaches::LiveGrid brings it up to date with the moves before each test; the still-world
 // queries of sensing and broadcast read the NeighbourSnapshot instead).
 //
-// Layout: each cell is the head of an intrusive doubly linked list through per-robot arrays,
+// Layout: each bucket is the head of an intrusive doubly linked list through per-robot arrays,
 // and the positions live in one per-robot array. A contact query touches about four cells,
-// most of them empty: with one 4-byte head per cell the heads of a 1024 x 530 arena take 22 KB
-// and the robot arrays a few KB, so a query rarely misses the cache. (A vector per cell spread
-// the entries over the heap and the 24-byte cell headers over 130 KB: the loads of the cell
-// headers and entries were most of the cost of a move.)
+// most of them empty, and the heads and robot arrays take a few bytes per robot, so a query
+// rarely misses the cache. (A vector per cell spread the entries over the heap and the 24-byte
+// cell headers over 130 KB: the loads of the cell headers and entries were most of the cost of
+// a move.)
 //
-// In a sparse arena (far more cells than robots) cells share the list heads: a hash of the
+// Unless the arena has few cells for its robots, cells share the list heads: a hash of the
 // cell's index picks one of a power of two of buckets, a few per robot, so that memory and
 // Reset follow the robots, not the arena. A query then also walks the robots of the other cells
 // in the buckets it visits, which its distance test rejects. With few cells, each has its own
