@@ -148,21 +148,24 @@ TEST_CASE("the queue's storage stays that of a few steps over many generations",
   // buckets leave idle, each generation end left one more storage behind (2,039,808 bytes after
   // 20 generations with 24-byte events); without the reuse of a drained step's storage for its
   // broadcasts, a bucket needed room for 2 n events every step, and 3 n at a generation end.
-  const std::size_t ring = 512 * 3 * sizeof(void*);  // a bucket per step of the window
+  // The ring: a 2-byte storage index per step of the window. The buckets' storage: four vector
+  // headers (three buckets in use and one freed, whose index waits in a list of spares).
+  const std::size_t ring = 512 * 2;
+  const std::size_t headers = 4 * sizeof(std::vector<int>) + 2;
   INFO("most bytes " << most);
-  CHECK(most == ring + (2048 + 2 * 1024) * 16);
+  CHECK(most == ring + headers + (2048 + 2 * 1024) * 16);
 }
 
 TEST_CASE("a step's broadcasts reuse the storage its moves leave", "[queue]") {
   EventQueue q;
-  const std::size_t ring = q.bytes();
   for (std::uint32_t r = 0; r < 100; ++r) q.Push({5 * kStep, EventRank::kRobotStep, r, 0, 0});
-  CHECK(q.bytes() == ring + 128 * 16);  // 100 events of 16 bytes, doubled up to 128
+  CHECK(q.BucketCensus().slots == 128);  // 100 events of 16 bytes, doubled up to 128
+  const std::size_t with_moves = q.bytes();
   std::vector<ScheduledEvent> batch;
   q.PopBatch(&batch);
   REQUIRE(batch.size() == 100);
   for (std::uint32_t r = 100; r-- > 0;) q.Push({5 * kStep, EventRank::kBroadcast, r, 0, 0});
-  CHECK(q.bytes() == ring + 128 * 16);  // the same storage, pushed in reverse and sorted on insert
+  CHECK(q.bytes() == with_moves);  // the same storage, pushed in reverse and sorted on insert
   q.PopBatch(&batch);
   REQUIRE(batch.size() == 100);
   for (std::uint32_t r = 0; r < 100; ++r) CHECK(batch[r].entity == r);

@@ -15,7 +15,26 @@ struct After {
 
 }  // namespace
 
-EventQueue::EventQueue() : buckets_(kBucketCount) {}
+EventQueue::EventQueue() : ring_(kBucketCount, kNoStorage) {}
+
+EventQueue::Bucket& EventQueue::ClaimStorage(std::size_t i) {
+  MEDEA_CHECK(!HasStorage(i));
+  if (spare_.empty()) {
+    spare_.push_back(static_cast<std::uint16_t>(storage_.size()));
+    storage_.emplace_back();
+  }
+  ring_[i] = spare_.back();
+  spare_.pop_back();
+  return StorageOf(i);
+}
+
+void EventQueue::ReleaseStorage(std::size_t i) {
+  if (!HasStorage(i)) return;
+  MEDEA_CHECK(StorageOf(i).empty());
+  Bucket().swap(StorageOf(i));
+  spare_.push_back(ring_[i]);
+  ring_[i] = kNoStorage;
+}
 
 void EventQueue::PushOverflow(ScheduledEvent event) {
   overflow_.push_back(event);
@@ -28,28 +47,29 @@ void EventQueue::InsertInOrder(Bucket* slot, RingEvent event) {
   slot->insert(pos, event);
 }
 
-void EventQueue::PassOnStorage(Bucket* drained) {
+void EventQueue::PassOnStorage(std::size_t drained) {
   // While bucket t is current, the handlers fill bucket t + 1 (every robot's next step); bucket
-  // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this swap a step wrote
-  // its events into storage last used kBucketCount steps earlier, long evicted from the cache
-  // (stores that miss: docs/performance.md, "Event queue"). The swap changes no bucket's
+  // t + 2 fills during t + 1. Each bucket keeps its capacity, so without this hand-over a step
+  // wrote its events into storage last used kBucketCount steps earlier, long evicted from the
+  // cache (stores that miss: docs/performance.md, "Event queue"). It changes no bucket's
   // contents: both are empty.
-  Bucket& next = buckets_[static_cast<std::size_t>(cursor_ + 2) % kBucketCount];
-  if (!next.empty()) {
+  const std::size_t next = RingIndex(cursor_ + 2);
+  if (HasStorage(next) && !StorageOf(next).empty()) {
     // Bucket t + 2 already holds events (a generation's ends, say) and storage of its own: the
     // drained storage would lie idle for kBucketCount steps, so it is freed.
-    Bucket().swap(*drained);
+    ReleaseStorage(drained);
     return;
   }
-  next.swap(*drained);
-  // What the swap brought back is idle storage (a bucket that once held a generation's ends, say)
-  // that nothing will fill for a while: freed, so that such storage does not pile up across the
-  // ring. In the steady state it has no capacity and this frees nothing.
-  Bucket().swap(*drained);
+  // Storage that bucket t + 2 holds empty is idle (it once held a generation's ends, say) and
+  // nothing will fill it for a while: freed, so that such storage does not pile up across the
+  // ring. In the steady state it has none.
+  ReleaseStorage(next);
+  ring_[next] = ring_[drained];
+  ring_[drained] = kNoStorage;
 }
 
 void EventQueue::ReuseDrainedCurrent() {
-  Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  Bucket& slot = StorageOf(RingIndex(cursor_));
   if (head_ < slot.size()) return;
   // Still current and still sorted (it is empty): pushes at the batch's time append to it.
   slot.clear();
@@ -57,14 +77,15 @@ void EventQueue::ReuseDrainedCurrent() {
 }
 
 std::size_t EventQueue::bytes() const {
-  std::size_t total = buckets_.capacity() * sizeof(Bucket);
-  for (const Bucket& slot : buckets_) total += slot.capacity() * sizeof(RingEvent);
+  std::size_t total = (ring_.capacity() + spare_.capacity()) * sizeof(std::uint16_t) +
+                      storage_.capacity() * sizeof(Bucket);
+  for (const Bucket& slot : storage_) total += slot.capacity() * sizeof(RingEvent);
   return total + overflow_.capacity() * sizeof(ScheduledEvent);
 }
 
 EventQueue::Census EventQueue::BucketCensus() const {
   Census census;
-  for (const Bucket& slot : buckets_) {
+  for (const Bucket& slot : storage_) {
     if (slot.capacity() == 0) continue;
     ++census.buckets;
     census.events += slot.size();
@@ -78,10 +99,11 @@ std::vector<ScheduledEvent> EventQueue::Pending() const {
   std::vector<ScheduledEvent> pending;
   pending.reserve(size_);
   for (std::size_t b = 0; b < kBucketCount; ++b) {
-    const Bucket& slot = buckets_[b];
+    if (!HasStorage(b)) continue;
+    const Bucket& slot = StorageOf(b);
     // Only the current bucket has popped events, before head_. The window holds the buckets
     // cursor_ to cursor_ + kBucketCount - 1, so ring index b is that of one absolute bucket.
-    const std::size_t current_index = static_cast<std::size_t>(cursor_) % kBucketCount;
+    const std::size_t current_index = RingIndex(cursor_);
     const bool current = b == current_index;
     const std::int64_t bucket =
         cursor_ + static_cast<std::int64_t>((b + kBucketCount - current_index) % kBucketCount);
@@ -108,8 +130,9 @@ void EventQueue::PullOverflow() {
 void EventQueue::SettleCurrent() {
   MEDEA_CHECK(size_ > 0);
   for (;;) {
-    Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
-    if (head_ < slot.size()) {
+    const std::size_t current = RingIndex(cursor_);
+    if (HasStorage(current) && head_ < StorageOf(current).size()) {
+      Bucket& slot = StorageOf(current);
       if (!current_sorted_) {
         // A bucket filled by one batch (every robot's next step) usually arrives in order.
         const auto begin = slot.begin() + static_cast<std::ptrdiff_t>(head_);
@@ -121,8 +144,8 @@ void EventQueue::SettleCurrent() {
       return;
     }
     // The current bucket is drained: move on.
-    slot.clear();
-    PassOnStorage(&slot);
+    if (HasStorage(current)) StorageOf(current).clear();
+    PassOnStorage(current);
     head_ = 0;
     current_sorted_ = false;
     if (ring_size_ == 0) {
@@ -138,14 +161,13 @@ void EventQueue::SettleCurrent() {
 
 const ScheduledEvent& EventQueue::Top() {
   SettleCurrent();
-  top_ = Unpack(buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_], cursor_);
+  top_ = Unpack(StorageOf(RingIndex(cursor_))[head_], cursor_);
   return top_;
 }
 
 ScheduledEvent EventQueue::Pop() {
   SettleCurrent();
-  const ScheduledEvent event =
-      Unpack(buckets_[static_cast<std::size_t>(cursor_) % kBucketCount][head_], cursor_);
+  const ScheduledEvent event = Unpack(StorageOf(RingIndex(cursor_))[head_], cursor_);
   ++head_;
   --ring_size_;
   --size_;
@@ -161,7 +183,7 @@ void EventQueue::PopBatch(std::vector<ScheduledEvent>* batch) {
   // the batch's handlers may still push events at that time with a later rank. A drained bucket
   // means the next event lies in a later bucket, hence at a later time. Events of one bucket
   // share (time, rank) exactly when they share their key's top 32 bits.
-  const Bucket& slot = buckets_[static_cast<std::size_t>(cursor_) % kBucketCount];
+  const Bucket& slot = StorageOf(RingIndex(cursor_));
   const std::uint64_t time_and_rank = slot[head_].key >> 32;
   std::size_t end = head_ + 1;
   while (end < slot.size() && slot[end].key >> 32 == time_and_rank) ++end;

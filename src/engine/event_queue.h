@@ -29,11 +29,13 @@
 // (every robot steps every step) a push is an append and nothing is allocated once the buckets
 // have grown to their working size.
 //
-// Memory: a bucket holds its events in 16 bytes each (RingEvent: the time as its offset within
-// the bucket's step, packed with the rank and the entity into one word that compares in key
-// order), not the 24 of a ScheduledEvent. A current bucket drained by a batch is emptied at once,
-// so the batch's own follow-ups (the broadcasts after the moves) reuse its storage instead of
-// doubling it: a step's bucket needs room for one event per robot, not two.
+// Memory: the ring holds, per step of the window, a 2-byte index of the bucket storage it uses,
+// if any; only the few buckets in use have a vector of their own. A bucket holds its events in
+// 16 bytes each (RingEvent: the time as its offset within the bucket's step, packed with the
+// rank and the entity into one word that compares in key order), not the 24 of a
+// ScheduledEvent. A current bucket drained by a batch is emptied at once, so the batch's own
+// follow-ups (the broadcasts after the moves) reuse its storage instead of doubling it: a step's
+// bucket needs room for one event per robot, not two.
 #pragma once
 
 #include <cstddef>
@@ -120,8 +122,11 @@ class EventQueue {
  private:
   // The window covers a lifetime of every shipped scenario (400 steps), so that generation ends,
   // pushed a lifetime ahead, go into the ring; a longer lifetime's go through the heap, one push
-  // and one pull per robot and generation. Every bucket costs a vector's header, used or not.
+  // and one pull per robot and generation.
   static constexpr std::size_t kBucketCount = 512;
+  // A ring position without storage of its own (holding no event).
+  static constexpr std::uint16_t kNoStorage = 0xFFFF;
+  static_assert(kBucketCount < kNoStorage);
 
   // An event of the ring, its bucket implied. key = offset << 40 | rank << 32 | entity, where
   // offset = time - bucket * kStep, in [0, kStep): within a bucket, (key, sequence) orders
@@ -153,14 +158,27 @@ class EventQueue {
     MEDEA_CHECK(time >= 0);
     return time / kStep;
   }
-  void SettleCurrent();  // makes buckets_[cursor_] non-empty, sorted and current
+  static std::size_t RingIndex(std::int64_t bucket) {
+    return static_cast<std::size_t>(bucket) % kBucketCount;
+  }
+  // The storage of ring position i. REQUIRES: it has some (HasStorage).
+  Bucket& StorageOf(std::size_t i) { return storage_[ring_[i]]; }
+  const Bucket& StorageOf(std::size_t i) const { return storage_[ring_[i]]; }
+  bool HasStorage(std::size_t i) const { return ring_[i] != kNoStorage; }
+  // Ring position i's storage, given some first if it has none. May add to storage_, so that
+  // references into it taken before do not survive the call.
+  Bucket& ClaimStorage(std::size_t i);
+  // Frees ring position i's storage, if any. REQUIRES: it holds no event.
+  void ReleaseStorage(std::size_t i);
+  void SettleCurrent();  // makes the current bucket non-empty, sorted and current
   void PullOverflow();
   // Gives the storage of a drained bucket (hot in the cache) to the bucket filled next.
-  void PassOnStorage(Bucket* drained);
+  void PassOnStorage(std::size_t drained);
   void PushOverflow(ScheduledEvent event);
   // REQUIRES: bucket == BucketOf(event.time), within the window.
   void InsertIntoRing(ScheduledEvent event, std::int64_t bucket) {
-    Bucket& slot = buckets_[static_cast<std::size_t>(bucket) % kBucketCount];
+    const std::size_t i = RingIndex(bucket);
+    Bucket& slot = HasStorage(i) ? StorageOf(i) : ClaimStorage(i);
     ++ring_size_;
     const RingEvent packed = Pack(event, bucket);
     // The current bucket, once sorted, stays sorted: an event before its last one goes in
@@ -185,7 +203,9 @@ class EventQueue {
   // Empties the current bucket once drained, keeping it current (see "Memory" above).
   void ReuseDrainedCurrent();
 
-  std::vector<Bucket> buckets_;
+  std::vector<std::uint16_t> ring_;        // per ring position, its index in storage_ or kNoStorage
+  std::vector<Bucket> storage_;            // the buckets' storage: in use, or freed and spare
+  std::vector<std::uint16_t> spare_;       // the indices in storage_ that no ring position uses
   std::vector<ScheduledEvent> overflow_;  // min-heap on EventBefore, beyond the window
   std::int64_t cursor_ = 0;               // absolute bucket number of the current bucket
   std::size_t head_ = 0;                  // next unpopped index in the current bucket
