@@ -1,10 +1,13 @@
 // One control step of the robots due at a time: sense, think and turn; then the moves
 // (simulation_moves.cpp); then poses, next steps and broadcasts.
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
+#include <span>
 
 #include "common/check.h"
 #include "engine/motion.h"
+#include "engine/prefetch_line.h"
 #include "engine/reality_gap.h"
 #include "engine/sensors.h"
 #include "engine/simulation.h"
@@ -14,6 +17,17 @@ namespace medea {
 namespace {
 
 constexpr int kRotationOutput = 1;
+constexpr std::ptrdiff_t kCacheLine = 64;
+
+// Asks the memory for every cache line of a robot's weights. A large swarm's weights are not in
+// the cache, and they are most of what a step reads of a robot: asked for while the block's
+// inputs are computed, they arrive before its layer sums read them.
+void PrefetchWeights(std::span<const double> weights) {
+  const char* first = reinterpret_cast<const char*>(weights.data());
+  const char* last = reinterpret_cast<const char*>(weights.data() + weights.size()) - 1;
+  for (const char* p = first; p < last; p += kCacheLine) PrefetchLine(p);
+  PrefetchLine(last);
+}
 
 }  // namespace
 
@@ -67,7 +81,10 @@ void Simulation::ThinkAndTurn(const RobotId* ids, std::size_t n) {
   // and the snapshot alone, and the array functions work element by element, so the blocks'
   // size changes no bit: it only keeps a block's rows in the cache from one part to the next.
   const std::uint32_t n_in = shape.inputs;
-  for (std::size_t i = 0; i < n; ++i) ComputeInputs(ids[i], inputs_.data() + i * n_in);
+  for (std::size_t i = 0; i < n; ++i) {
+    ComputeInputs(ids[i], inputs_.data() + i * n_in);
+    PrefetchWeights(state_.robots.Weights(ids[i]));
+  }
   if (sun_input_column_ != kNoColumn) {
     double* sun_inputs = inputs_.data() + sun_input_column_;
     if (state_.gap.stale_sun()) {
