@@ -20,7 +20,7 @@ GenealogySummary Summarise(const GenealogyTable& table, Time lifetime) {
   s.genomes = static_cast<std::int64_t>(table.size());
   s.last_time = table.last_time;
   const std::vector<GenomeRow> roots = RootOfEachRow(table);
-  std::vector<char> root_alive(table.size(), 0);
+  std::vector<char> root_alive(roots.size(), 0);
   for (GenomeRow r = 0; r < s.genomes; ++r) {
     if (table.parent_row[r] < 0) ++s.roots;
     s.max_depth = std::max(s.max_depth, table.depth[r]);
