@@ -36,19 +36,31 @@ TEST_CASE("a sender's new genome forgets the records of its old one", "[broadcas
   CHECK_FALSE(filter.Settled(1, 100, 2));
 }
 
-TEST_CASE("in a large swarm receivers that share a slot evict each other, never pass for each other",
+TEST_CASE("in a large swarm a sender keeps its first seven receivers, whatever their ids",
           "[broadcast_filter]") {
   BroadcastFilter filter;
-  filter.Configure(BroadcastFilter::kWholeSwarm + 1);
-  // Seven slots: receivers 3, 10, 17 and 24 share one.
-  filter.Record(0, 7, 3);
-  filter.Record(0, 7, 5);
+  filter.Configure(BroadcastFilter::kWholeSwarm + 100);
+  // Seven receivers whose ids are equal modulo the seven slots.
+  const RobotId seven[] = {3, 10, 17, 24, 31, 38, 45};
+  for (RobotId receiver : seven) filter.Record(0, 7, receiver);
+  auto settled = [&] {
+    int count = 0;
+    for (RobotId receiver : seven) count += filter.Settled(0, 7, receiver);
+    return count;
+  };
+  CHECK(settled() == 7);
+  CHECK_FALSE(filter.Settled(0, 7, 52));
+  // A cleared list's robot, recorded again, takes its own earlier slot: nobody is evicted.
+  filter.ListCleared(10);
+  CHECK(settled() == 6);
   filter.Record(0, 7, 10);
-  CHECK(filter.Settled(0, 7, 10));
-  CHECK_FALSE(filter.Settled(0, 7, 3));
-  CHECK(filter.Settled(0, 7, 5));
-  CHECK_FALSE(filter.Settled(0, 7, 17));
-  CHECK_FALSE(filter.Settled(0, 7, 24));
+  CHECK(settled() == 7);
+  // An eighth receiver evicts exactly one of them, and never passes for another.
+  filter.Record(0, 7, 52);
+  CHECK(filter.Settled(0, 7, 52));
+  CHECK(settled() == 6);
+  CHECK_FALSE(filter.Settled(0, 7, 59));
+  CHECK_FALSE(filter.Settled(0, 8, 52));
 }
 
 TEST_CASE("in a small swarm a sender keeps a record of every receiver", "[broadcast_filter]") {

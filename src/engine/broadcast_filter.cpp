@@ -42,9 +42,19 @@ void BroadcastFilter::Record(RobotId sender, GenomeId genome, RobotId receiver) 
   if (line[0] != genome) ClearLine(line, genome);
   if (whole_swarm_) {
     line[1 + receiver / 64] |= Bit(receiver);
-  } else {
-    line[1 + receiver % kSharedSlots] = Key(receiver);
+    return;
   }
+  std::uint64_t* slots = line + 1;
+  std::uint64_t* slot = nullptr;
+  for (std::size_t s = 0; s < kSharedSlots; ++s) {
+    if (slots[s] >> 32 == receiver) {
+      slot = slots + s;  // its earlier record, maybe of an earlier epoch
+      break;
+    }
+    if (slot == nullptr && slots[s] == kEmpty) slot = slots + s;
+  }
+  if (slot == nullptr) slot = slots + receiver % kSharedSlots;
+  *slot = Key(receiver);
 }
 
 }  // namespace medea

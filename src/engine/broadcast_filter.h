@@ -15,9 +15,11 @@
 // dense clusters, where a sender has dozens of such receivers, lose no record; a cleared list
 // clears its robot's bit in every line (a few words per sender, once a lifetime). A larger swarm
 // gets 7 slots per sender, one cache line with the genome, each slot a (receiver, list epoch)
-// pair, direct-mapped by receiver, where the epoch counts the clears of the receiver's list: a
-// record can be evicted (the receiver is then judged by its list: slower, same result), and one
-// of an earlier epoch no longer counts. (A genome lives one lifetime, and a list is cleared once
+// pair, where the epoch counts the clears of the receiver's list. A record goes into the slot of
+// the receiver's earlier record, else the first empty slot, else the slot its id maps to, so
+// that a sender's few receivers never evict one another until it has met more than 7. A record
+// can be evicted (the receiver is then judged by its list: slower, same result), and one of an
+// earlier epoch no longer counts. (A genome lives one lifetime, and a list is cleared once
 // a lifetime, so the 32-bit epoch cannot wrap around within a record's life.)
 //
 // Not model state: a speed cache, empty after Configure or Reset, with the same decisions
@@ -58,8 +60,11 @@ class BroadcastFilter {
   bool Settled(RobotId sender, GenomeId genome, RobotId receiver) const {
     const std::uint64_t* line = Line(sender);
     if (line[0] != genome) return false;
-    return whole_swarm_ ? (line[1 + receiver / 64] & Bit(receiver)) != 0
-                        : line[1 + receiver % kSharedSlots] == Key(receiver);
+    if (whole_swarm_) return (line[1 + receiver / 64] & Bit(receiver)) != 0;
+    const std::uint64_t key = Key(receiver);
+    bool found = false;
+    for (std::size_t s = 1; s <= kSharedSlots; ++s) found |= line[s] == key;
+    return found;
   }
   // Asks the memory for what Settled reads of receiver's (its sender's line is read in order).
   void PrefetchKey(RobotId receiver) const {

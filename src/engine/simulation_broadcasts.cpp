@@ -123,18 +123,25 @@ void Simulation::PrefetchJudged(RobotId sender) const {
 
 void Simulation::DropSettled(RobotId sender) {
   // Most receivers already hold this genome: drop them (Receive would return at once for them,
-  // changing nothing). The filter knows most without reading their lists; in a dense cluster a
-  // sender has more such receivers than the filter keeps, and their lists tell the rest.
+  // changing nothing). The filter knows most without reading their lists; the lists tell the
+  // rest, and what they tell goes into the filter, so that the sender's next broadcasts skip
+  // those receivers without reading their lists again (unless, in a dense cluster, the sender
+  // has more such receivers than the filter keeps).
   RobotId* first = heard_.data() + heard_at_[sender] + 1;
   RobotId* last = first + first[-1];
-  const BroadcastFilter& filter = caches_.broadcast_filter();
+  BroadcastFilter& filter = caches_.broadcast_filter();
   const std::vector<GenomeList>& lists = state_.robots.lists;
   const GenomeId genome = state_.robots.genome[sender];
   RobotId* kept = first;
   for (const RobotId* i = first; i != last; ++i) {
     const RobotId receiver = *i;
     *kept = receiver;
-    kept += !filter.Settled(sender, genome, receiver) && !lists[receiver].Contains(genome);
+    if (filter.Settled(sender, genome, receiver)) continue;
+    if (lists[receiver].Contains(genome)) {
+      filter.Record(sender, genome, receiver);
+      continue;
+    }
+    ++kept;
   }
   first[-1] = static_cast<RobotId>(kept - first);
 }
