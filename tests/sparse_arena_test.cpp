@@ -7,6 +7,7 @@
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -211,4 +212,19 @@ TEST_CASE("the live grid's contact test agrees with a scan, with one bucket per 
   }
   CHECK(unhashed > 0);
   CHECK(hashed > 0);
+}
+
+TEST_CASE("at the shipped density the live grid's memory follows the robots", "[sparse]") {
+  // two_suns' 100 robots in 1024 x 530 px, and the same density for larger swarms: cells of two
+  // diameters are about 55 per robot there, whose heads alone would take over 200 bytes per robot.
+  for (const std::uint32_t n : {100u, 1000u, 10000u}) {
+    const double scale = std::sqrt(n / 100.0);
+    const double width = 1024 * scale, height = 530 * scale;
+    const double cell = std::max(10.0, MinGridCell(width, height));
+    SpatialGrid grid;
+    grid.Reset(width, height, cell, n);
+    INFO(n << " robots: " << grid.bytes() << " bytes");
+    CHECK(grid.hashed());
+    CHECK(grid.bytes() <= std::size_t{n} * 64);
+  }
 }

@@ -41,6 +41,11 @@ void SpatialGrid::Reset(double width, double height, double cell_size, std::uint
   position_.assign(robot_count, Vec2{});
 }
 
+std::size_t SpatialGrid::bytes() const {
+  return (head_.capacity() + next_.capacity() + prev_.capacity()) * sizeof(RobotId) +
+         bucket_of_robot_.capacity() * sizeof(std::uint32_t) + position_.capacity() * sizeof(Vec2);
+}
+
 void SpatialGrid::Insert(RobotId robot, Vec2 p) {
   MEDEA_CHECK(bucket_of_robot_[robot] == kNoBucket);
   position_[robot] = p;

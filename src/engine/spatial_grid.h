@@ -20,6 +20,7 @@
 // here is an any-overlap test.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +39,8 @@ class SpatialGrid {
   void Move(RobotId robot, Vec2 p);    // REQUIRES: robot was inserted
   // Whether cells share hashed buckets (for tests; answers do not depend on it).
   bool hashed() const { return bucket_shift_ != 0; }
+  // Heap bytes held, counting capacity.
+  std::size_t bytes() const;
 
   // True if a robot other than self has its centre closer than `distance` to p (strictly:
   // touching is allowed).
