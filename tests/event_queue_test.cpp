@@ -148,8 +148,9 @@ TEST_CASE("the queue's storage stays that of a few steps over many generations",
   // buckets leave idle, each generation end left one more storage behind (2,039,808 bytes after
   // 20 generations with 24-byte events); without the reuse of a drained step's storage for its
   // broadcasts, a bucket needed room for 2 n events every step, and 3 n at a generation end.
-  // The ring: a 2-byte storage index per step of the window. The buckets' storage: four vector
-  // headers (three buckets in use and one freed, whose index waits in a list of spares).
+  // The ring: a 2-byte storage index per step of the window. Beside it, the vector of the
+  // buckets' storage, grown to four headers (a generation end's bucket holds storage beside the
+  // steps' two), and the list of spare indices, grown to one.
   const std::size_t ring = 512 * 2;
   const std::size_t headers = 4 * sizeof(std::vector<int>) + 2;
   INFO("most bytes " << most);
