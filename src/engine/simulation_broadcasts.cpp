@@ -16,8 +16,6 @@ namespace {
 // the reads overlap. Sensing asks for its rows' index first (twice as far ahead), then the rows.
 constexpr std::size_t kSenseAhead = 4;
 constexpr std::size_t kJudgeAhead = 8;
-// A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
-constexpr std::size_t kAskAheadFrom = 4096;
 
 }  // namespace
 

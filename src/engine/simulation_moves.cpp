@@ -17,8 +17,6 @@ constexpr int kHarvestOutput = 2;
 // asked for this many robots ahead, so that the reads overlap; then, half as far ahead, once
 // its nearby list has arrived, the positions of the robots in it.
 constexpr std::size_t kMoveAhead = 16;
-// A smaller swarm's state stays in the caches, where asking ahead only costs instructions.
-constexpr std::size_t kAskAheadFrom = 4096;
 
 // Robot r's translation output, of the step it thought in.
 double Translation(const RobotTable& robots, RobotId r) {
