@@ -16,4 +16,17 @@ namespace medea {
 #endif
 }
 
+// The same for a line read once and then not again for a long while (a robot's weights, once
+// a step): the non-temporal hint asks that the line, once evicted from the core's own caches,
+// does not take a place in the shared cache. In a large swarm the weights alone are larger than
+// the shared cache, and kept there they would push out what is read again within the step (the
+// neighbour snapshot, the broadcast filter, the proximity readings).
+[[gnu::always_inline]] inline void PrefetchLineUsedOnce(const void* p) {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  asm volatile("prefetchnta %0" : : "m"(*static_cast<const char*>(p)));
+#else
+  __builtin_prefetch(p, 0, 0);
+#endif
+}
+
 }  // namespace medea
