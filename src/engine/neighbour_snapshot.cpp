@@ -88,10 +88,20 @@ void NeighbourSnapshot::RebuildDense(const std::vector<Vec2>& positions) {
     ++cell_start_[cell + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  // Stable placement in robot id order; cell_start_ is restored afterwards.
-  for (std::size_t r = 0; r < positions.size(); ++r) {
-    Place(cell_start_[cell_of_[r]]++, static_cast<RobotId>(r), positions[r]);
+  // Stable placement in robot id order; cell_start_ is restored afterwards. One array at a
+  // time: the writes land anywhere in the array, and in a large swarm the arrays together are
+  // larger than the core's own cache while each alone fits (the passes themselves read only
+  // slot_of_ and the positions, front to back).
+  const std::size_t n = positions.size();
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::uint32_t slot = cell_start_[cell_of_[r]]++;
+    slot_of_[r] = slot;
+    ids_[slot] = static_cast<RobotId>(r);
   }
+  for (std::size_t r = 0; r < n; ++r) xs_[slot_of_[r]] = positions[r].x;
+  for (std::size_t r = 0; r < n; ++r) ys_[slot_of_[r]] = positions[r].y;
+  for (std::size_t r = 0; r < n; ++r) fxs_[slot_of_[r]] = static_cast<float>(positions[r].x);
+  for (std::size_t r = 0; r < n; ++r) fys_[slot_of_[r]] = static_cast<float>(positions[r].y);
   for (std::size_t c = cell_start_.size() - 1; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
   cell_start_[0] = 0;
 }
