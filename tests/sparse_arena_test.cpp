@@ -29,6 +29,12 @@ constexpr Arena kArenas[] = {{10, 10},     {1024, 530},  {20000, 300}, {1e5, 1e5
 constexpr std::uint32_t kRobotCounts[] = {1, 7, 60, 400};
 constexpr double kReach = 68;  // two_suns' sensor range and two radii: the snapshot's cell
 
+// The live grid's cell for two_suns' robots (radius 2.5), as SpeedCaches sizes it: two
+// diameters, or MinGridCell.
+double LiveGridCell(double width, double height) {
+  return std::max(10.0, MinGridCell(width, height));
+}
+
 // Robots spread over the arena, a tight cluster (several per cell, so that the order within a
 // cell matters), and robots exactly on cell borders and the arena's edges (and a hair either
 // side of a border).
@@ -182,8 +188,7 @@ TEST_CASE("the live grid's contact test agrees with a scan, with one bucket per 
           "[sparse]") {
   int unhashed = 0, hashed = 0;
   for (const Arena a : kArenas) {
-    // The live grid's cell: two diameters, or MinGridCell (SpeedCaches).
-    const double cell = std::max(10.0, MinGridCell(a.width, a.height));
+    const double cell = LiveGridCell(a.width, a.height);
     for (const std::uint32_t n : kRobotCounts) {
       INFO("arena " << a.width << " x " << a.height << ", " << n << " robots");
       std::vector<Vec2> pos = Positions(a, cell, n, 3);
@@ -220,7 +225,7 @@ TEST_CASE("at the shipped density the live grid's memory follows the robots", "[
   for (const std::uint32_t n : {100u, 1000u, 10000u}) {
     const double scale = std::sqrt(n / 100.0);
     const double width = 1024 * scale, height = 530 * scale;
-    const double cell = std::max(10.0, MinGridCell(width, height));
+    const double cell = LiveGridCell(width, height);
     SpatialGrid grid;
     grid.Reset(width, height, cell, n);
     INFO(n << " robots: " << grid.bytes() << " bytes");
