@@ -101,7 +101,6 @@ bool QueryMatches(const NeighbourSnapshot& snapshot, const GridLayout& g,
                   const std::vector<Vec2>& pos, Vec2 p, double radius) {
   // Asking for a query's memory ahead (the broadcasts do, some senders ahead) must change no
   // query and stay within the snapshot's arrays, at the edges and outside the arena too.
-  snapshot.PrefetchIndexAround(p, radius);
   snapshot.PrefetchRowsAround(p, radius);
   std::vector<std::vector<RobotId>> runs;
   bool slots_hold_positions = true;

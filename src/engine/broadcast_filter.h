@@ -66,7 +66,9 @@ class BroadcastFilter {
     for (std::size_t s = 1; s <= kSharedSlots; ++s) found |= line[s] == key;
     return found;
   }
-  // Asks the memory for what Settled reads of receiver's (its sender's line is read in order).
+  // Asks the memory for sender's records, for Settled and Record soon after.
+  void PrefetchSender(RobotId sender) const { PrefetchLine(Line(sender)); }
+  // Asks the memory for what Settled reads of receiver's.
   void PrefetchKey(RobotId receiver) const {
     if (!whole_swarm_) PrefetchLine(&list_epoch_[receiver]);
   }

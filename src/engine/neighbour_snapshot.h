@@ -53,19 +53,9 @@ class NeighbourSnapshot {
     }
   }
 
-  // Asks the memory for what ForEachRunAround(p, radius) and a filter over its runs will read,
-  // without changing anything, in two stages for a query some robots ahead: first the index
-  // entries of its rows, then (once those have arrived) the rows' entries in every array. The
-  // sparse index has no table to read ahead; its first stage does nothing.
-  void PrefetchIndexAround(Vec2 p, double radius) const {
-    if (sparse_) return;
-    const int y0 = CellY(p.y - radius), y1 = CellY(p.y + radius);
-    const int x0 = CellX(p.x - radius), x1 = CellX(p.x + radius);
-    for (int cy = y0; cy <= y1; ++cy) {
-      PrefetchLine(&cell_start_[CellKey(x0, cy)]);
-      PrefetchLine(&cell_start_[CellKey(x1, cy) + 1]);
-    }
-  }
+  // Asks the memory for what a filter over the runs of ForEachRunAround(p, radius) will read,
+  // without changing anything, for a query some robots ahead. It reads the index itself (asking
+  // for the index first, some queries earlier still, cost more instructions than it saved).
   void PrefetchRowsAround(Vec2 p, double radius) const {
     ForEachRunAround(p, radius, [this](std::uint32_t begin, std::uint32_t end) {
       PrefetchSlots(begin);

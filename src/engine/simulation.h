@@ -150,9 +150,10 @@ class Simulation final : private AdaptationHost {
   void DropSettled(RobotId sender);
   // The radius of AppendHeard's snapshot query.
   double HeardQueryRadius() const;
-  // Ask the memory for what AppendHeard (its snapshot index, or its rows) and DropSettled will
-  // read for sender, without changing anything.
-  void PrefetchHeard(RobotId sender, bool rows) const;
+  // Ask the memory for what AppendHeard (the sender's own lines, or the snapshot rows around it)
+  // and DropSettled will read and write for sender, without changing anything.
+  void PrefetchSender(RobotId sender) const;
+  void PrefetchHeard(RobotId sender) const;
   void PrefetchJudged(RobotId sender) const;
   void ComputeInputs(RobotId r, double* inputs);
   // SenseProximity for r, with r's nearby list when lists are on.

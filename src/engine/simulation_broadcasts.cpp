@@ -13,9 +13,12 @@ namespace {
 
 // The senders go in robot id order, but the snapshot rows around each and the receivers' lists
 // are anywhere in memory in a large swarm: they are asked for this many senders ahead, so that
-// the reads overlap. Sensing asks for its rows' index first (twice as far ahead), then the rows.
+// the reads overlap. The senders' own columns, and the slots their sensing writes, come front to
+// back, yet amid so many scattered reads the hardware does not stream them in time: they are
+// asked for further ahead (docs/performance.md, "The senders' own lines").
 constexpr std::size_t kSenseAhead = 4;
 constexpr std::size_t kJudgeAhead = 8;
+constexpr std::size_t kSenderAhead = 16;
 
 }  // namespace
 
@@ -32,10 +35,8 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   const std::size_t n = batch.size();
   const bool ask_ahead = n >= kAskAheadFrom;
   for (std::size_t j = 0; j < n; ++j) {
-    if (ask_ahead && j + 2 * kSenseAhead < n) {
-      PrefetchHeard(batch[j + 2 * kSenseAhead].entity, false);
-    }
-    if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity, true);
+    if (ask_ahead && j + kSenderAhead < n) PrefetchSender(batch[j + kSenderAhead].entity);
+    if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity);
     const RobotId sender = batch[j].entity;
     const std::size_t at = heard_.size();
     heard_at_[sender] = static_cast<std::uint32_t>(at);
@@ -75,13 +76,16 @@ double Simulation::HeardQueryRadius() const {
                                            : spec.radio_radius;
 }
 
-void Simulation::PrefetchHeard(RobotId sender, bool rows) const {
-  const Vec2 p = state_.robots.position[sender];
-  if (rows) {
-    caches_.snapshot().PrefetchRowsAround(p, HeardQueryRadius());
-  } else {
-    caches_.snapshot().PrefetchIndexAround(p, HeardQueryRadius());
-  }
+void Simulation::PrefetchSender(RobotId sender) const {
+  PrefetchLine(&state_.robots.position[sender]);
+  if (!caches_.fuse_sensing_with_radio()) return;
+  PrefetchLine(&state_.robots.heading_sin[sender]);
+  PrefetchLine(&state_.robots.heading_cos[sender]);
+  caches_.PrefetchSensingSlots(sender);
+}
+
+void Simulation::PrefetchHeard(RobotId sender) const {
+  caches_.snapshot().PrefetchRowsAround(state_.robots.position[sender], HeardQueryRadius());
 }
 
 void Simulation::AppendHeard(RobotId sender, std::vector<RobotId>* out) {
@@ -112,6 +116,7 @@ void Simulation::PrefetchJudged(RobotId sender) const {
   const RobotId* last = first + first[-1];
   const BroadcastFilter& filter = caches_.broadcast_filter();
   const GenomeList* lists = state_.robots.lists.data();
+  if (first != last) filter.PrefetchSender(sender);
   for (const RobotId* receiver = first; receiver != last; ++receiver) {
     filter.PrefetchKey(*receiver);
     // Contains reads the list object's table pointers, at its end.

@@ -86,6 +86,12 @@ class SpeedCaches {
     nearby_count_[r] = count;
     nearby_version_[r] = snapshot_version_;
   }
+  // Asks the memory for what sensing r writes: its reading and its nearby list.
+  void PrefetchSensingSlots(RobotId r) const {
+    PrefetchLine(proximity_.data() + std::size_t{r} * kProximityRays);
+    PrefetchLine(&proximity_version_[r]);
+    PrefetchNearby(r);
+  }
   // Asks the memory for r's list, for UsableNearby soon after.
   void PrefetchNearby(RobotId r) const {
     PrefetchLine(&nearby_version_[r]);
