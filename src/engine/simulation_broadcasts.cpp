@@ -147,6 +147,9 @@ void Simulation::DropSettled(RobotId sender) {
     ++kept;
   }
   first[-1] = static_cast<RobotId>(kept - first);
+  // Most senders have nothing left: the deliveries (in step order, so a large swarm's heard_ is
+  // read anywhere) then pass them by without reading it.
+  if (kept == first) broadcasting_[sender] = 0;
 }
 
 void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
