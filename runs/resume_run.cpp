@@ -94,6 +94,11 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
     return BadInput(fmt::format("{} does not exist: nothing to resume (was the run made with "
                                 "--no-log?)", log_path));
   }
+  if (std::filesystem::is_empty(log_path)) {
+    // Killed between creating the log and writing its header.
+    return BadInput(fmt::format("{} is empty, so it has no snapshot to resume from: the run "
+                                "stopped before writing anything; run it again", log_path));
+  }
   Result<LogIndex> index = IndexLog(log_path);
   if (!index.ok()) return BadInput(index.error());
   if (std::string why = Refusal(dir, *index); !why.empty()) return BadInput(why);

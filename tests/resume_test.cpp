@@ -198,6 +198,15 @@ TEST_CASE("what cannot be resumed is refused with its reason") {
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().message.find("was written by medea engine 0.0.0-other") != std::string::npos);
   }
+  SECTION("a log killed before its header") {
+    const std::string dir = RunStopped(spec, "empty-log", 5);
+    std::ofstream(dir + "/" + kRunLogName, std::ios::binary | std::ios::trunc);
+    const RunResult r = Resume(dir);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().failure == RunFailure::kBadInput);
+    CHECK(r.error().message.find("is empty, so it has no snapshot to resume from") !=
+          std::string::npos);
+  }
   SECTION("a log without a snapshot") {
     ScenarioSpec none = spec;
     none.snapshot_every = 0;
