@@ -94,7 +94,8 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
     return BadInput(fmt::format("{} does not exist: nothing to resume (was the run made with "
                                 "--no-log?)", log_path));
   }
-  if (std::filesystem::is_empty(log_path)) {
+  std::error_code size_error;
+  if (std::filesystem::file_size(log_path, size_error) == 0 && !size_error) {
     // Killed between creating the log and writing its header.
     return BadInput(fmt::format("{} is empty, so it has no snapshot to resume from: the run "
                                 "stopped before writing anything; run it again", log_path));
