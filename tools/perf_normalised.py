@@ -23,7 +23,9 @@ import sys
 
 REFERENCE = ['TanhArray', 'LayerSums', 'NextBits', 'RandomStream::Normal', 'SinCos', 'Atan2',
              'WrapAngle']
-LINE = re.compile(r'\s+([0-9.]+)%\s+\[.\]\s+(.+?)\s+-\s+-')
+# '  12.34%  [.] name', then perf's IPC columns after two or more spaces (a name has single
+# spaces at most: '(anonymous namespace)').
+LINE = re.compile(r'\s+([0-9.]+)%\s+\[.\]\s+(.+)$')
 
 
 def shares(path):
@@ -34,7 +36,8 @@ def shares(path):
     for line in report.splitlines():
         match = LINE.match(line)
         if match:
-            result[match.group(2)] = result.get(match.group(2), 0.0) + float(match.group(1))
+            name = re.split(r'\s{2,}', match.group(2).strip())[0]
+            result[name] = result.get(name, 0.0) + float(match.group(1))
     return result
 
 
