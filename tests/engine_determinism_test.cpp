@@ -12,12 +12,14 @@ using namespace medea;
 
 namespace {
 
-std::vector<Event> RunEvents(const ScenarioSpec& spec, std::uint64_t seed) {
+std::vector<Event> RunEvents(const ScenarioSpec& spec, std::uint64_t seed,
+                             std::size_t ask_ahead_from = RunOptions{}.ask_ahead_from) {
   Result<World> world = World::Compile(spec);
   REQUIRE(world.ok());
   VectorSink sink;
   RunOptions options;
   options.seed = seed;
+  options.ask_ahead_from = ask_ahead_from;
   auto sim = Simulation::Create(std::move(world.value()), options, &sink);
   REQUIRE(sim.ok());
   (*sim)->Run();
@@ -109,6 +111,46 @@ TEST_CASE("rebuilding the speed caches between times changes nothing", "[determi
     REQUIRE(Digests(sink.events).size() == 4);
     REQUIRE(sink.events == expected);
   }
+}
+
+// A large swarm's broadcasts and moves ask the memory for robots ahead (RunOptions::
+// ask_ahead_from), which must change nothing: here every batch asks ahead, in the cases of the
+// test above, in a swarm of more than BroadcastFilter::kWholeSwarm robots (the filter's shared
+// slots) and in an energy scenario (moves in the shuffled order only, deaths among them).
+TEST_CASE("asking the memory ahead changes nothing", "[determinism]") {
+  struct Case {
+    std::uint32_t robots;
+    double radio;
+    std::uint32_t cap;
+    GenerationMode mode;
+  };
+  const Case cases[] = {{40, 32.0, 0, GenerationMode::kSynchronous},
+                        {40, 80.0, 0, GenerationMode::kSynchronous},
+                        {40, 32.0, 2, GenerationMode::kSynchronous},
+                        {40, 32.0, 0, GenerationMode::kAsynchronous},
+                        {200, 32.0, 0, GenerationMode::kSynchronous}};
+  constexpr std::size_t kNever = ~std::size_t{0};
+  for (const Case& c : cases) {
+    ScenarioSpec spec = testing::SmallTwoSuns(c.robots, 3);
+    spec.width = c.robots > 100 ? 600 : 300;
+    spec.height = c.robots > 100 ? 400 : 200;
+    spec.sun_positions = {{spec.width / 2, spec.height / 2}};
+    spec.radio_radius = c.radio;
+    spec.max_list_size = c.cap;
+    spec.generation_mode = c.mode;
+    const std::vector<Event> never = RunEvents(spec, 5, kNever);
+    REQUIRE(Digests(never).size() == 3);
+    REQUIRE(RunEvents(spec, 5, 0) == never);
+  }
+  Result<ScenarioSpec> commons =
+      testing::ShippedScenario("golden/commons_30x8", {"run.stop_at_extinction=true"});
+  REQUIRE(commons.ok());
+  const std::vector<Event> never = RunEvents(commons.value(), 3, kNever);
+  const auto deaths = std::count_if(never.begin(), never.end(), [](const Event& e) {
+    return std::holds_alternative<DeathEvent>(e);
+  });
+  CHECK(deaths > 0);
+  REQUIRE(RunEvents(commons.value(), 3, 0) == never);
 }
 
 TEST_CASE("different seeds give different runs", "[determinism]") {

@@ -13,6 +13,7 @@
 //  - nothing iterates an unordered container, and sinks only observe.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -51,6 +52,10 @@ struct RunOptions {
   bool mutate = true;
   // Genome ids start here (so that copies in a battle do not collide with the source log's ids).
   GenomeId first_genome_id = 0;
+  // The broadcasts and the moves ask the memory for robots ahead only in a batch of at least
+  // this many: a smaller swarm's state stays in the caches, where asking ahead only costs
+  // instructions. A speed setting, which changes no decision (tests run it both ways).
+  std::size_t ask_ahead_from = 4096;
 };
 
 class Simulation final : private AdaptationHost {
@@ -203,10 +208,6 @@ class Simulation final : private AdaptationHost {
   std::vector<std::uint8_t> broadcasting_;  // robot has a pending Broadcast at the current time
   std::vector<Time> pose_time_;             // time of each robot's last pose; only the current
                                             // time's entries are ever read
-  // The broadcasts and the moves ask the memory for robots ahead only in a batch of at least
-  // this many: a smaller swarm's state stays in the caches, where asking ahead only costs
-  // instructions.
-  static constexpr std::size_t kAskAheadFrom = 4096;
   // Scratch of HandleBroadcasts: per sender, a count and its receivers; where each sender's are.
   std::vector<RobotId> heard_;
   std::vector<std::uint32_t> heard_at_;

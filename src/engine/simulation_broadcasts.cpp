@@ -33,7 +33,7 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   // receivers.
   heard_.clear();
   const std::size_t n = batch.size();
-  const bool ask_ahead = n >= kAskAheadFrom;
+  const bool ask_ahead = n >= options_.ask_ahead_from;
   for (std::size_t j = 0; j < n; ++j) {
     if (ask_ahead && j + kSenderAhead < n) PrefetchSender(batch[j + kSenderAhead].entity);
     if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity);

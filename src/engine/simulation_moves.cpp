@@ -74,7 +74,7 @@ void Simulation::MoveAloneRobots() {
 }
 
 void Simulation::MoveInOrder(const std::vector<RobotId>& order, Time time) {
-  const bool ask_ahead = order.size() >= kAskAheadFrom;
+  const bool ask_ahead = order.size() >= options_.ask_ahead_from;
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (ask_ahead && k + kMoveAhead < order.size()) PrefetchMove(order[k + kMoveAhead]);
     if (ask_ahead && k + kMoveAhead / 2 < order.size()) {
