@@ -2,11 +2,11 @@
 """Per-function time of `perf record` profiles, in units of a reference set of functions.
 
 A shared virtual machine's speed can drift by two times within minutes, more than most changes
-at scale are worth, so two builds' CPU times are then hard to compare. The reference functions compute on data
-already in the core's cache (the controller's activations and layer sums, the random draws, the
-vector maths), so their time follows the machine's speed of the moment; each function's time
-divided by theirs is what a change to the memory traffic moves. docs/performance.md says where
-this was used. Needs `perf` (Debian's linux-perf package).
+at scale are worth, so two builds' CPU times are then hard to compare. The reference functions
+compute on data already in the core's cache (the controller's activations and layer sums, the
+random draws, the vector maths), so their time follows the machine's speed of the moment; each
+function's time divided by theirs is what a change to the memory traffic moves.
+docs/performance.md says where this was used. Needs `perf` (Debian's linux-perf package).
 
   perf record -e cpu-clock -o a1.data build-a/bench/bench_scale --sizes 100000 --generations 1 --min-cpu 0
   perf record -e cpu-clock -o b1.data build-b/bench/bench_scale --sizes 100000 --generations 1 --min-cpu 0
