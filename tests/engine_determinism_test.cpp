@@ -34,6 +34,34 @@ std::vector<std::uint64_t> Digests(const std::vector<Event>& events) {
   return out;
 }
 
+// Small dense swarms where every speed cache is in use (fused sensing, nearby lists, the
+// broadcast filter): with the radio beyond sensor reach (no fusion), with capped lists (the
+// filter's records of full lists), with asynchronous generations (lists cleared while their
+// senders keep their genomes), and one of more than BroadcastFilter::kWholeSwarm robots (the
+// filter's shared slots).
+struct DenseCase {
+  std::uint32_t robots;
+  double radio;
+  std::uint32_t cap;
+  GenerationMode mode;
+};
+constexpr DenseCase kDenseCases[] = {{40, 32.0, 0, GenerationMode::kSynchronous},
+                                     {40, 80.0, 0, GenerationMode::kSynchronous},
+                                     {40, 32.0, 2, GenerationMode::kSynchronous},
+                                     {40, 32.0, 0, GenerationMode::kAsynchronous},
+                                     {200, 32.0, 0, GenerationMode::kSynchronous}};
+
+ScenarioSpec DenseSpec(const DenseCase& c, std::uint32_t generations) {
+  ScenarioSpec spec = testing::SmallTwoSuns(c.robots, generations);
+  spec.width = c.robots > 100 ? 600 : 300;
+  spec.height = c.robots > 100 ? 400 : 200;
+  spec.sun_positions = {{spec.width / 2, spec.height / 2}};
+  spec.radio_radius = c.radio;
+  spec.max_list_size = c.cap;
+  spec.generation_mode = c.mode;
+  return spec;
+}
+
 }  // namespace
 
 TEST_CASE("the same seed twice gives identical events and digests", "[determinism]") {
@@ -76,28 +104,10 @@ TEST_CASE("one broadcast's receptions are logged in receiver id order", "[determ
 }
 
 // The speed caches are derived from the model state only (engine/speed_caches.h): dropping and
-// rebuilding them between times, as a run restored from a snapshot does, changes no event. Small
-// and dense (every cache in use: fused sensing, nearby lists, the broadcast filter), with the
-// radio beyond sensor reach (no fusion), with capped lists (the filter's records of full lists)
-// and with asynchronous generations (lists cleared while their senders keep their genomes).
+// rebuilding them between times, as a run restored from a snapshot does, changes no event.
 TEST_CASE("rebuilding the speed caches between times changes nothing", "[determinism]") {
-  struct Case {
-    double radio;
-    std::uint32_t cap;
-    GenerationMode mode;
-  };
-  const Case cases[] = {{32.0, 0, GenerationMode::kSynchronous},
-                        {80.0, 0, GenerationMode::kSynchronous},
-                        {32.0, 2, GenerationMode::kSynchronous},
-                        {32.0, 0, GenerationMode::kAsynchronous}};
-  for (const Case& c : cases) {
-    ScenarioSpec spec = testing::SmallTwoSuns(40, 4);
-    spec.width = 300;
-    spec.height = 200;
-    spec.sun_positions = {{150, 100}};
-    spec.radio_radius = c.radio;
-    spec.max_list_size = c.cap;
-    spec.generation_mode = c.mode;
+  for (const DenseCase& c : kDenseCases) {
+    const ScenarioSpec spec = DenseSpec(c, 4);
     const std::vector<Event> expected = RunEvents(spec, 5);
     Result<World> world = World::Compile(spec);
     REQUIRE(world.ok());
@@ -114,30 +124,12 @@ TEST_CASE("rebuilding the speed caches between times changes nothing", "[determi
 }
 
 // A large swarm's broadcasts and moves ask the memory for robots ahead (RunOptions::
-// ask_ahead_from), which must change nothing: here every batch asks ahead, in the cases of the
-// test above, in a swarm of more than BroadcastFilter::kWholeSwarm robots (the filter's shared
-// slots) and in an energy scenario (moves in the shuffled order only, deaths among them).
+// ask_ahead_from), which must change nothing: here every batch asks ahead, in the dense cases
+// and in an energy scenario (moves in the shuffled order only, deaths among them).
 TEST_CASE("asking the memory ahead changes nothing", "[determinism]") {
-  struct Case {
-    std::uint32_t robots;
-    double radio;
-    std::uint32_t cap;
-    GenerationMode mode;
-  };
-  const Case cases[] = {{40, 32.0, 0, GenerationMode::kSynchronous},
-                        {40, 80.0, 0, GenerationMode::kSynchronous},
-                        {40, 32.0, 2, GenerationMode::kSynchronous},
-                        {40, 32.0, 0, GenerationMode::kAsynchronous},
-                        {200, 32.0, 0, GenerationMode::kSynchronous}};
   constexpr std::size_t kNever = ~std::size_t{0};
-  for (const Case& c : cases) {
-    ScenarioSpec spec = testing::SmallTwoSuns(c.robots, 3);
-    spec.width = c.robots > 100 ? 600 : 300;
-    spec.height = c.robots > 100 ? 400 : 200;
-    spec.sun_positions = {{spec.width / 2, spec.height / 2}};
-    spec.radio_radius = c.radio;
-    spec.max_list_size = c.cap;
-    spec.generation_mode = c.mode;
+  for (const DenseCase& c : kDenseCases) {
+    const ScenarioSpec spec = DenseSpec(c, 3);
     const std::vector<Event> never = RunEvents(spec, 5, kNever);
     REQUIRE(Digests(never).size() == 3);
     REQUIRE(RunEvents(spec, 5, 0) == never);
