@@ -56,8 +56,10 @@ add_library(medea_engine STATIC
   engine/simulation_broadcasts.cpp
   engine/simulation_lifetimes.cpp
   engine/simulation_moves.cpp
+  engine/simulation_rows.cpp
   engine/simulation_steps.cpp
   engine/spatial_grid.cpp
+  engine/storage_order.cpp
   engine/speed_caches.cpp
   engine/state_codec.cpp
   engine/state_digest.cpp

@@ -41,6 +41,7 @@ medea_test(engine_tests
     motion_property_test.cpp
     sensors_test.cpp
     engine_determinism_test.cpp
+    storage_order_test.cpp
     snapshot_test.cpp
     behaviour_test.cpp
     energy_test.cpp

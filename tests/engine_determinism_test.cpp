@@ -34,34 +34,6 @@ std::vector<std::uint64_t> Digests(const std::vector<Event>& events) {
   return out;
 }
 
-// Small dense swarms where every speed cache is in use (fused sensing, nearby lists, the
-// broadcast filter): with the radio beyond sensor reach (no fusion), with capped lists (the
-// filter's records of full lists), with asynchronous generations (lists cleared while their
-// senders keep their genomes), and one of more than BroadcastFilter::kWholeSwarm robots (the
-// filter's shared slots).
-struct DenseCase {
-  std::uint32_t robots;
-  double radio;
-  std::uint32_t cap;
-  GenerationMode mode;
-};
-constexpr DenseCase kDenseCases[] = {{40, 32.0, 0, GenerationMode::kSynchronous},
-                                     {40, 80.0, 0, GenerationMode::kSynchronous},
-                                     {40, 32.0, 2, GenerationMode::kSynchronous},
-                                     {40, 32.0, 0, GenerationMode::kAsynchronous},
-                                     {200, 32.0, 0, GenerationMode::kSynchronous}};
-
-ScenarioSpec DenseSpec(const DenseCase& c, std::uint32_t generations) {
-  ScenarioSpec spec = testing::SmallTwoSuns(c.robots, generations);
-  spec.width = c.robots > 100 ? 600 : 300;
-  spec.height = c.robots > 100 ? 400 : 200;
-  spec.sun_positions = {{spec.width / 2, spec.height / 2}};
-  spec.radio_radius = c.radio;
-  spec.max_list_size = c.cap;
-  spec.generation_mode = c.mode;
-  return spec;
-}
-
 }  // namespace
 
 TEST_CASE("the same seed twice gives identical events and digests", "[determinism]") {
@@ -106,8 +78,8 @@ TEST_CASE("one broadcast's receptions are logged in receiver id order", "[determ
 // The speed caches are derived from the model state only (engine/speed_caches.h): dropping and
 // rebuilding them between times, as a run restored from a snapshot does, changes no event.
 TEST_CASE("rebuilding the speed caches between times changes nothing", "[determinism]") {
-  for (const DenseCase& c : kDenseCases) {
-    const ScenarioSpec spec = DenseSpec(c, 4);
+  for (const testing::DenseCase& c : testing::kDenseCases) {
+    const ScenarioSpec spec = testing::DenseSpec(c, 4);
     const std::vector<Event> expected = RunEvents(spec, 5);
     Result<World> world = World::Compile(spec);
     REQUIRE(world.ok());
@@ -128,8 +100,8 @@ TEST_CASE("rebuilding the speed caches between times changes nothing", "[determi
 // and in an energy scenario (moves in the shuffled order only, deaths among them).
 TEST_CASE("asking the memory ahead changes nothing", "[determinism]") {
   constexpr std::size_t kNever = ~std::size_t{0};
-  for (const DenseCase& c : kDenseCases) {
-    const ScenarioSpec spec = DenseSpec(c, 3);
+  for (const testing::DenseCase& c : testing::kDenseCases) {
+    const ScenarioSpec spec = testing::DenseSpec(c, 3);
     const std::vector<Event> never = RunEvents(spec, 5, kNever);
     REQUIRE(Digests(never).size() == 3);
     REQUIRE(RunEvents(spec, 5, 0) == never);

@@ -121,6 +121,40 @@ TEST_CASE("the store reuses freed slots, the last freed first", "[genome_store]"
   CHECK(store.Weights(slots[2])[0] == 2.0);
 }
 
+TEST_CASE("renumbering the store moves each slot's weights and references along", "[genome_store]") {
+  GenomeStore store;
+  store.Configure(2);
+  std::vector<GenomeSlot> slots;
+  for (int i = 0; i < 6; ++i) slots.push_back(store.Add(std::vector<double>{double(i), -double(i)}));
+  store.Retain(slots[4]);  // two references
+  store.Release(slots[2]);  // free
+  GenomeList list;
+  list.Configure(&store, 0);
+  REQUIRE(list.Offer(GenomeCopy{7, 0, 0.1, 0}, slots[5]));
+  // Named first: 5, then 3 (and 5 again); the other live ones (0, 1, 4) follow in their order.
+  const std::vector<GenomeSlot> new_of = store.Renumber(std::vector<GenomeSlot>{5, 3, 5});
+  CHECK(new_of[5] == 0);
+  CHECK(new_of[3] == 1);
+  CHECK(new_of[0] == 2);
+  CHECK(new_of[1] == 3);
+  CHECK(new_of[4] == 4);
+  CHECK(new_of[2] == 5);  // the free slot comes last
+  for (const int i : {0, 1, 3, 4, 5}) {
+    CHECK(store.Weights(new_of[i])[0] == double(i));
+    CHECK(store.Weights(new_of[i])[1] == -double(i));
+  }
+  CHECK(store.References(new_of[4]) == 2);
+  CHECK(store.References(new_of[5]) == 2);  // its own and the list's
+  CHECK(store.References(new_of[2]) == 0);
+  CHECK(store.live() == 5);
+  list.RenumberSlots(new_of);
+  CHECK(list.weights(0)[0] == 5.0);
+  CHECK(store.Add(std::vector<double>{9.0, 9.0}) == 5);  // the free slot is reused
+  CHECK(store.slots() == 6);
+  list.Clear();
+  CHECK(store.References(0) == 1);
+}
+
 TEST_CASE("a list keeps the weights sent even after the sender takes a new genome",
           "[genome_list]") {
   RobotTable robots;

@@ -34,6 +34,34 @@ inline ScenarioSpec SmallDenseTwoSuns(std::uint32_t generations, std::uint32_t s
   return spec;
 }
 
+// Small dense swarms where every speed cache is in use (fused sensing, nearby lists, the
+// broadcast filter): with the radio beyond sensor reach (no fusion), with capped lists (the
+// filter's records of full lists), with asynchronous generations (lists cleared while their
+// senders keep their genomes), and one of more than BroadcastFilter::kWholeSwarm robots (the
+// filter's shared slots).
+struct DenseCase {
+  std::uint32_t robots;
+  double radio;
+  std::uint32_t cap;
+  GenerationMode mode;
+};
+inline constexpr DenseCase kDenseCases[] = {{40, 32.0, 0, GenerationMode::kSynchronous},
+                                            {40, 80.0, 0, GenerationMode::kSynchronous},
+                                            {40, 32.0, 2, GenerationMode::kSynchronous},
+                                            {40, 32.0, 0, GenerationMode::kAsynchronous},
+                                            {200, 32.0, 0, GenerationMode::kSynchronous}};
+
+inline ScenarioSpec DenseSpec(const DenseCase& c, std::uint32_t generations) {
+  ScenarioSpec spec = SmallTwoSuns(c.robots, generations);
+  spec.width = c.robots > 100 ? 600 : 300;
+  spec.height = c.robots > 100 ? 400 : 200;
+  spec.sun_positions = {{spec.width / 2, spec.height / 2}};
+  spec.radio_radius = c.radio;
+  spec.max_list_size = c.cap;
+  spec.generation_mode = c.mode;
+  return spec;
+}
+
 // The obstacles map (scenarios/maps/obstacles.toml), inline.
 inline std::vector<ObstacleSegment> ObstacleMap() {
   const double c[14][4] = {{54, 48, 84, 93},     {19, 326, 84, 298},   {101, 122, 132, 169},

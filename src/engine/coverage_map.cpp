@@ -20,6 +20,11 @@ void CoverageMap::Clear(RobotId r) {
   last_cell_[r] = kNoCell;
 }
 
+void CoverageMap::Reorder(const RowPermutation& rows) {
+  rows.Apply(&cells_);
+  rows.Apply(&last_cell_);
+}
+
 bool CoverageMap::Restore(RobotId r, std::span<const std::uint64_t> cells) {
   Clear(r);
   const std::uint64_t total = total_cells();

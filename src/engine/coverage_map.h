@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/storage_order.h"
 #include "engine/cell_set.h"
 #include "geometry/grid_cell.h"
 #include "geometry/vec2.h"
@@ -50,6 +51,8 @@ class CoverageMap {
   }
   std::uint32_t visited(RobotId r) const { return cells_[r].size(); }
   void Clear(RobotId r);  // a new lifetime starts
+  // Moves the rows as RobotTable::Reorder does.
+  void Reorder(const RowPermutation& rows);
 
   std::uint64_t total_cells() const {
     return static_cast<std::uint64_t>(nx_) * static_cast<std::uint64_t>(ny_);

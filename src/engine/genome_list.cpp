@@ -78,6 +78,10 @@ void GenomeList::ShrinkForNextGeneration() {
   if (table < table_.size()) std::vector<GenomeId>(table, kNoGenome).swap(table_);
 }
 
+void GenomeList::RenumberSlots(std::span<const GenomeSlot> new_of) {
+  for (Entry& e : entries_) e.slot = new_of[e.slot];
+}
+
 std::size_t GenomeList::bytes() const {
   return entries_.capacity() * sizeof(Entry) + table_.capacity() * sizeof(GenomeId);
 }

@@ -61,10 +61,12 @@ class GenomeList {
     return GenomeCopy{e.id, e.sender, e.sigma, e.depth};
   }
   GenomeSlot slot(std::size_t i) const { return entries_[i].slot; }
-  // Valid while the entry is in the list (the store never moves a slot it holds).
+  // Valid while the entry is in the list, until the store renumbers its slots.
   std::span<const double> weights(std::size_t i) const { return store_->Weights(slot(i)); }
   // Drops every entry and its reference.
   void Clear();
+  // The store renumbered its slots (GenomeStore::Renumber): new_of[old] is each slot's number now.
+  void RenumberSlots(std::span<const GenomeSlot> new_of);
 
   // Heap bytes held by the list itself (not the weights it refers to), counting capacity.
   std::size_t bytes() const;

@@ -12,7 +12,7 @@
 // The weights live in blocks of kBlockSlots slots that never move: the store grows a block at a
 // time, without copying what it holds (a single vector that doubled would hold its old and new
 // storage at once while copying, and up to twice the slots it needs after), and a slot's
-// weights stay where they are while the slot lives.
+// weights stay where they are while the slot lives, until Renumber moves every slot at once.
 #pragma once
 
 #include <cstddef>
@@ -47,6 +47,13 @@ class GenomeStore {
     return {At(slot), weight_count_};
   }
   std::uint32_t References(GenomeSlot slot) const { return references_[slot]; }
+
+  // Moves the weights in place so that the slots named in `first` come first, in that order
+  // (each at its first mention), then the other live slots in their order, then the free ones.
+  // Returns the new number of every old slot: every holder of a reference must renumber its own.
+  // For the reads that follow rows (engine/storage_order.h): a robot's weights then sit near
+  // its neighbours' in memory.
+  std::vector<GenomeSlot> Renumber(std::span<const GenomeSlot> first);
 
   std::uint32_t weight_count() const { return weight_count_; }
   std::size_t live() const { return references_.size() - free_.size(); }

@@ -15,7 +15,10 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
   d.Add(state.active_count);
   d.Add(static_cast<std::uint64_t>(state.extinction_time));
   d.Add(state.step_order_rng.counter());
-  for (RobotId r = 0; r < robots.count; ++r) {
+  // Robot by robot in id order, whatever row holds each (engine/storage_order.h).
+  const StorageOrder& order = robots.order;
+  for (RobotId id = 0; id < robots.count; ++id) {
+    const std::uint32_t r = order.row_of(id);
     d.AddDouble(robots.position[r].x);
     d.AddDouble(robots.position[r].y);
     d.AddDouble(robots.heading[r]);
@@ -39,9 +42,9 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
     // at a cost proportional to what the robot visited, not to the arena.
     d.Add(state.coverage.visited(r));
     d.Add(state.coverage.cells(r).OrderFreeHash());
-    d.Add(static_cast<std::uint64_t>(robots.period[r]));
+    d.Add(static_cast<std::uint64_t>(robots.period[id]));
     d.Add(robots.steps[r]);
-    d.Add(robots.epoch[r]);
+    d.Add(robots.epoch[id]);
     d.Add(robots.genome_draws[r]);
     d.Add(robots.selection_draws[r]);
     d.Add(robots.mutation_draws[r]);
@@ -57,7 +60,8 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
   }
   // Only in a (1+1) run, so that mEDEA digests stay what they were before there was a choice.
   const OnePlusOneTable& o = state.one_plus_one;
-  for (RobotId r = 0; r < o.count; ++r) {
+  for (RobotId id = 0; id < o.count; ++id) {
+    const std::uint32_t r = order.row_of(id);
     d.Add(o.champion[r]);
     d.Add(o.champion_depth[r]);
     d.AddDouble(o.champion_fitness[r]);
@@ -75,10 +79,18 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
   }
   // Empty without the reality gap, so that the digests of other runs stay what they were.
   const RealityGapState& gap = state.gap;
-  for (std::uint32_t left : gap.offline_steps) d.Add(left);
-  for (double x : gap.sun_seen) d.AddDouble(x);
-  for (double x : gap.sun_sample) d.AddDouble(x);
-  for (std::uint64_t due : gap.sun_sample_due) d.Add(due);
+  for (RobotId id = 0; id < gap.offline_steps.size(); ++id) {
+    d.Add(gap.offline_steps[order.row_of(id)]);
+  }
+  for (const std::vector<double>* pairs : {&gap.sun_seen, &gap.sun_sample}) {
+    for (RobotId id = 0; 2 * std::size_t{id} < pairs->size(); ++id) {
+      d.AddDouble((*pairs)[2 * std::size_t{order.row_of(id)}]);
+      d.AddDouble((*pairs)[2 * std::size_t{order.row_of(id)} + 1]);
+    }
+  }
+  for (RobotId id = 0; id < gap.sun_sample_due.size(); ++id) {
+    d.Add(gap.sun_sample_due[order.row_of(id)]);
+  }
   return d.value();
 }
 

@@ -29,10 +29,11 @@ void OnePlusOne::Prepare() {
   OnePlusOneTable& o = state.one_plus_one;
   o.Resize(state.robots.count, state.robots.weight_count);
   const std::uint64_t seed = host_->seed();
-  for (RobotId r = 0; r < o.count; ++r) {
-    o.choice_rng[r] = RandomStream(seed, RandomPurpose::kReevaluationCoin, r);
-    o.mutation_rng[r] = RandomStream(seed, RandomPurpose::kChallengerMutation, r);
-    o.genome_rng[r] = RandomStream(seed, RandomPurpose::kOnePlusOneGenome, r);
+  for (std::uint32_t r = 0; r < o.count; ++r) {
+    const RobotId id = state.robots.IdOf(r);
+    o.choice_rng[r] = RandomStream(seed, RandomPurpose::kReevaluationCoin, id);
+    o.mutation_rng[r] = RandomStream(seed, RandomPurpose::kChallengerMutation, id);
+    o.genome_rng[r] = RandomStream(seed, RandomPurpose::kOnePlusOneGenome, id);
   }
 }
 
@@ -110,7 +111,7 @@ void OnePlusOne::BearChallenger(RobotId r, Time time) {
 }
 
 void OnePlusOne::Restart(RobotId r, Time time) {
-  host_->Emit(RestartEvent{time, r, 0});
+  host_->Emit(RestartEvent{time, host_->model().robots.IdOf(r), 0});
   host_->model().robots.sigma[r] = spec_.sigma_min;
   RandomChampion(r, time, BirthCause::kRestart);
 }
@@ -132,7 +133,7 @@ void OnePlusOne::EndPeriod(RobotId r, Time time) {
   host_->EndLifetime(r, time);
   const double fitness = o.fitness[r];
   const bool champion = o.evaluating_champion[r] != 0;
-  host_->Emit(EvaluationEvent{time, r, state.robots.genome[r],
+  host_->Emit(EvaluationEvent{time, state.robots.IdOf(r), state.robots.genome[r],
                               champion ? EvaluationRole::kChampion : EvaluationRole::kChallenger,
                               fitness, o.reevaluations[r]});
   if (champion) {
@@ -151,7 +152,7 @@ void OnePlusOne::JudgeChallenger(RobotId r, Time time, double fitness) {
     robots.sigma[r] = std::min(robots.sigma[r] * 2.0, spec_.sigma_max);
     return;
   }
-  host_->Emit(ChampionEvent{time, r, robots.genome[r], o.champion[r], fitness});
+  host_->Emit(ChampionEvent{time, robots.IdOf(r), robots.genome[r], o.champion[r], fitness});
   const std::span<const double> weights = robots.Weights(r);
   std::copy(weights.begin(), weights.end(), o.ChampionWeights(r).begin());
   o.champion[r] = robots.genome[r];

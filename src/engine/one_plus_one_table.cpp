@@ -17,4 +17,17 @@ void OnePlusOneTable::Resize(std::uint32_t robot_count, std::uint32_t weights) {
   genome_rng.assign(robot_count, RandomStream());
 }
 
+void OnePlusOneTable::Reorder(const RowPermutation& rows) {
+  rows.Apply(&champion);
+  rows.Apply(&champion_depth);
+  rows.Apply(&champion_fitness);
+  rows.Apply(&champion_weights, weight_count);
+  rows.Apply(&reevaluations);
+  rows.Apply(&evaluating_champion);
+  rows.Apply(&fitness);
+  rows.Apply(&choice_rng);
+  rows.Apply(&mutation_rng);
+  rows.Apply(&genome_rng);
+}
+
 }  // namespace medea

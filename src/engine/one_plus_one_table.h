@@ -1,5 +1,5 @@
 // OnePlusOneTable: the (1+1) algorithms' state of every robot (engine/one_plus_one.h), as
-// struct-of-arrays columns indexed by RobotId. Empty in a mEDEA run. The genome a robot runs
+// struct-of-arrays columns in the RobotTable's rows. Empty in a mEDEA run. The genome a robot runs
 // (the champion again, or a challenger) is the RobotTable's; its sigma column holds the
 // algorithm's mutation step.
 #pragma once
@@ -9,12 +9,15 @@
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/storage_order.h"
 #include "numeric/random_stream.h"
 
 namespace medea {
 
 struct OnePlusOneTable {
   void Resize(std::uint32_t robot_count, std::uint32_t weight_count);
+  // Moves the rows as RobotTable::Reorder does.
+  void Reorder(const RowPermutation& rows);
 
   std::uint32_t count = 0;  // 0 in a mEDEA run
   std::uint32_t weight_count = 0;

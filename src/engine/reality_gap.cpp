@@ -13,6 +13,13 @@ void RealityGapState::Configure(const RealityGapSpec& gap, std::uint32_t robot_c
   sun_sample_due.assign(suns, kNoSample);
 }
 
+void RealityGapState::Reorder(const RowPermutation& rows) {
+  rows.Apply(&offline_steps);
+  rows.Apply(&sun_seen, 2);
+  rows.Apply(&sun_sample, 2);
+  rows.Apply(&sun_sample_due);
+}
+
 void BinaryProximity(double threshold, double range, double* readings) {
   const double near = threshold / range;
   for (int i = 0; i < kProximityRays; ++i) readings[i] = readings[i] < near ? 0.0 : 1.0;
@@ -51,7 +58,8 @@ bool StepRadio(const World& world, std::uint64_t seed, const NeighbourSnapshot& 
   if (spec.dropout_contact_factor != 1.0 && TouchesAnotherRobot(world, snapshot, robots, r)) {
     chance *= spec.dropout_contact_factor;
   }
-  const std::uint64_t bits = RandomBits(seed, RandomPurpose::kRadioDropout, r, robots.steps[r]);
+  const std::uint64_t bits =
+      RandomBits(seed, RandomPurpose::kRadioDropout, robots.IdOf(r), robots.steps[r]);
   if (BitsToUniform01(bits) < chance) left = spec.dropout_steps;
   return left > 0;
 }
@@ -62,20 +70,19 @@ std::uint32_t SunSamplePhase(std::uint64_t seed, RobotId r, std::uint32_t sun_up
 }
 
 void UpdateSunReadings(const World& world, std::uint64_t seed, const RobotTable& robots,
-                       const std::vector<ScheduledEvent>& batch, Vec2 sun, RealityGapState* gap,
+                       std::span<const std::uint32_t> rows, Vec2 sun, RealityGapState* gap,
                        SunScratch* scratch) {
   const RealityGapSpec& spec = world.spec().gap;
   MEDEA_CHECK(spec.sun_update_every > 0);
   scratch->ids.clear();
-  for (const ScheduledEvent& e : batch) {
-    const RobotId r = e.entity;
+  for (const std::uint32_t r : rows) {
     const std::uint64_t k = robots.steps[r];
     if (gap->sun_sample_due[r] <= k) {
       gap->sun_seen[2 * r] = gap->sun_sample[2 * r];
       gap->sun_seen[2 * r + 1] = gap->sun_sample[2 * r + 1];
       gap->sun_sample_due[r] = RealityGapState::kNoSample;
     }
-    const bool sampling = (k + SunSamplePhase(seed, r, spec.sun_update_every)) %
+    const bool sampling = (k + SunSamplePhase(seed, robots.IdOf(r), spec.sun_update_every)) %
                               spec.sun_update_every == 0;
     if (sampling || k == 0) scratch->ids.push_back(r);
   }
@@ -88,7 +95,7 @@ void UpdateSunReadings(const World& world, std::uint64_t seed, const RobotTable&
     const std::uint64_t k = robots.steps[r];
     const double bearing = scratch->values[2 * i];
     const double distance = scratch->values[2 * i + 1];
-    const bool sampling = (k + SunSamplePhase(seed, r, spec.sun_update_every)) %
+    const bool sampling = (k + SunSamplePhase(seed, robots.IdOf(r), spec.sun_update_every)) %
                               spec.sun_update_every == 0;
     if (k == 0 || (sampling && spec.sun_delay == 0)) {
       gap->sun_seen[2 * r] = bearing;

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "common/ids.h"
+#include "engine/storage_order.h"
 #include "engine/event_queue.h"
 #include "engine/neighbour_snapshot.h"
 #include "engine/robot_table.h"
@@ -32,6 +34,8 @@ struct RealityGapState {
   static constexpr std::uint64_t kNoSample = ~std::uint64_t{0};
 
   void Configure(const RealityGapSpec& gap, std::uint32_t robot_count);
+  // Moves the rows as RobotTable::Reorder does.
+  void Reorder(const RowPermutation& rows);
   bool dropouts() const { return !offline_steps.empty(); }
   bool stale_sun() const { return !sun_seen.empty(); }
   // Out of the network now: it neither sends nor receives until its next step at least.
@@ -56,7 +60,8 @@ bool TouchesAnotherRobot(const World& world, const NeighbourSnapshot& snapshot,
                          const RobotTable& robots, RobotId self);
 // Robot r's radio at its step robots.steps[r] (before the step is counted): a dropout under way
 // counts the step down; a connected robot drops out with DropoutChancePerStep (times the contact
-// factor while it touches another robot), drawn statelessly from (seed, kRadioDropout, r, step).
+// factor while it touches another robot), drawn statelessly from (seed, kRadioDropout, robot id,
+// step).
 // Returns whether r is out of the network for this step.
 bool StepRadio(const World& world, std::uint64_t seed, const NeighbourSnapshot& snapshot,
                const RobotTable& robots, RobotId r, RealityGapState* gap);
@@ -71,12 +76,12 @@ struct SunScratch {
   std::vector<double> values;
   LandmarkScratch landmark;
 };
-// The sun readings of the robots stepping in `batch`, at their steps robots.steps[r]: first a
+// The sun readings of the robots at `rows`, stepping now, at their steps robots.steps[r]: first a
 // sample due now arrives (it becomes the reading seen), then a robot due to sample measures the
 // sun (SenseLandmark) and the sample arrives sun_delay steps later (at once if 0). At its first
 // step a robot sees a fresh reading: every robot knows where the sun is when the run starts.
 void UpdateSunReadings(const World& world, std::uint64_t seed, const RobotTable& robots,
-                       const std::vector<ScheduledEvent>& batch, Vec2 sun, RealityGapState* gap,
+                       std::span<const std::uint32_t> rows, Vec2 sun, RealityGapState* gap,
                        SunScratch* scratch);
 // Copies the readings seen by ids[0, n) to out[i * stride] and out[i * stride + 1].
 void CopySunReadings(const RealityGapState& gap, const RobotId* ids, std::size_t n, double* out,

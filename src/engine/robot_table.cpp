@@ -12,6 +12,7 @@ void RobotTable::Resize(std::uint32_t robot_count, std::uint32_t weights_per_rob
   count = robot_count;
   weight_count = weights_per_robot;
   output_count = outputs_per_robot;
+  order.Reset(count);
   position.assign(count, Vec2{});
   heading.assign(count, 0.0);
   heading_cos.assign(count, 1.0);
@@ -76,7 +77,40 @@ RobotStream RobotTable::Stream(RandomPurpose purpose, RobotId r) {
   if (purpose == RandomPurpose::kSelection) draws = &selection_draws;
   if (purpose == RandomPurpose::kMutation) draws = &mutation_draws;
   MEDEA_CHECK(draws != nullptr);
-  return RobotStream(stream_seed, purpose, r, (*draws)[r]);
+  return RobotStream(stream_seed, purpose, IdOf(r), (*draws)[r]);
+}
+
+void RobotTable::Reorder(std::span<const std::uint32_t> from, const RowPermutation& rows) {
+  order.Reorder(from);
+  rows.Apply(&position);
+  rows.Apply(&heading);
+  rows.Apply(&heading_cos);
+  rows.Apply(&heading_sin);
+  rows.Apply(&active);
+  rows.Apply(&genome);
+  rows.Apply(&sigma);
+  rows.Apply(&depth);
+  rows.Apply(&weights_slot);
+  rows.Apply(&has_previous);
+  rows.Apply(&previous_slot);
+  rows.Apply(&inactive_generations);
+  rows.Apply(&lists);
+  rows.Apply(&energy);
+  rows.Apply(&deaf);
+  rows.Apply(&needs_revival);
+  rows.Apply(&silent_steps);
+  rows.Apply(&active_steps);
+  rows.Apply(&harvested);
+  rows.Apply(&consumed);
+  rows.Apply(&steps);
+  rows.Apply(&outputs, output_count);
+  rows.Apply(&genome_draws);
+  rows.Apply(&selection_draws);
+  rows.Apply(&mutation_draws);
+  const std::vector<GenomeSlot> new_of = genomes->Renumber(weights_slot);
+  for (GenomeSlot& s : weights_slot) s = new_of[s];
+  for (GenomeSlot& s : previous_slot) s = new_of[s];
+  for (GenomeList& list : lists) list.RenumberSlots(new_of);
 }
 
 void RobotTable::SetHeading(RobotId r, double h) {

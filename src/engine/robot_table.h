@@ -1,5 +1,7 @@
-// RobotTable: the mutable state of every robot, as struct-of-arrays columns indexed by RobotId,
-// so that a pass over one field of every robot reads one contiguous array.
+// RobotTable: the mutable state of every robot, as struct-of-arrays columns, so that a pass over
+// one field of every robot reads one contiguous array. A column's row r holds robot
+// order.id_of(r) (engine/storage_order.h): the engine passes rows, and names robots by id only
+// where the model sees them (events, random streams, the queue).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include "engine/genome_list.h"
 #include "engine/genome_store.h"
 #include "engine/robot_stream.h"
+#include "engine/storage_order.h"
 #include "geometry/vec2.h"
 #include "numeric/random_stream.h"
 
@@ -24,6 +27,7 @@ struct RobotTable {
   std::uint32_t count = 0;
   std::uint32_t weight_count = 0;
   std::uint32_t output_count = 0;
+  StorageOrder order;  // not state: which robot each row holds
 
   // Body.
   std::vector<Vec2> position;
@@ -64,7 +68,8 @@ struct RobotTable {
   std::vector<double> harvested;
   std::vector<double> consumed;
 
-  // Clock.
+  // Clock. These three are indexed by robot id, not by row: they are read where the id is at hand
+  // (the queue's events, in id order), so they need no reordering.
   std::vector<Time> period;            // time units per control step
   std::vector<std::uint64_t> steps;    // control steps taken since time 0
   std::vector<std::uint32_t> sequence; // per-entity event sequence counter
@@ -82,6 +87,11 @@ struct RobotTable {
   std::vector<std::uint64_t> selection_draws;  // RandomPurpose::kSelection
   std::vector<std::uint64_t> mutation_draws;   // RandomPurpose::kMutation
 
+  RobotId IdOf(std::uint32_t row) const { return order.id_of(row); }
+  // Every column indexed by row moves its rows alike (StorageOrder::Reorder), and the genome
+  // store then puts the robots' current weights in row order (GenomeStore::Renumber).
+  void Reorder(std::span<const std::uint32_t> from, const RowPermutation& rows);
+
   void SetHeading(RobotId r, double h);
 
   std::span<const double> Weights(RobotId r) const { return genomes->Weights(weights_slot[r]); }
@@ -94,7 +104,7 @@ struct RobotTable {
   void SetWeights(RobotId r, std::span<const double> weights);
   // r's current weights become its previous genome's (has_previous set).
   void RememberAsPrevious(RobotId r);
-  // r's stream for purpose: kInitialGenome, kSelection or kMutation.
+  // The stream for purpose (kInitialGenome, kSelection or kMutation) of the robot at row r.
   RobotStream Stream(RandomPurpose purpose, RobotId r);
 
   // The store's slot for r's current weights, for a list entry to refer to.

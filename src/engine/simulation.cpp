@@ -251,8 +251,8 @@ void Simulation::ScheduleFirstEvents() {
       robots.period[id] = kStep + drift;
       first_end = static_cast<Time>(1 + clock.Below(spec.lifetime)) * robots.period[id];
     }
-    Schedule(0, EventRank::kRobotStep, id);
-    Schedule(first_end, EventRank::kGenerationEnd, id, robots.epoch[id]);
+    ScheduleRobot(0, EventRank::kRobotStep, id);
+    ScheduleRobot(first_end, EventRank::kGenerationEnd, id, robots.epoch[id]);
   }
   Schedule(world_.checkpoint_period(), EventRank::kCheckpoint, 0);
   if (world_.sun_period() > 0) {
@@ -268,13 +268,19 @@ void Simulation::ScheduleFirstEvents() {
   }
 }
 
-std::uint32_t Simulation::NextSequence(EventRank rank, std::uint32_t entity) {
-  if (IsRobotRank(rank)) return state_.robots.sequence[entity]++;
-  return state_.global_sequence++;
+void Simulation::Schedule(Time time, EventRank rank, std::uint32_t entity, std::uint32_t token) {
+  MEDEA_CHECK(!IsRobotRank(rank));
+  Push(time, rank, entity, state_.global_sequence++, token);
 }
 
-void Simulation::Schedule(Time time, EventRank rank, std::uint32_t entity, std::uint32_t token) {
-  state_.queue.Push(ScheduledEvent{time, rank, entity, NextSequence(rank, entity), token});
+void Simulation::ScheduleRobot(Time time, EventRank rank, RobotId id, std::uint32_t token) {
+  MEDEA_CHECK(IsRobotRank(rank));
+  Push(time, rank, id, state_.robots.sequence[id]++, token);
+}
+
+void Simulation::Push(Time time, EventRank rank, std::uint32_t entity, std::uint32_t sequence,
+                      std::uint32_t token) {
+  state_.queue.Push(ScheduledEvent{time, rank, entity, sequence, token});
 }
 
 void Simulation::Run() {
@@ -285,6 +291,12 @@ void Simulation::Run() {
 bool Simulation::RunUntil(Time limit) { return RunBefore(limit, EventRank::kEnvironmentChange); }
 
 bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
+  HandleEventsBefore(limit, limit_rank);
+  RestoreIdOrder();
+  return !state_.done;
+}
+
+void Simulation::HandleEventsBefore(Time limit, EventRank limit_rank) {
   const Time end = world_.end_time();
   while (!state_.done && !state_.queue.Empty()) {
     const ScheduledEvent& top = state_.queue.Top();
@@ -294,7 +306,7 @@ bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
       EndRun(end);
       break;
     }
-    if (top.time > limit || (top.time == limit && top.rank >= limit_rank)) return true;
+    if (top.time > limit || (top.time == limit && top.rank >= limit_rank)) return;
     if (top.time == end && top.rank < EventRank::kGenerationEnd) {
       state_.queue.Pop();
       continue;
@@ -306,7 +318,6 @@ bool Simulation::RunBefore(Time limit, EventRank limit_rank) {
     if (state_.done) EmitFinalPoses(state_.now);
   }
   if (!state_.done && state_.queue.Empty()) EndRun(state_.now);
-  return !state_.done;
 }
 
 void Simulation::EndRun(Time time) {
@@ -316,7 +327,7 @@ void Simulation::EndRun(Time time) {
 
 void Simulation::EmitPose(RobotId r, Time time) {
   const RobotTable& robots = state_.robots;
-  Emit(PoseEvent{time, r, robots.position[r].x, robots.position[r].y, robots.heading[r]});
+  Emit(PoseEvent{time, IdOf(r), robots.position[r].x, robots.position[r].y, robots.heading[r]});
   pose_time_[r] = time;
 }
 
@@ -325,7 +336,8 @@ void Simulation::EmitPose(RobotId r, Time time) {
 // the step batch of a run that stopped at extinction) already has its pose.
 void Simulation::EmitFinalPoses(Time time) {
   if (options_.pose_every == 0) return;
-  for (RobotId r = 0; r < state_.robots.count; ++r) {
+  for (RobotId id = 0; id < state_.robots.count; ++id) {
+    const std::uint32_t r = RowOf(id);
     if (pose_time_[r] != time) EmitPose(r, time);
   }
 }
@@ -382,7 +394,10 @@ void Simulation::HandleCheckpoint(Time time) {
   Schedule(time + world_.checkpoint_period(), EventRank::kCheckpoint, 0);
 }
 
-std::vector<std::uint8_t> Simulation::SaveState() const { return EncodeState(state_); }
+std::vector<std::uint8_t> Simulation::SaveState() const {
+  MEDEA_CHECK(state_.robots.order.identity());  // RunBefore restores it
+  return EncodeState(state_);
+}
 
 void Simulation::RebuildSpeedCaches() {
   caches_.Rebuild(state_.robots.position);

@@ -10,7 +10,9 @@
 //  - within a step every robot senses and thinks from the same snapshot (order-free), then the
 //    robots move one by one in an order shuffled from the run's kStepOrder stream, and broadcast
 //    in that same order, each to its receivers in robot id order;
-//  - nothing iterates an unordered container, and sinks only observe.
+//  - nothing iterates an unordered container, and sinks only observe;
+//  - where each robot's state sits in memory (its row: engine/storage_order.h) decides nothing:
+//    every order the model sees is one of robot ids.
 #pragma once
 
 #include <cstddef>
@@ -56,6 +58,14 @@ struct RunOptions {
   // this many: a smaller swarm's state stays in the caches, where asking ahead only costs
   // instructions. A speed setting, which changes no decision (tests run it both ways).
   std::size_t ask_ahead_from = 4096;
+  // In a swarm of at least sort_rows_from robots, the robots' rows in memory follow where they
+  // are in the arena (engine/storage_order.h): sorted again each time the swarm has taken
+  // sort_rows_every steps per robot (0: never), so that neighbours' state shares cache lines
+  // and pages. A speed setting, which changes no decision (tests run it every step).
+  std::uint32_t sort_rows_every = 32;
+  std::uint32_t sort_rows_from = 4096;
+  // Tests: each sort draws a random order instead of the arena's.
+  bool shuffle_rows = false;
 };
 
 class Simulation final : private AdaptationHost {
@@ -111,8 +121,10 @@ class Simulation final : private AdaptationHost {
   ModelState& model() override { return state_; }
   const World& compiled_world() const override { return world_; }
   std::uint64_t seed() const override { return options_.seed; }
-  // Handles every event before (time, rank) in the queue's order. Returns !Done().
+  // Handles every event before (time, rank) in the queue's order, and leaves every robot at the
+  // row of its id. Returns !Done().
   bool RunBefore(Time time, EventRank rank);
+  void HandleEventsBefore(Time time, EventRank rank);
   // Marks the run done at `time`, its last moment (simulation.cpp).
   void EndRun(Time time);
   void EmitPose(RobotId r, Time time);
@@ -134,8 +146,27 @@ class Simulation final : private AdaptationHost {
   void Emit(const Event& event) override {
     if (sink_ != nullptr) sink_->Record(event);
   }
+  // A global event or a food item's (a robot's: ScheduleRobot).
   void Schedule(Time time, EventRank rank, std::uint32_t entity, std::uint32_t token = 0);
-  std::uint32_t NextSequence(EventRank rank, std::uint32_t entity);
+  // An event of robot id.
+  void ScheduleRobot(Time time, EventRank rank, RobotId id, std::uint32_t token = 0);
+  void Push(Time time, EventRank rank, std::uint32_t entity, std::uint32_t sequence,
+            std::uint32_t token);
+  RobotId IdOf(std::uint32_t r) const { return state_.robots.IdOf(r); }
+  std::uint32_t RowOf(RobotId id) const { return state_.robots.order.row_of(id); }
+
+  // Rows (simulation_rows.cpp): the robots' order in memory, never seen by the model.
+  // Sorts the rows when the swarm has taken enough steps since the last sort (RunOptions).
+  void MaybeSortRows(std::size_t stepping);
+  std::vector<std::uint32_t> RowsInArenaOrder() const;
+  std::vector<std::uint32_t> RowsShuffled();
+  // Row s gets the robot at row from[s], in every per-robot column; the speed caches, which name
+  // robots by row, are rebuilt.
+  void ReorderRows(std::span<const std::uint32_t> from);
+  void RestoreIdOrder();
+  // The rows of the robots in a batch of their events: in row order when it holds every robot,
+  // in the batch's (id) order otherwise.
+  void RowsOf(const std::vector<ScheduledEvent>& batch, std::vector<std::uint32_t>* rows) const;
 
   // Dispatch (simulation.cpp).
   void Dispatch(const std::vector<ScheduledEvent>& batch);
@@ -148,6 +179,9 @@ class Simulation final : private AdaptationHost {
   // Part 1 of a step for n of its thinking robots (at most kThinkBlock).
   void ThinkAndTurn(const RobotId* ids, std::size_t n);
   void HandleBroadcasts(const std::vector<ScheduledEvent>& batch);
+  // senders_ becomes the rows of the batch's senders (all flagged in broadcasting_), in row
+  // order when the batch is large.
+  void SenderRows(const std::vector<ScheduledEvent>& batch);
   // Appends the robots within sender's radio range (and senses sender's next proximity reading
   // on the way when the two queries fuse).
   void AppendHeard(RobotId sender, std::vector<RobotId>* out);
@@ -203,6 +237,10 @@ class Simulation final : private AdaptationHost {
   // Scratch, reused to keep the hot path free of allocation. Between two times it holds
   // nothing the next time reads.
   std::vector<ScheduledEvent> batch_;
+  std::uint64_t steps_since_sort_ = ~std::uint64_t{0} / 2;  // robot-steps; the first step sorts
+  std::uint64_t sorts_ = 0;
+  std::vector<std::uint32_t> stepping_;  // the step batch's rows (RowsOf)
+  std::vector<std::uint32_t> senders_;   // the broadcast batch's rows (SenderRows)
   std::vector<RobotId> order_;
   std::vector<RobotId> step_order_;        // the last step batch, in the order robots moved
   std::vector<std::uint8_t> broadcasting_;  // robot has a pending Broadcast at the current time

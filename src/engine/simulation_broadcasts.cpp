@@ -11,9 +11,9 @@ namespace medea {
 
 namespace {
 
-// The senders go in robot id order, but the snapshot rows around each and the receivers' lists
-// are anywhere in memory in a large swarm: they are asked for this many senders ahead, so that
-// the reads overlap. The senders' own columns, and the slots their sensing writes, come front to
+// The senders go in row order, but the snapshot rows around each and the receivers' lists can be
+// anywhere in memory in a large swarm: they are asked for this many senders ahead, so that the
+// reads overlap. The senders' own columns, and the slots their sensing writes, come front to
 // back, yet amid so many scattered reads the hardware does not stream them in time: they are
 // asked for further ahead (docs/performance.md, "The senders' own lines").
 constexpr std::size_t kSenseAhead = 4;
@@ -28,16 +28,16 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   // broadcasting: nothing runs between the two.
   MEDEA_CHECK(batch.size() <= step_order_.size());
   caches_.RefreshSnapshot(state_.robots.position);
-  // 1. Who hears each sender, sender after sender in robot id order (the batch's), which reads
-  // the senders' columns front to back. heard_ holds, per sender, a count and that many
-  // receivers.
+  // 1. Who hears each sender, sender after sender in row order (SenderRows), which reads the
+  // senders' columns front to back. heard_ holds, per sender, a count and that many receivers.
+  SenderRows(batch);
   heard_.clear();
-  const std::size_t n = batch.size();
+  const std::size_t n = senders_.size();
   const bool ask_ahead = n >= options_.ask_ahead_from;
   for (std::size_t j = 0; j < n; ++j) {
-    if (ask_ahead && j + kSenderAhead < n) PrefetchSender(batch[j + kSenderAhead].entity);
-    if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(batch[j + kSenseAhead].entity);
-    const RobotId sender = batch[j].entity;
+    if (ask_ahead && j + kSenderAhead < n) PrefetchSender(senders_[j + kSenderAhead]);
+    if (ask_ahead && j + kSenseAhead < n) PrefetchHeard(senders_[j + kSenseAhead]);
+    const std::uint32_t sender = senders_[j];
     const std::size_t at = heard_.size();
     heard_at_[sender] = static_cast<std::uint32_t>(at);
     heard_.push_back(0);
@@ -49,8 +49,8 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
   // sender's record, only from that sender's own delivery (a list that fills up meanwhile is
   // refused by Receive).
   for (std::size_t j = 0; j < n; ++j) {
-    if (ask_ahead && j + kJudgeAhead < n) PrefetchJudged(batch[j + kJudgeAhead].entity);
-    DropSettled(batch[j].entity);
+    if (ask_ahead && j + kJudgeAhead < n) PrefetchJudged(senders_[j + kJudgeAhead]);
+    DropSettled(senders_[j]);
   }
   // 3. Deliveries. Senders go in the order they moved in at this time, so that no robot id is
   // privileged when a capped list fills up (first-met-first-served); each sender's receivers in
@@ -62,11 +62,27 @@ void Simulation::HandleBroadcasts(const std::vector<ScheduledEvent>& batch) {
     broadcasting_[sender] = 0;
     RobotId* first = heard_.data() + heard_at_[sender] + 1;
     RobotId* last = first + first[-1];
-    if (last - first > 1) std::sort(first, last);
+    if (last - first > 1) {
+      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return IdOf(a) < IdOf(b); });
+    }
     for (const RobotId* receiver = first; receiver != last; ++receiver) {
       Receive(*receiver, sender, time);
     }
   }
+}
+
+void Simulation::SenderRows(const std::vector<ScheduledEvent>& batch) {
+  // A large batch is found by a scan of the flags, in row order; a small one, from its events.
+  const std::uint32_t count = state_.robots.count;
+  senders_.clear();
+  if (batch.size() * 8 < count) {
+    for (const ScheduledEvent& e : batch) senders_.push_back(RowOf(e.entity));
+    return;
+  }
+  for (std::uint32_t r = 0; r < count; ++r) {
+    if (broadcasting_[r]) senders_.push_back(r);
+  }
+  MEDEA_CHECK(senders_.size() == batch.size());
 }
 
 double Simulation::HeardQueryRadius() const {
@@ -163,14 +179,16 @@ void Simulation::Receive(RobotId receiver, RobotId sender, Time time) {
   // The sender's coin for this transmission, drawn statelessly from (time, receiver) so that the
   // grid's visiting order cannot change which receiver gets which sigma.
   const ScenarioSpec& spec = world_.spec();
-  const std::uint64_t bits =
-      RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender, SigmaCoinKey(time, receiver));
+  const RobotId sender_id = IdOf(sender);
+  const RobotId receiver_id = IdOf(receiver);
+  const std::uint64_t bits = RandomBits(options_.seed, RandomPurpose::kSigmaCoin, sender_id,
+                                        SigmaCoinKey(time, receiver_id));
   double sigma = state_.robots.sigma[sender] * ((bits >> 63) ? 1.0 + spec.alpha : 1.0 - spec.alpha);
   sigma = std::clamp(sigma, spec.sigma_min, spec.sigma_max);
   const GenomeSlot weights = state_.robots.ShareGenome(sender);  // copied once per genome
-  list.Offer(GenomeCopy{id, sender, sigma, state_.robots.depth[sender]}, weights);
+  list.Offer(GenomeCopy{id, sender_id, sigma, state_.robots.depth[sender]}, weights);
   caches_.broadcast_filter().Record(sender, id, receiver);
-  Emit(ReceptionEvent{time, receiver, sender, id, sigma});
+  Emit(ReceptionEvent{time, receiver_id, sender_id, id, sigma});
 }
 
 }  // namespace medea

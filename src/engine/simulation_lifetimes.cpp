@@ -37,11 +37,12 @@ void Simulation::HandleGenerationEnds(const std::vector<ScheduledEvent>& batch) 
   // Robots' generation ends do not interact (each draws from its own streams), so key order
   // (robot id) is as good as any; genome ids are assigned in that order.
   for (const ScheduledEvent& e : batch) {
-    const RobotId r = e.entity;
-    if (e.token != state_.robots.epoch[r]) continue;  // the clock restarted since: a stale end
+    const RobotId id = e.entity;
+    const std::uint32_t r = RowOf(id);
+    if (e.token != state_.robots.epoch[id]) continue;  // the clock restarted since: a stale end
     adaptation_->EndPeriod(r, e.time);
-    Schedule(e.time + std::int64_t{world_.spec().lifetime} * state_.robots.period[r],
-             EventRank::kGenerationEnd, r, state_.robots.epoch[r]);
+    ScheduleRobot(e.time + std::int64_t{world_.spec().lifetime} * state_.robots.period[id],
+                  EventRank::kGenerationEnd, id, state_.robots.epoch[id]);
   }
   if (state_.active_count == 0) CheckExtinction(batch.front().time);
 }
@@ -62,7 +63,7 @@ void Simulation::ClearList(RobotId r) {
 }
 
 void Simulation::EndLifetime(RobotId r, Time time) {
-  Emit(LifetimeEvent{time, r, state_.robots.active[r] ? state_.robots.genome[r] : kNoGenome,
+  Emit(LifetimeEvent{time, IdOf(r), state_.robots.active[r] ? state_.robots.genome[r] : kNoGenome,
                      state_.robots.active_steps[r], state_.coverage.visited(r), state_.robots.harvested[r],
                      state_.robots.consumed[r]});
   state_.robots.active_steps[r] = 0;
@@ -84,7 +85,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     MEDEA_CHECK(list.empty());
     state_.robots.deaf[r] = 0;
     ++state_.robots.inactive_generations[r];
-    Emit(InactiveEvent{time, r, kNoGenome, state_.robots.inactive_generations[r]});
+    Emit(InactiveEvent{time, IdOf(r), kNoGenome, state_.robots.inactive_generations[r]});
     return;
   }
   // An exhausted robot is refilled at the end of its generation (free_run_then_energy), or when
@@ -108,7 +109,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     } else {
       std::copy(parent_weights.begin(), parent_weights.end(), child.begin());
     }
-    Emit(SelectionEvent{time, r, ended, static_cast<std::uint32_t>(list.size()), parent.id, method});
+    Emit(SelectionEvent{time, IdOf(r), ended, static_cast<std::uint32_t>(list.size()), parent.id, method});
     state_.robots.sigma[r] = parent.sigma;
     state_.robots.depth[r] = parent.depth + 1;
     SetActive(r, true);
@@ -118,10 +119,10 @@ void Simulation::EndGeneration(RobotId r, Time time) {
     state_.robots.inactive_generations[r] = was_active ? 0 : state_.robots.inactive_generations[r] + 1;
     SetActive(r, false);
     state_.robots.genome[r] = kNoGenome;
-    Emit(InactiveEvent{time, r, ended, state_.robots.inactive_generations[r]});
+    Emit(InactiveEvent{time, IdOf(r), ended, state_.robots.inactive_generations[r]});
     const std::uint32_t restart_after = spec.restart_after_inactive_generations;
     if (restart_after > 0 && state_.robots.inactive_generations[r] >= restart_after) {
-      Emit(RestartEvent{time, r, state_.robots.inactive_generations[r]});
+      Emit(RestartEvent{time, IdOf(r), state_.robots.inactive_generations[r]});
       state_.robots.inactive_generations[r] = 0;
       if (state_.robots.needs_revival[r]) Revive(r, time);
       GiveRandomGenome(r, time, BirthCause::kRestart);
@@ -132,7 +133,7 @@ void Simulation::EndGeneration(RobotId r, Time time) {
 
 void Simulation::Die(RobotId r, Time time) {
   const ScenarioSpec& spec = world_.spec();
-  Emit(DeathEvent{time, r, state_.robots.genome[r]});
+  Emit(DeathEvent{time, IdOf(r), state_.robots.genome[r]});
   // The genome it loses is its previous active genome, for kin tournament selection later.
   state_.robots.RememberAsPrevious(r);
   // The clock restarts at death (commons): the lifetime, with the genome it carried, ends now.
@@ -147,9 +148,10 @@ void Simulation::Die(RobotId r, Time time) {
     // Then one generation deaf, on the restarted clock.
     state_.robots.deaf[r] = 1;
     ClearList(r);
-    ++state_.robots.epoch[r];
-    Schedule(time + std::int64_t{spec.lifetime} * state_.robots.period[r], EventRank::kGenerationEnd, r,
-             state_.robots.epoch[r]);
+    const RobotId id = IdOf(r);
+    ++state_.robots.epoch[id];
+    ScheduleRobot(time + std::int64_t{spec.lifetime} * state_.robots.period[id],
+                  EventRank::kGenerationEnd, id, state_.robots.epoch[id]);
   }
   if (state_.active_count == 0) CheckExtinction(time);
 }
@@ -160,7 +162,7 @@ void Simulation::Revive(RobotId r, Time time) {
   state_.robots.energy[r] = spec.energy_revival;
   // Maturity: the genomes it carries first stay its own, so revival alone spreads nothing.
   state_.robots.silent_steps[r] = spec.energy_maturity_steps;
-  Emit(RevivalEvent{time, r, state_.robots.energy[r]});
+  Emit(RevivalEvent{time, IdOf(r), state_.robots.energy[r]});
 }
 
 void Simulation::CheckExtinction(Time time) {
@@ -223,7 +225,7 @@ void Simulation::EmitBirth(RobotId r, Time time, GenomeId parent, BirthCause cau
   state_.robots.genome[r] = state_.next_genome_id++;
   if (sink_ == nullptr) return;
   const std::span<const double> w = state_.robots.Weights(r);
-  Emit(BirthEvent{time, r, state_.robots.genome[r], parent, state_.robots.depth[r], state_.robots.sigma[r], cause,
+  Emit(BirthEvent{time, IdOf(r), state_.robots.genome[r], parent, state_.robots.depth[r], state_.robots.sigma[r], cause,
                   std::vector<double>(w.begin(), w.end())});
 }
 

@@ -26,9 +26,10 @@ double Translation(const RobotTable& robots, RobotId r) {
 }  // namespace
 
 void Simulation::ShuffleStepOrder(const std::vector<ScheduledEvent>& batch) {
-  // Fisher-Yates, with the step order's own stream: the first robot to reach an item gets it.
+  // Fisher-Yates over the batch in robot id order, with the step order's own stream: the first
+  // robot to reach an item gets it. order_ holds rows, shuffled as their ids would be.
   order_.clear();
-  for (const ScheduledEvent& e : batch) order_.push_back(e.entity);
+  for (const ScheduledEvent& e : batch) order_.push_back(RowOf(e.entity));
   for (std::size_t i = order_.size(); i > 1; --i) {
     const std::size_t j = state_.step_order_rng.Below(i);
     std::swap(order_[i - 1], order_[j]);
@@ -41,10 +42,10 @@ void Simulation::MoveRobots(Time time) {
     return;
   }
   // Without energy, the moves are all a step does between the two snapshots, and a robot with
-  // nobody nearby moves the same whenever it goes (see MoveAloneRobots): those go first, in id
+  // nobody nearby moves the same whenever it goes (see MoveAloneRobots): those go first, in row
   // order, which reads their columns front to back; the others then go in the shuffled order.
   // Nobody dies in the middle of a step, so nothing in the moves reads the coverage, and the
-  // cells are marked after them, in robot id order (VisitCells).
+  // cells are marked after them, in row order (VisitCells).
   MoveAloneRobots();
   crowded_.clear();
   for (const RobotId r : order_) {
@@ -135,7 +136,7 @@ void Simulation::Harvest(RobotId r, Time time) {
     state_.food.SetAvailable(item, false);
     state_.regrow_at[item] = time + RegrowDelay(spec, got.amount, state_.active_count, state_.lag_max);
     Schedule(state_.regrow_at[item], EventRank::kFoodRegrow, item);
-    Emit(HarvestEvent{time, r, item, got.amount, got.gained, got.altruism_cost, state_.regrow_at[item]});
+    Emit(HarvestEvent{time, IdOf(r), item, got.amount, got.gained, got.altruism_cost, state_.regrow_at[item]});
   }
 }
 

@@ -126,15 +126,18 @@ void Simulation::ThinkAndTurn(const RobotId* ids, std::size_t n) {
 
 void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   const Time time = batch.front().time;
+  MaybeSortRows(batch.size());  // between two times: nothing of an earlier time is pending
+  RowsOf(batch, &stepping_);
   // 1. Sense, think and turn, every robot from the same snapshot of the world (see ThinkAndTurn).
   caches_.RefreshSnapshot(state_.robots.position);
   thinking_.clear();
-  for (const ScheduledEvent& e : batch) {
-    if (state_.robots.active[e.entity]) thinking_.push_back(e.entity);
+  for (const std::uint32_t r : stepping_) {
+    if (state_.robots.active[r]) thinking_.push_back(r);
   }
   if (sun_input_column_ != kNoColumn && state_.gap.stale_sun()) {
     const Vec2 sun = world_.spec().sun_positions[state_.sun_index];
-    UpdateSunReadings(world_, options_.seed, state_.robots, batch, sun, &state_.gap, &sun_scratch_);
+    UpdateSunReadings(world_, options_.seed, state_.robots, stepping_, sun, &state_.gap,
+                      &sun_scratch_);
   }
   for (std::size_t begin = 0; begin < thinking_.size(); begin += kThinkBlock) {
     ThinkAndTurn(thinking_.data() + begin, std::min(kThinkBlock, thinking_.size() - begin));
@@ -142,25 +145,32 @@ void Simulation::HandleSteps(const std::vector<ScheduledEvent>& batch) {
   // 2. Move, harvest and consume (simulation_moves.cpp).
   ShuffleStepOrder(batch);
   MoveRobots(time);
-  // 3. Poses, next steps and this step's broadcasts.
-  const bool radio = world_.spec().radio_radius > 0;
-  for (const ScheduledEvent& e : batch) {
-    const RobotId r = e.entity;
-    if (options_.pose_every != 0 && state_.robots.steps[r] % options_.pose_every == 0) {
-      EmitPose(r, time);
+  // 3. Poses (in robot id order, the batch's), then the step counts and who broadcasts (in row
+  // order), then the next steps and this step's broadcasts, pushed in robot id order: the queue
+  // takes events pushed in key order at the least cost (engine/event_queue.h).
+  if (options_.pose_every != 0) {
+    for (const ScheduledEvent& e : batch) {
+      const std::uint32_t r = RowOf(e.entity);
+      if (state_.robots.steps[r] % options_.pose_every == 0) EmitPose(r, time);
     }
-    ++state_.robots.steps[r];
-    Schedule(time + state_.robots.period[r], EventRank::kRobotStep, r);
-    broadcasting_[r] = radio && state_.robots.active[r] && state_.robots.silent_steps[r] == 0;
+  }
+  const bool radio = world_.spec().radio_radius > 0;
+  RobotTable& robots = state_.robots;
+  for (const std::uint32_t r : stepping_) {
+    ++robots.steps[r];
+    broadcasting_[r] = radio && robots.active[r] && robots.silent_steps[r] == 0;
     if (state_.gap.dropouts()) {
-      caches_.RefreshSnapshot(state_.robots.position);  // once: nobody moves in this loop
+      caches_.RefreshSnapshot(robots.position);  // once: nobody moves in this loop
       const bool offline =
-          StepRadio(world_, options_.seed, caches_.snapshot(), state_.robots, r, &state_.gap);
+          StepRadio(world_, options_.seed, caches_.snapshot(), robots, r, &state_.gap);
       broadcasting_[r] = broadcasting_[r] && !offline;
     }
     // A revived robot's silent steps count down only while it is active (energy.maturity_steps).
-    if (state_.robots.active[r] && state_.robots.silent_steps[r] > 0) --state_.robots.silent_steps[r];
-    if (broadcasting_[r]) Schedule(time, EventRank::kBroadcast, r);
+    if (robots.active[r] && robots.silent_steps[r] > 0) --robots.silent_steps[r];
+  }
+  for (const ScheduledEvent& e : batch) {
+    ScheduleRobot(time + robots.period[e.entity], EventRank::kRobotStep, e.entity);
+    if (broadcasting_[RowOf(e.entity)]) ScheduleRobot(time, EventRank::kBroadcast, e.entity);
   }
   step_order_.swap(order_);
 }
