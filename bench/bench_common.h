@@ -142,14 +142,15 @@ inline void MakeMappedFilesResident() {
   }
 }
 
-// Runs spec with seed to its end, into sink (may be null), and times it.
-inline Timed TimeRun(const ScenarioSpec& spec, std::uint64_t seed, EventSink* sink) {
+// Runs spec with seed (and the other options given) to its end, into sink (may be null), and
+// times it.
+inline Timed TimeRun(const ScenarioSpec& spec, std::uint64_t seed, EventSink* sink,
+                     RunOptions options = {}) {
   Result<World> world = World::Compile(spec);
   if (!world) {
     std::fprintf(stderr, "%s\n", world.error().c_str());
     std::exit(2);
   }
-  RunOptions options;
   options.seed = seed;
   auto sim = Simulation::Create(std::move(world.value()), options, sink);
   if (!sim) {

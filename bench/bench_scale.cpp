@@ -13,7 +13,10 @@
 // the arena's cells rather than the robots would show.
 //
 //   build/bench/bench_scale [--sizes 100,1000,10000,100000 | --sparse] [--generations G]
-//                           [--seed S] [--min-cpu SECONDS]
+//                           [--seed S] [--min-cpu SECONDS] [--sort-rows-every K]
+//
+// --sort-rows-every sets RunOptions::sort_rows_every (0: the rows stay in robot id order), to
+// measure what sorting the robots' rows by place gives; it changes no result, so not the digest.
 //
 // A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
 // to it, and its fastest run is printed (small sizes are otherwise too short to time); its
@@ -53,6 +56,7 @@ struct Options {
   std::uint32_t generations = 3;
   std::uint64_t seed = 1;
   double min_cpu = 1.0;
+  std::uint32_t sort_rows_every = RunOptions{}.sort_rows_every;
 };
 
 std::vector<Case> ConstantDensityCases(const std::vector<std::uint32_t>& sizes) {
@@ -79,7 +83,9 @@ void RunCase(const Case& c, const Options& o) {
   double hwm_kb = 0;
   int runs = 0;
   do {
-    const bench::Timed t = bench::TimeRun(spec, o.seed, nullptr);
+    RunOptions options;
+    options.sort_rows_every = o.sort_rows_every;
+    const bench::Timed t = bench::TimeRun(spec, o.seed, nullptr, options);
     // The memory is the first run's: later runs reuse a heap laid out by the runs before them.
     if (runs == 0) hwm_kb = bench::StatusKb("VmHWM");
     if (runs == 0 || t.cpu_seconds < best.cpu_seconds) best = t;
@@ -116,15 +122,18 @@ int main(int argc, char** argv) {
     else if (flag == "--generations") o.generations = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
     else if (flag == "--seed") o.seed = std::strtoull(value, nullptr, 10);
     else if (flag == "--min-cpu") o.min_cpu = std::strtod(value, nullptr);
+    else if (flag == "--sort-rows-every") o.sort_rows_every = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
     }
   }
   bench::ChooseSensingKernel();
-  std::printf("two_suns %s: %u generations, seed %llu, no sink, one core\n",
+  std::printf("two_suns %s: %u generations, seed %llu, rows sorted every %u steps from %u "
+              "robots, no sink, one core\n",
               o.sparse ? "in sparse arenas" : "at constant density", o.generations,
-              static_cast<unsigned long long>(o.seed));
+              static_cast<unsigned long long>(o.seed), o.sort_rows_every,
+              RunOptions{}.sort_rows_from);
   std::printf("  robots  arena (px)           robot-steps  us/step    us/step    max RSS   "
               "bytes/    of which  others    runs  final digest\n");
   std::printf("                                             (CPU)      (wall)     (MB)      "
