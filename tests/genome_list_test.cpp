@@ -121,11 +121,14 @@ TEST_CASE("the store reuses freed slots, the last freed first", "[genome_store]"
   CHECK(store.Weights(slots[2])[0] == 2.0);
 }
 
-TEST_CASE("renumbering the store moves each slot's weights and references along", "[genome_store]") {
+TEST_CASE("renumbering the store moves each slot's weights and references along",
+          "[genome_store]") {
   GenomeStore store;
   store.Configure(2);
   std::vector<GenomeSlot> slots;
-  for (int i = 0; i < 6; ++i) slots.push_back(store.Add(std::vector<double>{double(i), -double(i)}));
+  for (int i = 0; i < 6; ++i) {
+    slots.push_back(store.Add(std::vector<double>{double(i), -double(i)}));
+  }
   store.Retain(slots[4]);  // two references
   store.Release(slots[2]);  // free
   GenomeList list;

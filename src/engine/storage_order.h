@@ -1,7 +1,8 @@
 // StorageOrder: which robot's state each row of the per-robot columns holds. The model names a
-// robot by its RobotId, in events, random streams, the queue and the snapshot; the columns store
-// robot id_of(row) at row, so that the engine can keep robots that are near in the arena near in
-// memory too (a large swarm's neighbours are then read from the same cache lines and pages).
+// robot by its RobotId, in events, random streams, the queue and the saved state; the columns
+// store robot id_of(row) at row, so that the engine can keep robots that are near in the arena
+// near in memory too (a large swarm's neighbours are then read from the same cache lines and
+// pages).
 //
 // The order is not model state: every decision and every event is the same whatever the order
 // (tests/storage_order_test.cpp runs shuffled orders against the identity), and the state is
@@ -26,7 +27,6 @@ class StorageOrder {
   RobotId id_of(std::uint32_t row) const { return identity_ ? row : id_of_[row]; }
   std::uint32_t row_of(RobotId id) const { return identity_ ? id : row_of_[id]; }
   bool identity() const { return identity_; }
-  std::uint32_t count() const { return count_; }
   // The robots move rows: row s gets the robot at row from[s]. REQUIRES: from is a permutation
   // of [0, count). Every column must be reordered alike (RowPermutation).
   void Reorder(std::span<const std::uint32_t> from);
