@@ -6,8 +6,11 @@
 //
 // Why it stays deterministic: every call comes from an event in the queue's total order, in the
 // order the simulation handles robots (generation ends in robot id order, steps in batch order);
-// an algorithm draws only from its own per-robot streams (seed, purpose, robot) and keeps all its
-// state in ModelState, which the digest and the snapshot cover.
+// an algorithm draws only from its own per-robot streams (seed, purpose, robot id) and keeps all
+// its state in ModelState, which the digest and the snapshot cover.
+//
+// A robot is passed as its row in the per-robot columns (engine/storage_order.h), which need not
+// be its id: what the log or a stream sees takes robots.IdOf(r).
 #pragma once
 
 #include <cstdint>

@@ -88,7 +88,7 @@ void NeighbourSnapshot::RebuildDense(const std::vector<Vec2>& positions) {
     ++cell_start_[cell + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  // Stable placement in robot id order; cell_start_ is restored afterwards. One array at a
+  // Stable placement in row order; cell_start_ is restored afterwards. One array at a
   // time: the writes land anywhere in the array, and in a large swarm the arrays together are
   // larger than the core's own cache while each alone fits (the passes themselves read only
   // slot_of_ and the positions, front to back).

@@ -3,8 +3,9 @@
 //
 // Sorting by cell index (row-major) makes the cells of one grid row contiguous, so a query is a
 // few linear scans over packed x and y arrays instead of a walk through per-cell lists and
-// scattered robot records. The order within a cell is by robot id, so the snapshot, and the
-// runs a query visits, are a pure function of the positions.
+// scattered robot records. The snapshot names robots by their rows (engine/storage_order.h),
+// and the order within a cell is by row, so the snapshot, and the runs a query visits, are a
+// pure function of the positions in their rows; every query's answer is order-free.
 //
 // Two indexes find a row's run, chosen once by how many cells the arena has per robot; both
 // give the same runs in the same order, so the choice changes no result:
@@ -120,7 +121,7 @@ class NeighbourSnapshot {
   std::vector<std::uint32_t> cell_start_;  // dense: nx * ny + 1 offsets
   std::vector<std::uint32_t> cell_of_;     // dense: per robot, scratch
   std::vector<std::uint32_t> slot_key_;    // sparse: per slot, its cell's key (sorted)
-  // sparse: per slot, (cell key << 32) | robot id, in the order of the last rebuild
+  // sparse: per slot, (cell key << 32) | row, in the order of the last rebuild
   std::vector<std::uint64_t> order_;
   std::vector<double> xs_;
   std::vector<double> ys_;

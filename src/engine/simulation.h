@@ -201,7 +201,7 @@ class Simulation final : private AdaptationHost {
   // order; the robots move, harvest and consume.
   void ShuffleStepOrder(const std::vector<ScheduledEvent>& batch);
   void MoveRobots(Time time);
-  // Moves the thinking robots with nobody nearby, in id order, and flags them in moved_alone_.
+  // Moves the thinking robots with nobody nearby, in row order, and flags them in moved_alone_.
   void MoveAloneRobots();
   void MoveInOrder(const std::vector<RobotId>& order, Time time);
   // Asks the memory for what r's move reads, without changing anything.
