@@ -4,9 +4,7 @@
 // lines and pages. The robots drift, so the rows are sorted again from time to time; each sort
 // costs a pass over every column and a rebuild of the speed caches.
 #include <algorithm>
-#include <cmath>
 
-#include "common/check.h"
 #include "engine/simulation.h"
 #include "numeric/random_stream.h"
 
