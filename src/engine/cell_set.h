@@ -66,6 +66,8 @@ class CellSet {
     const std::uint64_t key = width_ == 2 ? ShortKey(x, y) : KeyOf(Cell(x, y));
     PrefetchLine(static_cast<const char*>(slots_) + Home(key) * width_);
   }
+  // Asks the memory for the whole table, for a pass over every cell (Sorted, OrderFreeHash).
+  void PrefetchTable() const { PrefetchBytes(slots_, capacity() * width_); }
   std::uint32_t size() const { return size_; }
   // Slots in the table.
   std::size_t capacity() const { return capacity_; }

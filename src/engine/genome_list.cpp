@@ -82,6 +82,17 @@ void GenomeList::RenumberSlots(std::span<const GenomeSlot> new_of) {
   for (Entry& e : entries_) e.slot = new_of[e.slot];
 }
 
+void GenomeList::PrefetchEntries() const {
+  PrefetchBytes(entries_.data(), entries_.size() * sizeof(Entry));
+}
+
+void GenomeList::PrefetchWeights() const {
+  for (const Entry& e : entries_) {
+    const std::span<const double> w = store_->Weights(e.slot);
+    PrefetchBytes(w.data(), w.size_bytes());
+  }
+}
+
 std::size_t GenomeList::bytes() const {
   return entries_.capacity() * sizeof(Entry) + table_.capacity() * sizeof(GenomeId);
 }

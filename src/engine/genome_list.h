@@ -24,6 +24,7 @@
 
 #include "common/ids.h"
 #include "engine/genome_store.h"
+#include "engine/prefetch_line.h"
 
 namespace medea {
 
@@ -63,6 +64,10 @@ class GenomeList {
   GenomeSlot slot(std::size_t i) const { return entries_[i].slot; }
   // Valid while the entry is in the list, until the store renumbers its slots.
   std::span<const double> weights(std::size_t i) const { return store_->Weights(slot(i)); }
+  // Asks the memory for the entries, then (once they have arrived: a later call) for the weights
+  // they refer to, for a pass over the whole list.
+  void PrefetchEntries() const;
+  void PrefetchWeights() const;
   // Drops every entry and its reference.
   void Clear();
   // The store renumbered its slots (GenomeStore::Renumber): new_of[old] is each slot's number now.

@@ -1,8 +1,25 @@
 #include "engine/model_state.h"
 
+#include "engine/prefetch_line.h"
 #include "engine/state_digest.h"
 
 namespace medea {
+namespace {
+
+// The digest reads each robot's state in one long chain of dependent mixes, so what it reads
+// anywhere in memory (its weights, its visited cells, the weights its list refers to) is asked
+// for a robot or two ahead, while the chain runs; the columns themselves are read front to back.
+void PrefetchRobot(const ModelState& state, std::uint32_t row) {
+  const RobotTable& robots = state.robots;
+  const std::span<const double> weights = robots.Weights(row);
+  PrefetchBytes(weights.data(), weights.size_bytes());
+  const std::span<const double> previous = robots.PreviousWeights(row);
+  PrefetchBytes(previous.data(), previous.size_bytes());
+  state.coverage.cells(row).PrefetchTable();
+  robots.lists[row].PrefetchEntries();
+}
+
+}  // namespace
 
 std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
   const RobotTable& robots = state.robots;
@@ -19,6 +36,8 @@ std::uint64_t DigestOf(const ModelState& state, bool maturity_rule) {
   const StorageOrder& order = robots.order;
   for (RobotId id = 0; id < robots.count; ++id) {
     const std::uint32_t r = order.row_of(id);
+    if (id + 2 < robots.count) PrefetchRobot(state, order.row_of(id + 2));
+    if (id + 1 < robots.count) robots.lists[order.row_of(id + 1)].PrefetchWeights();
     d.AddDouble(robots.position[r].x);
     d.AddDouble(robots.position[r].y);
     d.AddDouble(robots.heading[r]);

@@ -6,6 +6,8 @@
 // the program; an asm statement survives. Clang keeps the builtin, and other targets get it.
 #pragma once
 
+#include <cstddef>
+
 namespace medea {
 
 [[gnu::always_inline]] inline void PrefetchLine(const void* p) {
@@ -27,6 +29,14 @@ namespace medea {
 #else
   __builtin_prefetch(p, 0, 0);
 #endif
+}
+
+// Asks for every line of the bytes [p, p + size).
+inline void PrefetchBytes(const void* p, std::size_t size) {
+  constexpr std::size_t kLine = 64;
+  const char* first = static_cast<const char*>(p);
+  for (std::size_t offset = 0; offset < size; offset += kLine) PrefetchLine(first + offset);
+  if (size > 0) PrefetchLine(first + size - 1);
 }
 
 }  // namespace medea
