@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 #include "events/log_writer.h"
 #include "scenario/scenario_text.h"
 
@@ -24,9 +25,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
-    if (flag == "--generations") generations = static_cast<std::uint32_t>(std::atoi(value));
-    else if (flag == "--seed") seed = std::strtoull(value, nullptr, 10);
-    else if (flag == "--repeat") repeat = std::atoi(value);
+    if (flag == "--generations") generations = bench::U32Flag(flag, value, 1);
+    else if (flag == "--seed") seed = bench::U64Flag(flag, value);
+    else if (flag == "--repeat") repeat = bench::IntFlag(flag, value, 1, 1000000);
     else if (flag == "--log") log_path = value;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());

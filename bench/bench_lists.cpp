@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 
 using namespace medea;
 
@@ -62,8 +63,8 @@ int main(int argc, char** argv) {
     if (flag == "--robots") overrides.push_back("robots.count=" + value);
     else if (flag == "--width") overrides.push_back("world.width=" + value);
     else if (flag == "--height") overrides.push_back("world.height=" + value);
-    else if (flag == "--generations") generations = static_cast<std::uint32_t>(std::stoul(value));
-    else if (flag == "--seed") seed = std::strtoull(value.c_str(), nullptr, 10);
+    else if (flag == "--generations") generations = bench::U32Flag(flag, value, 1);
+    else if (flag == "--seed") seed = bench::U64Flag(flag, value);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.h"
 #include "events/log_reader.h"
 #include "events/log_writer.h"
 
@@ -76,10 +77,13 @@ int main(int argc, char** argv) {
   std::string path =
       (std::filesystem::temp_directory_path() / "medea_bench_log.medealog").string();
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--events") == 0) count = std::atoll(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--level") == 0) level = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--path") == 0) path = argv[i + 1];
-    else {
+    if (std::strcmp(argv[i], "--events") == 0) {
+      count = static_cast<std::int64_t>(bench::UnsignedFlag(argv[i], argv[i + 1], 1, INT64_MAX));
+    } else if (std::strcmp(argv[i], "--level") == 0) {
+      level = bench::IntFlag(argv[i], argv[i + 1], 1, 22);
+    } else if (std::strcmp(argv[i], "--path") == 0) {
+      path = argv[i + 1];
+    } else {
       std::fprintf(stderr, "usage: bench_log [--events N] [--level L] [--path FILE]\n");
       return 2;
     }

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 
 using namespace medea;
 
@@ -148,10 +149,9 @@ Options ParseOptions(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
-    const auto count = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
-    if (flag == "--robots") o.robots = count;
-    else if (flag == "--generations") o.generations = count;
-    else if (flag == "--seed") o.seed = std::strtoull(value, nullptr, 10);
+    if (flag == "--robots") o.robots = bench::U32Flag(flag, value, 1);
+    else if (flag == "--generations") o.generations = bench::U32Flag(flag, value, 1);
+    else if (flag == "--seed") o.seed = bench::U64Flag(flag, value);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       std::exit(2);

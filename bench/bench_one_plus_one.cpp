@@ -17,6 +17,7 @@
 #include <string>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 
 using namespace medea;
 
@@ -54,10 +55,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const char* value = argv[i + 1];
-    if (flag == "--robots") robots = static_cast<std::uint32_t>(std::atoi(value));
-    else if (flag == "--steps") steps = std::strtoull(value, nullptr, 10);
-    else if (flag == "--seed") seed = std::strtoull(value, nullptr, 10);
-    else if (flag == "--repeat") repeat = std::atoi(value);
+    if (flag == "--robots") robots = bench::U32Flag(flag, value, 1);
+    else if (flag == "--steps") steps = bench::U64Flag(flag, value, 1);
+    else if (flag == "--seed") seed = bench::U64Flag(flag, value);
+    else if (flag == "--repeat") repeat = bench::IntFlag(flag, value, 1, 1000000);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;

@@ -13,7 +13,7 @@
 // the arena's cells rather than the robots would show.
 //
 //   build/bench/bench_scale [--sizes 100,1000,10000,100000 | --sparse] [--generations G]
-//                           [--seed S] [--min-cpu SECONDS] [--sort-rows-every K]
+//                           [--seed S] [--min-cpu SECONDS] [--sort-rows-every K] [--rounds R]
 //
 // --sort-rows-every sets RunOptions::sort_rows_every (0: the rows stay in robot id order), to
 // measure what sorting the robots' rows by place gives; it changes no result, so not the digest.
@@ -21,28 +21,27 @@
 // A size whose run takes less than --min-cpu seconds of CPU is run again until the runs add up
 // to it, and its fastest run is printed (small sizes are otherwise too short to time); its
 // memory is that of its first run, the one a process that runs it once would see.
+//
+// --rounds runs every size R times, one size after the other in each round, and ends with each
+// size's median CPU time per robot-step over the rounds and its ratio to the first size's (the
+// scale target is about that ratio). A shared machine's speed drifts by more than the ratio's
+// margin within minutes: sizes measured in alternation see the same drift, one after the other
+// they do not.
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 
 using namespace medea;
 
 namespace {
-
-std::vector<std::uint32_t> ParseSizes(const std::string& text) {
-  std::vector<std::uint32_t> sizes;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) sizes.push_back(static_cast<std::uint32_t>(std::stoul(item)));
-  return sizes;
-}
 
 // One run's robots and arena (px).
 struct Case {
@@ -57,6 +56,7 @@ struct Options {
   std::uint64_t seed = 1;
   double min_cpu = 1.0;
   std::uint32_t sort_rows_every = RunOptions{}.sort_rows_every;
+  std::uint32_t rounds = 1;
 };
 
 std::vector<Case> ConstantDensityCases(const std::vector<std::uint32_t>& sizes) {
@@ -72,8 +72,9 @@ std::vector<Case> SparseCases() {
   return {{4, 1e6, 1e6}, {100, 1e5, 1e5}, {1000, 1e6, 1e6}, {10000, 1e6, 1e6}};
 }
 
-// Runs one case and prints its row; called in a child process.
-void RunCase(const Case& c, const Options& o) {
+// Runs one case and prints its row; called in a child process. Returns the CPU microseconds
+// per robot-step of its fastest run.
+double RunCase(const Case& c, const Options& o) {
   const std::uint32_t robots = c.robots;
   const ScenarioSpec spec = bench::TwoSunsIn(robots, c.width, c.height, o.generations);
   bench::MakeMappedFilesResident();
@@ -100,11 +101,10 @@ void RunCase(const Case& c, const Options& o) {
               1e6 * best.cpu_seconds / best.robot_steps, 1e6 * best.seconds / best.robot_steps,
               hwm_kb / 1024, per_robot, store_per_robot, per_robot - store_per_robot, runs,
               static_cast<unsigned long long>(best.digest));
+  return 1e6 * best.cpu_seconds / best.robot_steps;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+Options ParseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
@@ -114,20 +114,75 @@ int main(int argc, char** argv) {
       continue;
     }
     if (i + 1 == argc) {
-      std::fprintf(stderr, "%s needs a value\n", flag.c_str());
-      return 2;
+      std::fprintf(stderr, "bench_scale: %s needs a value\n", flag.c_str());
+      std::exit(2);
     }
-    const char* value = argv[i + 1];
-    if (flag == "--sizes") o.sizes = ParseSizes(value);
-    else if (flag == "--generations") o.generations = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
-    else if (flag == "--seed") o.seed = std::strtoull(value, nullptr, 10);
-    else if (flag == "--min-cpu") o.min_cpu = std::strtod(value, nullptr);
-    else if (flag == "--sort-rows-every") o.sort_rows_every = static_cast<std::uint32_t>(std::strtoul(value, nullptr, 10));
+    const std::string value = argv[i + 1];
+    if (flag == "--sizes") o.sizes = bench::UnsignedListFlag(flag, value, 1, 1000000);
+    else if (flag == "--generations") o.generations = bench::U32Flag(flag, value, 1);
+    else if (flag == "--seed") o.seed = bench::U64Flag(flag, value);
+    else if (flag == "--min-cpu") o.min_cpu = bench::DoubleFlag(flag, value, 0);
+    else if (flag == "--sort-rows-every") o.sort_rows_every = bench::U32Flag(flag, value);
+    else if (flag == "--rounds") o.rounds = bench::U32Flag(flag, value, 1);
     else {
-      std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
-      return 2;
+      std::fprintf(stderr, "bench_scale: unknown flag %s\n", flag.c_str());
+      std::exit(2);
     }
   }
+  return o;
+}
+
+// Runs the case in a child process, whose peak memory is then its own; its CPU microseconds per
+// robot-step come back through a pipe. Exits if the child fails.
+double RunInChild(const Case& c, const Options& o) {
+  int fds[2];
+  if (pipe(fds) != 0) {
+    std::perror("bench_scale: pipe");
+    std::exit(1);
+  }
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    const double us = RunCase(c, o);
+    std::fflush(stdout);
+    const bool sent = write(fds[1], &us, sizeof us) == static_cast<ssize_t>(sizeof us);
+    _exit(sent ? 0 : 1);
+  }
+  close(fds[1]);
+  double us = 0;
+  const bool received =
+      child > 0 && read(fds[0], &us, sizeof us) == static_cast<ssize_t>(sizeof us);
+  close(fds[0]);
+  int status = 0;
+  if (!received || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "bench_scale: the run of %u robots failed\n", c.robots);
+    std::exit(1);
+  }
+  return us;
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+// Each size's median over the rounds, and its ratio to the first size's.
+void PrintSummary(const std::vector<Case>& cases, const std::vector<std::vector<double>>& us) {
+  std::printf("median over %zu round(s), CPU us per robot-step, and the ratio to %u robots\n",
+              us[0].size(), cases[0].robots);
+  const double first = Median(us[0]);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const double median = Median(us[i]);
+    std::printf("%8u  %9.3f  %6.2f\n", cases[i].robots, median, median / first);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = ParseOptions(argc, argv);
   bench::ChooseSensingKernel();
   std::printf("two_suns %s: %u generations, seed %llu, rows sorted every %u steps from %u "
               "robots, no sink, one core\n",
@@ -139,19 +194,11 @@ int main(int argc, char** argv) {
   std::printf("                                             (CPU)      (wall)     (MB)      "
               "robot     store\n");
   std::fflush(stdout);
-  for (const Case& c : o.sparse ? SparseCases() : ConstantDensityCases(o.sizes)) {
-    const pid_t child = fork();
-    if (child == 0) {
-      RunCase(c, o);
-      std::fflush(stdout);
-      _exit(0);
-    }
-    int status = 0;
-    if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0) {
-      std::fprintf(stderr, "the run of %u robots failed\n", c.robots);
-      return 1;
-    }
+  const std::vector<Case> cases = o.sparse ? SparseCases() : ConstantDensityCases(o.sizes);
+  std::vector<std::vector<double>> us(cases.size());
+  for (std::uint32_t round = 0; round < o.rounds; ++round) {
+    for (std::size_t i = 0; i < cases.size(); ++i) us[i].push_back(RunInChild(cases[i], o));
   }
+  PrintSummary(cases, us);
   return 0;
 }

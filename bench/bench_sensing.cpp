@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 #include "engine/sensors.h"
 
 using namespace medea;
@@ -21,8 +22,8 @@ int main(int argc, char** argv) {
   int repeat = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--warm") warm = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (flag == "--repeat") repeat = std::atoi(argv[i + 1]);
+    if (flag == "--warm") warm = bench::U64Flag(flag, argv[i + 1]);
+    else if (flag == "--repeat") repeat = bench::IntFlag(flag, argv[i + 1], 1, 1000000);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 #include "runs/run_to_directory.h"
 
 using namespace medea;
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   bench::ChooseSensingKernel();
   std::uint32_t generations = 150;
   if (argc == 3 && std::string(argv[1]) == "--generations") {
-    generations = static_cast<std::uint32_t>(std::atoi(argv[2]));
+    generations = bench::U32Flag(argv[1], argv[2], 1);
   }
   const std::string g = "run.generations=" + std::to_string(generations);
   Measure("two_suns", bench::LoadShippedScenario("two_suns", {g}));

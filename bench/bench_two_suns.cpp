@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bench/bench_common.h"
+#include "bench/bench_flags.h"
 
 using namespace medea;
 
@@ -39,10 +40,10 @@ int main(int argc, char** argv) {
     if (flag == "--scenario") scenario = value;
     else if (flag == "--robots") overrides.push_back(std::string("robots.count=") + value);
     else if (flag == "--radius") overrides.push_back(std::string("medea.radio_radius=") + value);
-    else if (flag == "--steps") steps = std::strtoull(value, nullptr, 10);
-    else if (flag == "--seed") seed = std::strtoull(value, nullptr, 10);
-    else if (flag == "--repeat") repeat = std::atoi(value);
-    else if (flag == "--seeds") seeds = std::atoi(value);
+    else if (flag == "--steps") steps = bench::U64Flag(flag, value, 1);
+    else if (flag == "--seed") seed = bench::U64Flag(flag, value);
+    else if (flag == "--repeat") repeat = bench::IntFlag(flag, value, 1, 1000000);
+    else if (flag == "--seeds") seeds = bench::IntFlag(flag, value, 1, 1000000);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;

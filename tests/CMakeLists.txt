@@ -124,3 +124,10 @@ medea_test(analysis_tests
 # The engine's prefetches reach the program (tests/build_checks/prefetch_instructions.sh says why).
 add_test(NAME prefetch_instructions
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_checks/prefetch_instructions.sh $<TARGET_FILE:medea>)
+
+# The benchmark programs' flags and bench_scale's rounds (tests/bench/bench_programs_test.sh).
+if(TARGET bench_scale)
+  add_test(NAME bench_programs
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_programs_test.sh
+            $<TARGET_FILE_DIR:bench_scale>)
+endif()
