@@ -3,10 +3,13 @@
 
 A shared virtual machine's speed can drift by two times within minutes, more than most changes
 at scale are worth, so two builds' CPU times are then hard to compare. The reference functions
-compute on data already in the core's cache (the controller's activations and layer sums, the
-random draws, the vector maths), so their time follows the machine's speed of the moment; each
-function's time divided by theirs is what a change to the memory traffic moves.
-docs/performance.md says where this was used. Needs `perf` (Debian's linux-perf package).
+compute on data already in the core's cache (the controller's activations, the random draws,
+the vector maths), so their time follows the machine's speed of the moment; each function's
+time divided by theirs is what a change to the memory traffic moves. (The controller's layer
+sums are not among them: they read the robots' weights, which at 100,000 robots come from
+memory.) This compares builds at one size; a size against another is compared in raw CPU time,
+alternated (`bench_scale --rounds`), since even these functions run a little slower in a large
+swarm. docs/performance.md says where this was used. Needs `perf` (Debian's linux-perf package).
 
   perf record -e cpu-clock -o a1.data build-a/bench/bench_scale --sizes 100000 --generations 1 --min-cpu 0
   perf record -e cpu-clock -o b1.data build-b/bench/bench_scale --sizes 100000 --generations 1 --min-cpu 0
@@ -21,7 +24,7 @@ import signal
 import subprocess
 import sys
 
-REFERENCE = ['TanhArray', 'LayerSums', 'NextBits', 'RandomStream::Normal', 'SinCos', 'Atan2',
+REFERENCE = ['TanhArray', 'NextBits', 'RandomStream::Normal', 'SinCos', 'Atan2',
              'WrapAngle']
 # '  12.34%  [.] name', then perf's IPC columns after two or more spaces (a name has single
 # spaces at most: '(anonymous namespace)').
