@@ -31,12 +31,25 @@ namespace medea {
 #endif
 }
 
-// Asks for every line of the bytes [p, p + size).
+inline constexpr std::size_t kCacheLineBytes = 64;
+
+// Asks for every line of the bytes [p, p + size), with PrefetchLine or, for bytes read once,
+// PrefetchLineUsedOnce. (The last byte is asked for on its own: [p, p + size) can end in a line
+// that no step of kCacheLineBytes from p reaches.)
 inline void PrefetchBytes(const void* p, std::size_t size) {
-  constexpr std::size_t kLine = 64;
   const char* first = static_cast<const char*>(p);
-  for (std::size_t offset = 0; offset < size; offset += kLine) PrefetchLine(first + offset);
+  for (std::size_t offset = 0; offset < size; offset += kCacheLineBytes) {
+    PrefetchLine(first + offset);
+  }
   if (size > 0) PrefetchLine(first + size - 1);
+}
+
+inline void PrefetchBytesUsedOnce(const void* p, std::size_t size) {
+  const char* first = static_cast<const char*>(p);
+  for (std::size_t offset = 0; offset < size; offset += kCacheLineBytes) {
+    PrefetchLineUsedOnce(first + offset);
+  }
+  if (size > 0) PrefetchLineUsedOnce(first + size - 1);
 }
 
 }  // namespace medea

@@ -17,17 +17,13 @@ namespace medea {
 namespace {
 
 constexpr int kRotationOutput = 1;
-constexpr std::ptrdiff_t kCacheLine = 64;
 
 // Asks the memory for every cache line of a robot's weights. A large swarm's weights are not in
 // the cache, and they are most of what a step reads of a robot: asked for while the block's
 // inputs are computed, they arrive before its layer sums read them. They are read once a step,
 // so they are asked for as lines used once (see PrefetchLineUsedOnce).
 void PrefetchWeights(std::span<const double> weights) {
-  const char* first = reinterpret_cast<const char*>(weights.data());
-  const char* last = reinterpret_cast<const char*>(weights.data() + weights.size()) - 1;
-  for (const char* p = first; p < last; p += kCacheLine) PrefetchLineUsedOnce(p);
-  PrefetchLineUsedOnce(last);
+  PrefetchBytesUsedOnce(weights.data(), weights.size_bytes());
 }
 
 }  // namespace
