@@ -68,8 +68,9 @@ struct RobotTable {
   std::vector<double> harvested;
   std::vector<double> consumed;
 
-  // Clock. These three are indexed by robot id, not by row: they are read where the id is at hand
-  // (the queue's events, in id order), so they need no reordering.
+  // Clock. period, sequence and epoch are indexed by robot id, not by row: they are read where
+  // the id is at hand (the queue's events, in id order), so they need no reordering. steps is
+  // indexed by row, as the columns above.
   std::vector<Time> period;            // time units per control step
   std::vector<std::uint64_t> steps;    // control steps taken since time 0
   std::vector<std::uint32_t> sequence; // per-entity event sequence counter
