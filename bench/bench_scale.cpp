@@ -23,10 +23,10 @@
 // memory is that of its first run, the one a process that runs it once would see.
 //
 // --rounds runs every size R times, one size after the other in each round, and ends with each
-// size's median CPU time per robot-step over the rounds and its ratio to the first size's (the
-// scale target is about that ratio). A shared machine's speed drifts by more than the ratio's
-// margin within minutes: sizes measured in alternation see the same drift, one after the other
-// they do not.
+// size's median CPU time per robot-step over the rounds, its ratio to the first size's (the
+// scale target is about that ratio), and its fastest and slowest rounds. A shared machine's
+// speed drifts by more than the ratio's margin within minutes: sizes measured in alternation see
+// the same drift, one after the other they do not.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -168,14 +168,18 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
 }
 
-// Each size's median over the rounds, and its ratio to the first size's.
+// Each size's median over the rounds and its ratio to the first size's, then the size's fastest
+// and slowest round: how far the machine's drift reached while the medians were taken.
 void PrintSummary(const std::vector<Case>& cases, const std::vector<std::vector<double>>& us) {
-  std::printf("median over %zu round(s), CPU us per robot-step, and the ratio to %u robots\n",
+  std::printf("median over %zu round(s), CPU us per robot-step, the ratio to %u robots, and "
+              "the fastest and slowest rounds\n",
               us[0].size(), cases[0].robots);
   const double first = Median(us[0]);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const double median = Median(us[i]);
-    std::printf("%8u  %9.3f  %6.2f\n", cases[i].robots, median, median / first);
+    const auto [fastest, slowest] = std::minmax_element(us[i].begin(), us[i].end());
+    std::printf("%8u  %9.3f  %6.2f  %9.3f  %9.3f\n", cases[i].robots, median, median / first,
+                *fastest, *slowest);
   }
 }
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The benchmark programs as a user runs them: a flag value that is not a number in its range is
 # refused with exit status 2 and a message naming the flag (it used to run as 0, or abort), and
-# bench_scale --rounds ends with each size's median over the rounds and its ratio to the first
-# size, figures checked here against the rows it printed.
+# bench_scale --rounds ends with each size's median over the rounds, its ratio to the first size
+# and its fastest and slowest rounds, figures checked here against the rows it printed.
 #   tests/bench/bench_programs_test.sh BENCH_DIR
 set -u
 dir=$1
@@ -46,10 +46,16 @@ summary=$(sed -n '/^median over 3 round(s)/,$p' <<<"$out")
 [[ -n $summary ]] || fail "no summary after the rounds"
 median_100=$(awk '{print $2}' <<<"$rows_100")
 median_200=$(awk '{print $2}' <<<"$rows_200")
-grep -Eq "^ +100 +$median_100 +1\.00$" <<<"$summary" || fail "100: '$summary'"
+fastest_100=$(awk '{print $1}' <<<"$rows_100")
+slowest_100=$(awk '{print $3}' <<<"$rows_100")
+grep -Eq "^ +100 +$median_100 +1\.00 +$fastest_100 +$slowest_100$" <<<"$summary" ||
+  fail "100: '$summary'"
 # The summary divides the unrounded medians: its ratio may differ from the printed ones' in the
 # last digit.
-ratio_200=$(awk '$1 == 200 && $2 == "'"$median_200"'" {print $3}' <<<"$summary")
+fastest_200=$(awk '{print $1}' <<<"$rows_200")
+slowest_200=$(awk '{print $3}' <<<"$rows_200")
+ratio_200=$(awk '$1 == 200 && $2 == "'"$median_200"'" && $4 == "'"$fastest_200"'" &&
+  $5 == "'"$slowest_200"'" {print $3}' <<<"$summary")
 awk -v a="$median_100" -v b="$median_200" -v r="${ratio_200:-0}" \
   'BEGIN {d = r - b / a; exit !(d < 0.011 && d > -0.011)}' ||
   fail "200: median $median_200 against $median_100, ratio '$ratio_200': '$summary'"
