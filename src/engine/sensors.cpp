@@ -181,89 +181,88 @@ void SenseProximityWithKernel(SensingKernel kernel, const World& world, const Ro
 
 namespace {
 
-void Sense(CastFunction cast, const World& world, const RobotTable& robots,
-           const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
-           std::vector<RobotId>* within, NearbyRobots* nearby) {
-  const double range = world.spec().sensor_range;
-  const double radius = world.robot_radius();
-  const Vec2 p = robots.position[self];
-  const double s = robots.heading_sin[self], c = robots.heading_cos[self];
-
-  // The rays, two at a time: 16-byte vectors are native on every x86-64 and ARM64 CPU (wider
-  // generic vectors went through the stack on SSE2), with element-wise IEEE operations, the
-  // scalar ones per ray.
-  neighbour_rays::RaySet rays;
-  F64x2 best_v[kProximityRays / 2];
+// A robot's eight rays, from where it stands (p) and faces (c, s): their directions and their
+// origins on its rim, two at a time (16-byte vectors are native on every x86-64 and ARM64 CPU,
+// and wider generic vectors went through the stack on SSE2), with element-wise IEEE operations,
+// the scalar ones per ray. Each ray's nearest hit starts at the sensor range.
+void AimRays(Vec2 p, double c, double s, double radius, double range,
+             neighbour_rays::RaySet* rays, F64x2* best) {
   for (int pair = 0; pair < kProximityRays / 2; ++pair) {
     F64x2 rc, rs;
     std::memcpy(&rc, kRayCos + 2 * pair, sizeof rc);
     std::memcpy(&rs, kRaySin + 2 * pair, sizeof rs);
     const F64x2 dx = c * rc - s * rs, dy = s * rc + c * rs;
     const F64x2 ox = p.x + radius * dx, oy = p.y + radius * dy;
-    std::memcpy(rays.dx + 2 * pair, &dx, sizeof dx);
-    std::memcpy(rays.dy + 2 * pair, &dy, sizeof dy);
-    std::memcpy(rays.ox + 2 * pair, &ox, sizeof ox);
-    std::memcpy(rays.oy + 2 * pair, &oy, sizeof oy);
-    best_v[pair] = F64x2{range, range};
+    std::memcpy(rays->dx + 2 * pair, &dx, sizeof dx);
+    std::memcpy(rays->dy + 2 * pair, &dy, sizeof dy);
+    std::memcpy(rays->ox + 2 * pair, &ox, sizeof ox);
+    std::memcpy(rays->oy + 2 * pair, &oy, sizeof oy);
+    best[pair] = F64x2{range, range};
   }
+}
 
-  // Walls. The ray starts inside the arena (or on its border), so it leaves the rectangle
-  // through the nearest of the four border lines it crosses going forward: a division per axis,
-  // no segment test, and only for an axis whose walls are within reach (otherwise every such
-  // quotient is at least the gap, beyond the range, and would not be kept).
+// Walls. The ray starts inside the arena (or on its border), so it leaves the rectangle through
+// the nearest of the four border lines it crosses going forward: a division per axis, no segment
+// test, and only for an axis whose walls are within reach (otherwise every such quotient is at
+// least the gap, beyond the range, and would not be kept).
+void SenseWalls(const World& world, Vec2 p, double reach, const neighbour_rays::RaySet& rays,
+                F64x2* best) {
   const double w = world.width(), h = world.height();
-  const double wall_reach = radius + range;
-  const bool near_x = p.x <= wall_reach || p.x >= w - wall_reach;
-  const bool near_y = p.y <= wall_reach || p.y >= h - wall_reach;
-  if (near_x || near_y) {
-    // The border line ahead along an axis is at `gap`, and the ray advances |d| per unit along
-    // it, so it is hit at gap / |d|, kept when it is a hit (>= 0) nearer than the ray's best:
-    // without branches, since the rays' signs change from robot to robot. (-a / b and a / -b
-    // are the same IEEE quotient, so the bits are those of dividing by the signed component;
-    // d = 0 gives inf or NaN, which are never kept.) Per ray, x before y, as one by one.
-    for (int pair = 0; pair < kProximityRays / 2; ++pair) {
-      F64x2 ox, oy, dx, dy;
-      std::memcpy(&ox, rays.ox + 2 * pair, sizeof ox);
-      std::memcpy(&oy, rays.oy + 2 * pair, sizeof oy);
-      std::memcpy(&dx, rays.dx + 2 * pair, sizeof dx);
-      std::memcpy(&dy, rays.dy + 2 * pair, sizeof dy);
-      F64x2& b = best_v[pair];
-      if (near_x) {
-        const F64x2 t = Select(dx < 0.0, ox, w - ox) / Abs(dx);
-        b = Select((t >= 0.0) & (t < b), t, b);
-      }
-      if (near_y) {
-        const F64x2 t = Select(dy < 0.0, oy, h - oy) / Abs(dy);
-        b = Select((t >= 0.0) & (t < b), t, b);
-      }
+  const bool near_x = p.x <= reach || p.x >= w - reach;
+  const bool near_y = p.y <= reach || p.y >= h - reach;
+  if (!near_x && !near_y) return;
+  // The border line ahead along an axis is at `gap`, and the ray advances |d| per unit along it,
+  // so it is hit at gap / |d|, kept when it is a hit (>= 0) nearer than the ray's best: without
+  // branches, since the rays' signs change from robot to robot. (-a / b and a / -b are the same
+  // IEEE quotient, so the bits are those of dividing by the signed component; d = 0 gives inf or
+  // NaN, which are never kept.) Per ray, x before y, as one by one.
+  for (int pair = 0; pair < kProximityRays / 2; ++pair) {
+    F64x2 ox, oy, dx, dy;
+    std::memcpy(&ox, rays.ox + 2 * pair, sizeof ox);
+    std::memcpy(&oy, rays.oy + 2 * pair, sizeof oy);
+    std::memcpy(&dx, rays.dx + 2 * pair, sizeof dx);
+    std::memcpy(&dy, rays.dy + 2 * pair, sizeof dy);
+    F64x2& b = best[pair];
+    if (near_x) {
+      const F64x2 t = Select(dx < 0.0, ox, w - ox) / Abs(dx);
+      b = Select((t >= 0.0) & (t < b), t, b);
+    }
+    if (near_y) {
+      const F64x2 t = Select(dy < 0.0, oy, h - oy) / Abs(dy);
+      b = Select((t >= 0.0) & (t < b), t, b);
     }
   }
-  alignas(32) double best[kProximityRays];
-  std::memcpy(best, best_v, sizeof best);
-  // Keeps t when it is a hit (>= 0) nearer than the ray's best, by bits, not a branch.
-  auto consider = [&best](int k, double t) {
-    best[k] = SelectBits((t >= 0) & (t < best[k]), t, best[k]);
-  };
+}
 
-  // Obstacles (an open arena has none: no grid lookup).
+// Obstacles (an open arena has none: no grid lookup). A hit is kept when it is one (>= 0) nearer
+// than the ray's best, by bits, not a branch.
+void SenseObstacles(const World& world, Vec2 p, const neighbour_rays::RaySet& rays,
+                    double* best) {
   const auto& obstacles = world.obstacles();
-  if (!obstacles.empty()) {
-    for (std::uint32_t i : world.ObstaclesInSensorReach(p)) {
-      const Capsule& cap = obstacles[i];
-      // The grid cell's list is for any point of the cell; most of its capsules are out of this
-      // robot's reach (edge + range), which one distance test settles for all eight rays.
-      const double limit = radius + range + cap.half_width;
-      if (PointSegmentDistanceSquared(p, cap.a, cap.b) > limit * limit) continue;
-      for (int k = 0; k < kProximityRays; ++k) {
-        consider(k, RayVsCapsule(rays.Origin(k), rays.Direction(k), best[k], cap.a, cap.b,
-                                 cap.half_width));
-      }
+  if (obstacles.empty()) return;
+  const double radius = world.robot_radius(), range = world.spec().sensor_range;
+  for (std::uint32_t i : world.ObstaclesInSensorReach(p)) {
+    const Capsule& cap = obstacles[i];
+    // The grid cell's list is for any point of the cell; most of its capsules are out of this
+    // robot's reach (edge + range), which one distance test settles for all eight rays.
+    const double limit = radius + range + cap.half_width;
+    if (PointSegmentDistanceSquared(p, cap.a, cap.b) > limit * limit) continue;
+    for (int k = 0; k < kProximityRays; ++k) {
+      const double t = RayVsCapsule(rays.Origin(k), rays.Direction(k), best[k], cap.a, cap.b,
+                                    cap.half_width);
+      best[k] = SelectBits((t >= 0) & (t < best[k]), t, best[k]);
     }
   }
+}
 
-  // Robots whose disc a ray can reach (neighbour_rays.h), and the radio neighbours with them:
-  // the radio circle lies inside the reach circle.
-  const double reach = range + 2 * radius;
+// Robots whose disc a ray can reach (neighbour_rays.h), and the radio neighbours with them (the
+// radio circle lies inside the reach circle), and the nearby list.
+void SenseRobots(CastFunction cast, const World& world, const NeighbourSnapshot& snapshot,
+                 RobotId self, Vec2 p, double c, double s, const neighbour_rays::RaySet& rays,
+                 double* best, double radio_radius, std::vector<RobotId>* within,
+                 NearbyRobots* nearby) {
+  const double radius = world.robot_radius();
+  const double reach = world.spec().sensor_range + 2 * radius;
   const float margin = static_cast<float>(0.05 + 1e-5 * std::max(world.width(), world.height()));
   neighbour_rays::Query query;
   query.rays = &rays;
@@ -302,8 +301,11 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
     runs[run_count++] = {begin, end};
   });
   if (run_count != 0) cast(query, runs, run_count);
-  // Scaled to [0, 1]. When the range is a power of two (64 by default), 1 / range is exact and
-  // multiplying by it is the same correctly rounded result as dividing, without eight divisions.
+}
+
+// Scaled to [0, 1]. When the range is a power of two (64 by default), 1 / range is exact and
+// multiplying by it is the same correctly rounded result as dividing, without eight divisions.
+void ScaleReadings(const double* best, double range, double* out) {
   const bool range_is_power_of_two =
       (std::bit_cast<std::uint64_t>(range) & ((std::uint64_t{1} << 52) - 1)) == 0 && range >= 1 &&
       range <= 0x1p1000;
@@ -313,6 +315,24 @@ void Sense(CastFunction cast, const World& world, const RobotTable& robots,
   } else {
     for (int k = 0; k < kProximityRays; ++k) out[k] = best[k] / range;
   }
+}
+
+void Sense(CastFunction cast, const World& world, const RobotTable& robots,
+           const NeighbourSnapshot& snapshot, RobotId self, double* out, double radio_radius,
+           std::vector<RobotId>* within, NearbyRobots* nearby) {
+  const double range = world.spec().sensor_range;
+  const double radius = world.robot_radius();
+  const Vec2 p = robots.position[self];
+  const double s = robots.heading_sin[self], c = robots.heading_cos[self];
+  neighbour_rays::RaySet rays;
+  F64x2 best_v[kProximityRays / 2];
+  AimRays(p, c, s, radius, range, &rays, best_v);
+  SenseWalls(world, p, radius + range, rays, best_v);
+  alignas(32) double best[kProximityRays];
+  std::memcpy(best, best_v, sizeof best);
+  SenseObstacles(world, p, rays, best);
+  SenseRobots(cast, world, snapshot, self, p, c, s, rays, best, radio_radius, within, nearby);
+  ScaleReadings(best, range, out);
 }
 
 }  // namespace
