@@ -11,6 +11,7 @@ target_link_libraries(medea_replay PUBLIC medea_event_vocabulary fmt::fmt)
 add_library(medea_replayer STATIC
   divergence.cpp
   diff.cpp
+  diff_report.cpp
   dump.cpp
   rerun.cpp
   verify.cpp
