@@ -56,12 +56,17 @@ std::string OutcomeSentence(const RunSummary& summary) {
 }
 
 void PrintSummary(const RunSummary& summary, std::ostream& out) {
-  const double robot_steps = static_cast<double>(summary.end_time) / kStep * summary.robot_count;
+  // The robot-steps this process simulated: a branch or a resumed run starts past step 0.
+  const auto steps = static_cast<std::uint64_t>((summary.end_time - summary.start_time) / kStep);
+  const std::uint64_t robot_steps = steps * summary.robot_count;
+  const std::string from =
+      summary.start_time > 0 ? fmt::format(" from step {}", summary.start_time / kStep) : "";
   fmt::print(out,
-             "done: {} generations of {} robots, seed {}: {:.3g} robot-steps in {:.2f} s "
+             "done: {} generations of {} robots, seed {}: {} robot-steps{} in {:.2f} s "
              "({:.3g} robot-steps/s); {} carry a genome at the end\n",
-             summary.generations, summary.robot_count, summary.seed, robot_steps, summary.seconds,
-             robot_steps / summary.seconds, summary.robots_with_genome_at_end);
+             summary.generations, summary.robot_count, summary.seed, robot_steps, from,
+             summary.seconds, static_cast<double>(robot_steps) / summary.seconds,
+             summary.robots_with_genome_at_end);
   fmt::print(out, "outcome: {}\n", OutcomeSentence(summary));
   if (!summary.log_path.empty()) {
     fmt::print(out, "wrote {}, {}, {} and {} ({} events, {} bytes)\n", summary.indicators_path,

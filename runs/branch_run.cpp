@@ -153,6 +153,7 @@ RunResult BranchToDirectory(const BranchSpec& branch, const RunDirectoryOptions&
   RunSummary summary = SummaryWithPaths(options);
   summary.robot_count = spec->robot_count;
   summary.seed = parent.seed;
+  summary.start_time = at;
   Result<OpenOutputs> outputs =
       OpenBranchFiles(BranchHeader(*spec, parent, *parent_hash, point->contents), summary);
   if (!outputs.ok()) return WriteFailed(outputs.error());

@@ -132,6 +132,7 @@ RunResult ResumeInDirectory(const RunDirectoryOptions& options, std::string* not
   RunSummary summary = SummaryWithPaths(options);
   summary.robot_count = spec->robot_count;
   summary.seed = index->header.seed;
+  summary.start_time = snapshot.time;
   OpenOutputs outputs;
   outputs.indicators.open(summary.indicators_path, std::ios::binary | std::ios::trunc);
   if (!outputs.indicators) return WriteFailed("cannot write " + summary.indicators_path);

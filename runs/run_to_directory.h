@@ -46,6 +46,7 @@ struct RunSummary {
   std::uint32_t generations = 0;       // rows written to indicators.csv
   std::uint32_t robot_count = 0;
   std::uint64_t seed = 0;
+  Time start_time = 0;  // where this process took the run up: a branch point, a snapshot, or 0
   Time end_time = 0;
   // Robots carrying a genome after the last selections (those that would run a next generation);
   // not the last indicators row's active_robots, the robots that lived through the last

@@ -31,8 +31,9 @@ names=(synchronous asynchronous commons two_suns_real)
 for name in "${names[@]}"; do
   read -r -a args <<< "${scenario_args[$name]}"
   start=$(date +%s%N)
-  "$medea" run "${args[@]}" -q --seed 5 --out "$tmp/$name-whole" > /dev/null
+  "$medea" run "${args[@]}" -q --seed 5 --out "$tmp/$name-whole" > "$tmp/$name-whole.out"
   whole_ms=$((($(date +%s%N) - start) / 1000000 + 1))
+  whole_robot_steps=$(sed -n 's/^done: .*: \([0-9]*\) robot-steps in .*/\1/p' "$tmp/$name-whole.out")
   bad=0
   for signal in KILL TERM; do
     for i in $(seq "$kills"); do
@@ -56,10 +57,15 @@ for name in "${names[@]}"; do
           # without a word: only the first is allowed, and leaves no log.
           bad=$((bad + 1)); echo "  $name $signal $i: exit $code without the resume line" >&2
         fi
-        "$medea" run --resume "$dir" -q > /dev/null 2> "$dir.resume.err"
+        "$medea" run --resume "$dir" -q > "$dir.resume.out" 2> "$dir.resume.err"
         rcode=$?
         if [ "$rcode" -eq 0 ]; then
           resumed=$((resumed + 1))
+          # The summary counts the robot-steps simulated since the snapshot, no more.
+          read -r robots steps from < <(sed -n 's/^done: .* of \([0-9]*\) robots, .*: \([0-9]*\) robot-steps from step \([0-9]*\) in .*/\1 \2 \3/p' "$dir.resume.out")
+          if [ -z "$from" ] || [ $((steps + from * robots)) -ne "$whole_robot_steps" ]; then
+            bad=$((bad + 1)); echo "  $name $signal $i: resumed summary: $(head -1 "$dir.resume.out") (the whole run: $whole_robot_steps robot-steps)" >&2
+          fi
         elif [ "$rcode" -eq 2 ] && grep -qE "has no snapshot to resume from|does not exist" "$dir.resume.err"; then
           continue  # killed before the first snapshot: there is nothing to resume
         else
@@ -118,6 +124,8 @@ run run scenarios/two_suns.toml --generations 16 --set run.snapshot_every=4 --se
 check "the parent run exits 0" code_is 0
 run run --from "$tmp/parent/run.mlog" --at 9 --out "$tmp/same" -q
 check "a branch without --set exits 0" code_is 0
+check "a branch counts the robot-steps it simulated, from its branch point" \
+  stdout_has "128000 robot-steps from step 3200 in"
 check "a branch without --set has the parent's indicators" cmp -s "$tmp/parent/indicators.csv" "$tmp/same/indicators.csv"
 check "a branch without --set has the parent's outcome" cmp -s "$tmp/parent/outcome.csv" "$tmp/same/outcome.csv"
 run diff "$tmp/parent/run.mlog" "$tmp/same/run.mlog"

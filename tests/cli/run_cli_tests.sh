@@ -43,6 +43,7 @@ check "medea sweep status of a directory that is not a sweep's exits 2" code_is 
 
 run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --out "$tmp/ok" --quiet
 check "a short run exits 0" code_is 0
+check "a short run counts its robot-steps: 3 x 400 steps x 20 robots" stdout_has ": 24000 robot-steps in"
 run run scenarios/two_suns.toml --generations 2 --set robots.count=10 --out "$tmp/header"
 check "the lines per generation start with a header naming their columns" \
   test "$(head -1 "$tmp/stdout" | cut -d';' -f1)" = "gen: generation"
