@@ -225,6 +225,28 @@ Result<Ok> FindClusters(const LivingGenomes& living, const ViewEventRecorder& ev
   return Ok{};
 }
 
+// A branch's log starts at its branch point, and its robots carry genomes born in the parent:
+// it has no steps before that point, and no births to colour by lineage, sigma or cluster.
+Result<Ok> CheckBranchFrame(const LogHeader& header, const FrameOptions& options) {
+  if (!header.is_branch()) return Ok{};
+  const std::int64_t first_step = header.branch_time / kStep;
+  const std::string branch = fmt::format("{} is a branch of another log (parent 0x{:016x}) from "
+                                         "step {} (generation {})", options.log_path,
+                                         header.parent_log_hash, first_step,
+                                         header.branch_generation);
+  if (options.at_step >= 0 && options.at_step < first_step) {
+    return Error{fmt::format("{}: --at {} comes before it; draw that step from the parent log",
+                             branch, options.at_step)};
+  }
+  const FrameColour c = options.colour;
+  if (c == FrameColour::kLineage || c == FrameColour::kSigma || c == FrameColour::kCluster) {
+    return Error{fmt::format("{}, and its genomes were born in the parent: --colour lineage, "
+                             "sigma and cluster need their births; use state, energy or region, "
+                             "or draw the parent log", branch)};
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
@@ -232,10 +254,14 @@ Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
   if (!opened) return Error{opened.error()};
   LogRerun& rerun = **opened;
   const ScenarioSpec& spec = rerun.world().spec();
+  if (Result<Ok> fits = CheckBranchFrame(rerun.header(), options); !fits) {
+    return Error{fits.error()};
+  }
+  const std::int64_t first_step = rerun.header().branch_time / kStep;
   const std::int64_t last_step = rerun.world().end_time() / kStep;
-  if (options.at_step < 0 || options.at_step > last_step) {
-    return Error{fmt::format("{}: --at {} is outside the run (steps 0 to {})", options.log_path,
-                             options.at_step, last_step)};
+  if (options.at_step < first_step || options.at_step > last_step) {
+    return Error{fmt::format("{}: --at {} is outside the run (steps {} to {})", options.log_path,
+                             options.at_step, first_step, last_step)};
   }
   if (options.colour == FrameColour::kEnergy && !spec.energy_enabled) {
     return Error{fmt::format("{}: --colour energy: scenario {} has no energy", options.log_path,

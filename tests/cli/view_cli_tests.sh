@@ -83,4 +83,30 @@ check "--at beyond the run's end writes nothing" test ! -e "$tmp/late.svg"
 run frame "$tmp/corrupt.mlog" --at 100 --out "$tmp/corrupt.svg"
 check "frame of a corrupt log exits 2" code_is 2
 
+# A branch's log starts at its branch point, with genomes born in its parent: the page refuses
+# it, and frame draws its own steps in the colours the simulation's state gives.
+run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --set run.snapshot_every=1 \
+  --out "$tmp/parent" -q
+run run --from "$tmp/parent/run.mlog" --at 1 --out "$tmp/branch" -q
+check "the branch for the view checks runs" code_is 0
+run view "$tmp/branch/run.mlog" --out "$tmp/branch.html"
+check "view of a branch exits 2" code_is 2
+check "view of a branch says why, in one line" \
+  bash -c "grep -q 'is a branch of another log' '$tmp/stderr' && test \$(wc -l < '$tmp/stderr') = 1"
+check "view of a branch writes no page" test ! -e "$tmp/branch.html"
+run frame "$tmp/branch/run.mlog" --at 500 --out "$tmp/branch500.svg"
+check "frame of a branch's step exits 0" code_is 0
+run frame "$tmp/parent/run.mlog" --at 500 --out "$tmp/parent500.svg"
+check "frame of a branch without --set draws what the parent draws" \
+  cmp -s "$tmp/branch500.svg" "$tmp/parent500.svg"
+run frame "$tmp/branch/run.mlog" --at 100 --out "$tmp/branch100.svg"
+check "frame of a step before the branch point exits 2" code_is 2
+check "frame of a step before the branch point says so" stderr_has "from step 400 (generation 1): --at 100 comes before it"
+check "frame of a step before the branch point writes nothing" test ! -e "$tmp/branch100.svg"
+run frame "$tmp/branch/run.mlog" --at 500 --out "$tmp/lineage.svg" --colour lineage
+check "frame --colour lineage of a branch exits 2" code_is 2
+check "frame --colour lineage of a branch says which colours it can draw" stderr_has "use state, energy or region"
+run frame "$tmp/branch/run.mlog" --at 1201 --out "$tmp/late.svg"
+check "frame of a branch names its steps" stderr_has "outside the run (steps 400 to 1200)"
+
 report view_cli_tests
