@@ -18,6 +18,10 @@ Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentC
   std::vector<Time> moments = std::move(chosen.value());
   std::sort(moments.begin(), moments.end());
   moments.erase(std::unique(moments.begin(), moments.end()), moments.end());
+  // A branch's log starts from the state after every event of its branch point: the moments up
+  // to that point are the parent's to sample.
+  const Time first = rerun.header().is_branch() ? rerun.header().branch_time : -1;
+  moments.erase(moments.begin(), std::upper_bound(moments.begin(), moments.end(), first));
   Result<Ok> started = rerun.Start(observer);
   if (!started) return Error{started.error()};
 

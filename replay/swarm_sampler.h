@@ -36,7 +36,8 @@ struct SamplerOutcome {
 
 // Opens the log, calls `setup` with the compiled world (to choose the moments; it may fail),
 // re-runs it, calls `sample` at each of the moments `setup` returned (sorted, each at most the
-// run's end) and checks the rest of the log. `observer` (may be null) sees every event of the
+// run's end; in a branch's log, only those after its branch point) and checks the rest of the
+// log. `observer` (may be null) sees every event of the
 // re-run that matched the log, as it is matched. Fails when the log cannot be opened or is
 // corrupt.
 using MomentChooser = std::function<Result<std::vector<Time>>(const World& world)>;

@@ -211,4 +211,23 @@ check "--sun-distance without a sun exits 2" code_is 2
 check "--sun-distance without a sun says so in one line" \
   test "$(cat "$tmp/stderr")" = "medea track: $tmp/commons/run.mlog: --sun-distance: the scenario has no sun"
 
+# A branch's log (medea run --from) starts after every event of its branch point: what is
+# sampled before it is the parent's, so a branch's tables start there, and without --set they
+# equal the parent's from there on.
+run run scenarios/two_suns.toml --generations 3 --set robots.count=20 --set run.snapshot_every=1 \
+  --out "$tmp/parent" -q
+run run --from "$tmp/parent/run.mlog" --at 1 --out "$tmp/branch" -q
+check "the branch for the analysis checks runs" code_is 0
+run track "$tmp/parent/run.mlog" --active --out "$tmp/parent_active.csv"
+run track "$tmp/branch/run.mlog" --active --out "$tmp/branch_active.csv"
+check "track of a branch exits 0" code_is 0
+check "track of a branch starts at its branch point, step 400" \
+  test "$(sed -n 2p "$tmp/branch_active.csv" | cut -d, -f1)" = 400
+check "track of a branch without --set has the parent's rows from the branch point" \
+  cmp -s <(tail -n +2 "$tmp/branch_active.csv") <(tail -n +402 "$tmp/parent_active.csv")
+run genomes "$tmp/branch/run.mlog" --pca --out "$tmp/branch_genomes"
+check "genomes --pca of a branch exits 0" code_is 0
+check "genomes --pca of a branch has the generations after its branch point" \
+  test "$(tail -n +2 "$tmp/branch_genomes_pca.csv" | cut -d, -f1 | sort -u | paste -sd' ')" = "1 2"
+
 report "analysis cli"
