@@ -229,12 +229,8 @@ Result<Ok> FindClusters(const LivingGenomes& living, const ViewEventRecorder& ev
 // it has no steps before that point, and no births to colour by lineage, sigma or cluster.
 Result<Ok> CheckBranchFrame(const LogHeader& header, const FrameOptions& options) {
   if (!header.is_branch()) return Ok{};
-  const std::int64_t first_step = header.branch_time / kStep;
-  const std::string branch = fmt::format("{} is a branch of another log (parent 0x{:016x}) from "
-                                         "step {} (generation {})", options.log_path,
-                                         header.parent_log_hash, first_step,
-                                         header.branch_generation);
-  if (options.at_step >= 0 && options.at_step < first_step) {
+  const std::string branch = DescribeBranchLog(options.log_path, header);
+  if (options.at_step >= 0 && options.at_step < header.branch_time / kStep) {
     return Error{fmt::format("{}: --at {} comes before it; draw that step from the parent log",
                              branch, options.at_step)};
   }

@@ -167,16 +167,21 @@ Result<GenealogyTable> GenealogyTableBuilder::Finish() {
   return std::move(table_);
 }
 
+std::string DescribeBranchLog(const std::string& path, const LogHeader& header) {
+  return fmt::format("{} is a branch of another log (parent 0x{:016x}, from generation {}, step "
+                     "{})", path, header.parent_log_hash, header.branch_generation,
+                     header.branch_time / kStep);
+}
+
 Result<GenealogyLog> OpenGenealogyLog(const std::string& path) {
   Result<std::unique_ptr<LogReader>> opened = LogReader::Open(path);
   if (!opened) return Error{opened.error()};
   const LogHeader& header = (*opened)->header();
   if (header.is_branch()) {
     // Its genomes descend from births in the parent log, which it does not hold.
-    return Error{fmt::format("{} is a branch of another log (parent 0x{:016x}, from generation "
-                             "{}): its genealogy starts in the parent; run this on the parent "
-                             "log, or compare the two with medea diff",
-                             path, header.parent_log_hash, header.branch_generation)};
+    return Error{DescribeBranchLog(path, header) +
+                 ": its genealogy starts in the parent; run this on the parent log, or compare "
+                 "the two with medea diff"};
   }
   GenealogyLog log;
   log.path = path;

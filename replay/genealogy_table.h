@@ -105,6 +105,10 @@ struct GenealogyLog {
 };
 Result<GenealogyLog> OpenGenealogyLog(const std::string& path);
 
+// "PATH is a branch of another log (parent 0x..., from generation G, step S)": how the commands
+// that need a run from its start (a branch's genomes were born in its parent) name such a log.
+std::string DescribeBranchLog(const std::string& path, const LogHeader& header);
+
 // The table of an opened log, in one pass. `also` (may be null) sees every event too, so that
 // other analyses share the pass. A truncated log gives the table of its readable prefix
 // (`truncated` is set); a corrupt one is an error.

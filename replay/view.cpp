@@ -164,12 +164,10 @@ Result<ViewResult> MakeView(const ViewOptions& options, const ViewProgress& prog
   LogRerun& rerun = **opened;
   if (const LogHeader& header = rerun.header(); header.is_branch()) {
     // The page colours robots by their genomes' births and lineages, which begin in the parent.
-    return Error{fmt::format("{} is a branch of another log (parent 0x{:016x}, from generation "
-                             "{}): the page shows a run from its start, and this one's genomes "
-                             "were born in the parent; view the parent log, draw the branch's "
-                             "steps with medea frame --colour state, or compare the two with "
-                             "medea diff",
-                             options.log_path, header.parent_log_hash, header.branch_generation)};
+    return Error{DescribeBranchLog(options.log_path, header) +
+                 ": the page shows a run from its start, and this one's genomes were born in the "
+                 "parent; view the parent log, draw the branch's steps with medea frame --colour "
+                 "state, or compare the two with medea diff"};
   }
   const World& world = rerun.world();
   const ScenarioSpec& spec = world.spec();

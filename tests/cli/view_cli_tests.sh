@@ -101,7 +101,7 @@ check "frame of a branch without --set draws what the parent draws" \
   cmp -s "$tmp/branch500.svg" "$tmp/parent500.svg"
 run frame "$tmp/branch/run.mlog" --at 100 --out "$tmp/branch100.svg"
 check "frame of a step before the branch point exits 2" code_is 2
-check "frame of a step before the branch point says so" stderr_has "from step 400 (generation 1): --at 100 comes before it"
+check "frame of a step before the branch point says so" stderr_has "from generation 1, step 400): --at 100 comes before it"
 check "frame of a step before the branch point writes nothing" test ! -e "$tmp/branch100.svg"
 run frame "$tmp/branch/run.mlog" --at 500 --out "$tmp/lineage.svg" --colour lineage
 check "frame --colour lineage of a branch exits 2" code_is 2
