@@ -71,8 +71,9 @@ TEST_CASE("in a small swarm a sender keeps a record of every receiver", "[broadc
   for (RobotId receiver = 1; receiver < n; ++receiver) CHECK(filter.Settled(0, 9, receiver));
   CHECK_FALSE(filter.Settled(0, 9, 0));
   CHECK_FALSE(filter.Settled(1, 9, 2));  // the next sender's line is its own
-  // A bit per receiver after the sender's genome, not a slot of 8 bytes.
-  CHECK(filter.bytes() <= std::size_t{n} * (1 + n / 64) * sizeof(std::uint64_t) + 64);
+  // A bit per receiver after the sender's genome, in one cache line per sender: slots of 8
+  // bytes for its n - 1 receivers would take 16 lines.
+  CHECK(filter.bytes() <= std::size_t{n} * 64);
 }
 
 TEST_CASE("in a small swarm a cleared list forgets its robot's records, and only them",

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/broadcast_filter.h"
 #include "engine/simulation.h"
 #include "engine/storage_order.h"
 #include "test_scenarios.h"
@@ -129,6 +130,17 @@ TEST_CASE("the robots' rows change nothing with poses and drifting clocks", "[ro
   spec.generation_mode = GenerationMode::kAsynchronous;
   spec.period_drift = 0.02;  // each robot steps at times of its own: small batches
   RequireRowsChangeNothing(spec, 8, 3);
+}
+
+TEST_CASE("the robots' rows change nothing in a large swarm of clocks of its own",
+          "[rows][determinism]") {
+  // Over 128 robots the broadcast filter keeps its records per receiver and list epoch, and with
+  // lifetimes of their own the lists' epochs differ: a sort must move them with their robots.
+  ScenarioSpec spec = testing::DenseSpec(testing::kDenseCases[4], 3);
+  REQUIRE(spec.robot_count > BroadcastFilter::kWholeSwarm);
+  spec.generation_mode = GenerationMode::kAsynchronous;
+  spec.period_drift = 0.02;
+  RequireRowsChangeNothing(spec, 8);
 }
 
 TEST_CASE("the robots' rows change nothing in the shipped scenarios", "[rows][determinism]") {

@@ -9,19 +9,29 @@ void BroadcastFilter::Configure(std::uint32_t robot_count) {
   robot_count_ = robot_count;
   whole_swarm_ = robot_count <= kWholeSwarm;
   slot_words_ = whole_swarm_ ? (std::size_t{robot_count} + 63) / 64 : kSharedSlots;
-  // A larger swarm's line is one cache line; a whole swarm's lines are few, and stay in the cache.
-  stride_ = whole_swarm_ ? 1 + slot_words_ : kLineWords;
-  // Room to start the lines on a cache-line boundary.
-  words_.assign(std::size_t{robot_count} * stride_ + kLineWords - 1, kEmpty);
-  const auto address = reinterpret_cast<std::uintptr_t>(words_.data());
-  const std::size_t skip = (64 - address % 64) % 64 / sizeof(std::uint64_t);
-  first_ = words_.data() + skip;
+  static_assert((kWholeSwarm + 63) / 64 < kLineWords, "a whole swarm's bits fit in a line");
+  lines_.assign(robot_count, SenderLine{});
   list_epoch_.assign(whole_swarm_ ? 0 : robot_count, 0);
   Reset();
 }
 
 void BroadcastFilter::Reset() {
   for (RobotId r = 0; r < robot_count_; ++r) ClearLine(Line(r), kNoGenome);
+}
+
+void BroadcastFilter::Reorder(const RowPermutation& rows, std::span<const std::uint32_t> row_now) {
+  if (whole_swarm_) {
+    Reset();
+    return;
+  }
+  rows.Apply(&lines_);
+  rows.Apply(&list_epoch_);
+  for (SenderLine& line : lines_) {
+    for (std::size_t s = 1; s <= kSharedSlots; ++s) {
+      std::uint64_t& slot = line.words[s];
+      if (slot != kEmpty) slot = std::uint64_t{row_now[slot >> 32]} << 32 | (slot & 0xFFFFFFFF);
+    }
+  }
 }
 
 void BroadcastFilter::ClearLine(std::uint64_t* line, GenomeId genome) {
@@ -31,10 +41,7 @@ void BroadcastFilter::ClearLine(std::uint64_t* line, GenomeId genome) {
 
 void BroadcastFilter::ForgetReceiver(RobotId r) {
   const std::uint64_t keep = ~Bit(r);
-  for (std::uint64_t* word = first_ + 1 + r / 64; word < first_ + robot_count_ * stride_;
-       word += stride_) {
-    *word &= keep;
-  }
+  for (SenderLine& line : lines_) line.words[1 + r / 64] &= keep;
 }
 
 void BroadcastFilter::Record(RobotId sender, GenomeId genome, RobotId receiver) {

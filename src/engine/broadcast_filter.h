@@ -28,24 +28,24 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "common/ids.h"
 #include "engine/prefetch_line.h"
+#include "engine/storage_order.h"
 
 namespace medea {
 
 class BroadcastFilter {
  public:
   BroadcastFilter() = default;
-  // The lines point into words_: a copy would point into the original's.
-  BroadcastFilter(const BroadcastFilter&) = delete;
-  BroadcastFilter& operator=(const BroadcastFilter&) = delete;
-  BroadcastFilter(BroadcastFilter&&) = default;
-  BroadcastFilter& operator=(BroadcastFilter&&) = default;
-
   void Configure(std::uint32_t robot_count);
   void Reset();  // forgets every record
+  // The rows moved (RowPermutation): the lines move with their senders' rows and the records
+  // name their receivers' new rows (row_now[old row]). A whole swarm's bits are forgotten instead:
+  // its lines are few, and its rows are not sorted but in tests.
+  void Reorder(const RowPermutation& rows, std::span<const std::uint32_t> row_now);
 
   // r's list was cleared: records of r stop counting.
   void ListCleared(RobotId r) {
@@ -77,7 +77,7 @@ class BroadcastFilter {
 
   // Heap bytes held, counting capacity.
   std::size_t bytes() const {
-    return words_.capacity() * sizeof(std::uint64_t) +
+    return lines_.capacity() * sizeof(SenderLine) +
            list_epoch_.capacity() * sizeof(std::uint32_t);
   }
 
@@ -89,9 +89,14 @@ class BroadcastFilter {
   static constexpr std::uint32_t kSharedSlots = 7;            // a larger swarm's, per sender
 
   // A sender's line: its genome (kNoGenome: no records), then in a whole swarm a bit per
-  // receiver, or else kSharedSlots slots of receiver << 32 | its list epoch, or kEmpty.
-  const std::uint64_t* Line(RobotId sender) const { return first_ + std::size_t{sender} * stride_; }
-  std::uint64_t* Line(RobotId sender) { return first_ + std::size_t{sender} * stride_; }
+  // receiver, or else kSharedSlots slots of receiver << 32 | its list epoch, or kEmpty. One
+  // cache line, on a line's boundary.
+  struct alignas(64) SenderLine {
+    std::uint64_t words[kLineWords];
+  };
+  static_assert(sizeof(SenderLine) == 64);
+  const std::uint64_t* Line(RobotId sender) const { return lines_[sender].words; }
+  std::uint64_t* Line(RobotId sender) { return lines_[sender].words; }
   void ClearLine(std::uint64_t* line, GenomeId genome);
   void ForgetReceiver(RobotId r);  // clears r's bit in every line of a whole swarm
 
@@ -104,9 +109,7 @@ class BroadcastFilter {
   bool whole_swarm_ = true;
   std::uint32_t robot_count_ = 0;
   std::size_t slot_words_ = 0;  // the words of a line after its genome
-  std::size_t stride_ = 1;      // words per line
-  std::vector<std::uint64_t> words_;
-  std::uint64_t* first_ = nullptr;   // the first line, on a cache-line boundary in words_
+  std::vector<SenderLine> lines_;
   std::vector<std::uint32_t> list_epoch_;  // a larger swarm's only
 };
 

@@ -68,7 +68,7 @@ void Simulation::ReorderRows(std::span<const std::uint32_t> from) {
   state_.gap.Reorder(rows);
   // The scratch needs no reordering: the rows move only between two times, and what it holds
   // then is either nothing (broadcasting_, moved_alone_) or no longer read (pose_time_).
-  caches_.Rebuild(state_.robots.position);
+  caches_.Reorder(from, rows, state_.robots.position);
 }
 
 void Simulation::RestoreIdOrder() {

@@ -40,14 +40,37 @@ void SpeedCaches::Configure(const World& world) {
 }
 
 void SpeedCaches::Rebuild(const std::vector<Vec2>& positions) {
-  grid_.Reset(width_, height_, grid_cell_, robot_count_);
-  for (RobotId r = 0; r < positions.size(); ++r) grid_.Insert(r, positions[r]);
-  std::fill(grid_behind_.begin(), grid_behind_.end(), 0);
-  grid_behind_robots_.clear();
+  RebuildGrid(positions);
   snapshot_stale_ = true;
   std::fill(proximity_version_.begin(), proximity_version_.end(), kNoVersion);
   std::fill(nearby_version_.begin(), nearby_version_.end(), kNoVersion);
   broadcast_filter_.Reset();
+}
+
+void SpeedCaches::Reorder(std::span<const std::uint32_t> from, const RowPermutation& rows,
+                          const std::vector<Vec2>& positions) {
+  std::vector<std::uint32_t> row_now(from.size());
+  for (std::uint32_t s = 0; s < from.size(); ++s) row_now[from[s]] = s;
+  rows.Apply(&proximity_, kProximityRays);
+  rows.Apply(&proximity_version_);
+  rows.Apply(&nearby_ids_, NearbyRobots::kRoom);
+  rows.Apply(&nearby_count_);
+  rows.Apply(&nearby_version_);
+  for (std::uint32_t r = 0; r < nearby_count_.size() && !nearby_ids_.empty(); ++r) {
+    RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
+    const std::uint32_t count = std::min(nearby_count_[r], NearbyRobots::kCapacity);
+    for (std::uint32_t i = 0; i < count; ++i) ids[i] = row_now[ids[i]];
+  }
+  broadcast_filter_.Reorder(rows, row_now);
+  RebuildGrid(positions);
+  if (!snapshot_stale_) snapshot_.Rebuild(positions);
+}
+
+void SpeedCaches::RebuildGrid(const std::vector<Vec2>& positions) {
+  grid_.Reset(width_, height_, grid_cell_, robot_count_);
+  for (RobotId r = 0; r < positions.size(); ++r) grid_.Insert(r, positions[r]);
+  std::fill(grid_behind_.begin(), grid_behind_.end(), 0);
+  grid_behind_robots_.clear();
 }
 
 const SpatialGrid& SpeedCaches::LiveGrid(const std::vector<Vec2>& positions) {

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "common/ids.h"
@@ -21,6 +22,7 @@
 #include "engine/prefetch_line.h"
 #include "engine/sensors.h"
 #include "engine/spatial_grid.h"
+#include "engine/storage_order.h"
 #include "engine/world.h"
 #include "geometry/vec2.h"
 
@@ -33,6 +35,13 @@ class SpeedCaches {
   // Drops what was derived and rebuilds it from the state: the grid from the positions. The
   // snapshot is stale after it.
   void Rebuild(const std::vector<Vec2>& positions);
+  // The rows moved (RobotTable::Reorder: row s holds what row from[s] held) and no robot did, so
+  // what was derived still holds: the readings, the nearby lists and the filter's records move
+  // with their rows, with the rows they name renamed, and the grid and the snapshot are rebuilt
+  // from the same positions (the snapshot keeps its version: its readings stay valid). A sort of
+  // a large swarm's rows then costs no sensing pass and no filter's worth of list reads.
+  void Reorder(std::span<const std::uint32_t> from, const RowPermutation& rows,
+               const std::vector<Vec2>& positions);
 
   // --- Positions. The live grid holds the robots' current positions, for the contact tests of
   // placement and of the moves without a nearby list. A move only records its robot
@@ -123,6 +132,8 @@ class SpeedCaches {
   std::size_t nearby_bytes() const;
 
  private:
+  void RebuildGrid(const std::vector<Vec2>& positions);  // from the positions, none behind
+
   static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
 
   std::uint32_t robot_count_ = 0;
