@@ -10,6 +10,7 @@
 // its event loop).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -54,6 +55,9 @@ class RowPermutation {
   void Apply(std::vector<T>* column, std::size_t width = 1) const;
 
  private:
+  template <class T>
+  void ApplyToRows(T* v, std::size_t width) const;  // REQUIRES: T default-constructible
+
   // Each cycle t0, t1 = from[t0], t2 = from[t1], ...: row t0 takes t1's, t1 takes t2's, and the
   // last takes t0's. Cycles end where ends_ says; rows that keep theirs are left out.
   std::vector<std::uint32_t> cycles_;
@@ -63,16 +67,32 @@ class RowPermutation {
 template <class T>
 void RowPermutation::Apply(std::vector<T>* column, std::size_t width) const {
   if (column->empty()) return;
+  if (width > 1) {
+    ApplyToRows(column->data(), width);
+    return;
+  }
   std::vector<T>& v = *column;
   std::size_t begin = 0;
   for (const std::uint32_t end : ends_) {
-    for (std::size_t k = 0; k < width; ++k) {
-      T held = std::move(v[cycles_[begin] * width + k]);
-      for (std::size_t i = begin; i + 1 < end; ++i) {
-        v[cycles_[i] * width + k] = std::move(v[cycles_[i + 1] * width + k]);
-      }
-      v[cycles_[end - 1] * width + k] = std::move(held);
+    T held = std::move(v[cycles_[begin]]);
+    for (std::size_t i = begin; i + 1 < end; ++i) v[cycles_[i]] = std::move(v[cycles_[i + 1]]);
+    v[cycles_[end - 1]] = std::move(held);
+    begin = end;
+  }
+}
+
+template <class T>
+void RowPermutation::ApplyToRows(T* v, std::size_t width) const {
+  // A row's elements move together, so that each cycle is walked once, not once per element.
+  std::vector<T> held(width);
+  const auto row = [&](std::uint32_t r) { return v + std::size_t{r} * width; };
+  std::size_t begin = 0;
+  for (const std::uint32_t end : ends_) {
+    std::move(row(cycles_[begin]), row(cycles_[begin]) + width, held.begin());
+    for (std::size_t i = begin; i + 1 < end; ++i) {
+      std::move(row(cycles_[i + 1]), row(cycles_[i + 1]) + width, row(cycles_[i]));
     }
+    std::move(held.begin(), held.end(), row(cycles_[end - 1]));
     begin = end;
   }
 }
