@@ -2,7 +2,7 @@
 // are anywhere in the columns when rows follow robot ids, so sensing, the broadcasts and the
 // moves read a line or a page per neighbour. Sorted by where the robots are, neighbours share
 // lines and pages. The robots drift, so the rows are sorted again from time to time; each sort
-// costs a pass over every column and a rebuild of the speed caches.
+// costs a pass over every column, the speed caches' included (SpeedCaches::Reorder).
 #include <algorithm>
 
 #include "engine/simulation.h"
