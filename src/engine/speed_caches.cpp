@@ -56,14 +56,18 @@ void SpeedCaches::Reorder(std::span<const std::uint32_t> from, const RowPermutat
   rows.Apply(&nearby_ids_, NearbyRobots::kRoom);
   rows.Apply(&nearby_count_);
   rows.Apply(&nearby_version_);
-  for (std::uint32_t r = 0; r < nearby_count_.size() && !nearby_ids_.empty(); ++r) {
+  if (has_nearby_lists()) RenameNearbyRows(row_now);
+  broadcast_filter_.Reorder(rows, row_now);
+  RebuildGrid(positions);
+  if (!snapshot_stale_) snapshot_.Rebuild(positions);
+}
+
+void SpeedCaches::RenameNearbyRows(std::span<const std::uint32_t> row_now) {
+  for (std::uint32_t r = 0; r < robot_count_; ++r) {
     RobotId* ids = nearby_ids_.data() + std::size_t{r} * NearbyRobots::kRoom;
     const std::uint32_t count = std::min(nearby_count_[r], NearbyRobots::kCapacity);
     for (std::uint32_t i = 0; i < count; ++i) ids[i] = row_now[ids[i]];
   }
-  broadcast_filter_.Reorder(rows, row_now);
-  RebuildGrid(positions);
-  if (!snapshot_stale_) snapshot_.Rebuild(positions);
 }
 
 void SpeedCaches::RebuildGrid(const std::vector<Vec2>& positions) {

@@ -133,6 +133,8 @@ class SpeedCaches {
 
  private:
   void RebuildGrid(const std::vector<Vec2>& positions);  // from the positions, none behind
+  // The rows named in the nearby lists become row_now[row] (Reorder).
+  void RenameNearbyRows(std::span<const std::uint32_t> row_now);
 
   static constexpr std::uint64_t kNoVersion = ~std::uint64_t{0};  // never a snapshot's version
 
