@@ -31,19 +31,17 @@ struct Window {
 };
 
 Result<Window> FrameWindow(const ViewOptions& options, const World& world) {
-  const std::uint32_t generations = world.spec().generations;
+  // --from G from the start of generation G, --to G to its end, as verify --from and --to.
+  const std::uint32_t last = world.spec().generations - 1;
   const std::uint32_t from = options.from_generation.value_or(0);
-  const std::uint32_t to = options.to_generation.value_or(generations);
-  if (to > generations) {
-    return Error{fmt::format("--to {} is past the run's end (it has {} generations)", to,
-                             generations)};
+  const std::uint32_t to = options.to_generation.value_or(last);
+  if (to > last) {
+    return Error{fmt::format("--to {} is past the run's last generation, {}", to, last)};
   }
-  if (from >= to) {
-    return Error{fmt::format("--from {} must be before --to {}", from, to)};
-  }
+  if (from > to) return Error{fmt::format("--from {} is after --to {}", from, to)};
   if (options.every && *options.every == 0) return Error{"--every must be at least 1"};
   const Time lifetime = world.lifetime_time();
-  return Window{from * lifetime, std::min(to * lifetime, world.end_time())};
+  return Window{from * lifetime, std::min((Time{to} + 1) * lifetime, world.end_time())};
 }
 
 // Everything the re-run feeds: the page's events, the genealogy and the indicators.

@@ -259,10 +259,14 @@ TEST_CASE("view: bad windows and unreadable logs are errors") {
   options.to_generation = 11;
   Result<ViewResult> past = MakeView(options);
   REQUIRE(!past.ok());
-  CHECK(past.error().find("--to 11 is past the run's end") != std::string::npos);
-  options.to_generation = 3;
-  options.from_generation = 3;
+  CHECK(past.error().find("--to 11 is past the run's last generation, 9") != std::string::npos);
+  options.to_generation = 10;  // there are 10 generations: the last is 9
   CHECK(!MakeView(options).ok());
+  options.to_generation = 3;
+  options.from_generation = 4;
+  Result<ViewResult> reversed = MakeView(options);
+  REQUIRE(!reversed.ok());
+  CHECK(reversed.error().find("--from 4 is after --to 3") != std::string::npos);
   options.log_path = ReplayTempPath("does_not_exist.mlog");
   CHECK(!MakeView(options).ok());
 }
@@ -271,11 +275,15 @@ TEST_CASE("view: a window of generations") {
   ViewOptions options;
   options.log_path = kGoldenTwoSuns;
   options.from_generation = 2;
-  options.to_generation = 4;
+  options.to_generation = 3;  // to the end of generation 3
   options.every = 10;
   Result<ViewResult> view = MakeView(options);
   REQUIRE(view.ok());
   CHECK(view->frames == 81);  // steps 800 to 1600 every 10
+  options.from_generation = options.to_generation = 9;  // the last generation alone
+  Result<ViewResult> last = MakeView(options);
+  REQUIRE(last.ok());
+  CHECK(last->frames == 41);  // steps 3600 to 4000 every 10
   CHECK(view->page.find("\"first\":800000") != std::string::npos);
 }
 

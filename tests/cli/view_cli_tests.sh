@@ -19,7 +19,7 @@ check "view says which frame spacing it used" stdout_has "one every 1 step"
 check "the page holds its data" grep -q 'id="medea-meta"' "$tmp/view.html"
 check "the page needs no network" bash -c "! grep -qE '(src|href)=\"https?://' '$tmp/view.html'"
 
-run view "$tmp/run.mlog" --every 10 --from 2 --to 5 --out "$tmp/window.html"
+run view "$tmp/run.mlog" --every 10 --from 2 --to 4 --out "$tmp/window.html"
 check "a window of generations exits 0" code_is 0
 check "a window of generations has 121 frames" stdout_has "121 frames, one every 10 steps"
 
@@ -37,7 +37,11 @@ run view "$tmp/missing.mlog"
 check "a missing log exits 2" code_is 2
 run view "$tmp/run.mlog" --to 11
 check "--to past the run's end exits 2" code_is 2
-check "--to past the run's end says so" stderr_has "--to 11 is past the run's end"
+check "--to past the run's end says so" stderr_has "--to 11 is past the run's last generation"
+run view "$tmp/run.mlog" --to 10
+check "--to one past the last generation (9) exits 2" code_is 2
+run view "$tmp/run.mlog" --every 10 --from 9 --to 9 --out "$tmp/last.html"
+check "--from G --to G shows generation G alone" stdout_has "41 frames, one every 10 steps"
 run view "$tmp/run.mlog" --every 0
 check "--every 0 exits 2" code_is 2
 
