@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "engine/world.h"
@@ -24,6 +25,48 @@ SwarmPoses PosesOf(const Simulation& sim) {
 
 std::string Fixed(double value) { return fmt::format("{:.6f}", value); }
 
+// The times a log lets a generation be classified at: its end, and `stable` before it. A
+// branch's log holds only the moments after its branch point (the earlier ones are its parent's).
+struct ConsensusWindow {
+  std::uint32_t generations;
+  Time lifetime;
+  Time stable_time;
+  Time branch_time;  // -1: not a branch
+
+  Time End(std::uint32_t g) const { return (Time{g} + 1) * lifetime; }
+  Time Earlier(std::uint32_t g) const { return std::max<Time>(0, End(g) - stable_time); }
+  bool InLog(std::uint32_t g) const { return Earlier(g) > branch_time; }
+};
+
+// The generations asked for (sorted, each once), or by default the ends of the sun periods and
+// of the run that the log holds.
+Result<std::vector<std::uint32_t>> ChooseGenerations(std::vector<std::uint32_t> asked,
+                                                     std::uint32_t sun_switch_every,
+                                                     const ConsensusWindow& window) {
+  if (asked.empty()) {
+    std::vector<std::uint32_t> ends =
+        DefaultConsensusGenerations(window.generations, sun_switch_every);
+    std::erase_if(ends, [&](std::uint32_t g) { return !window.InLog(g); });
+    if (ends.empty()) return Error{"the run has no generation to classify"};
+    return ends;
+  }
+  std::sort(asked.begin(), asked.end());
+  asked.erase(std::unique(asked.begin(), asked.end()), asked.end());
+  if (asked.back() >= window.generations) {
+    return Error{fmt::format("--generations: {} is past the run's last generation, {}",
+                             asked.back(), window.generations - 1)};
+  }
+  if (!window.InLog(asked.front())) {
+    std::uint32_t first = asked.front();
+    while (first < window.generations && !window.InLog(first)) ++first;
+    return Error{fmt::format(
+        "--generations: {} is before generation {}, the first this branch's log can classify "
+        "(the generations before it are its parent's: classify them from the parent's log)",
+        asked.front(), first)};
+  }
+  return asked;
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> DefaultConsensusGenerations(std::uint32_t generations,
@@ -45,8 +88,9 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
   ConsensusReport report;
   Time stable_time = 0;
   Time lifetime = 0;
-  std::vector<std::uint32_t> generations = options.generations;
-  const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
+  std::vector<std::uint32_t> generations;
+  const MomentChooser choose = [&](const World& world,
+                                  const LogHeader& header) -> Result<std::vector<Time>> {
     const ScenarioSpec& spec = world.spec();
     report.arena_width = spec.width;
     report.arena_height = spec.height;
@@ -54,23 +98,18 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
       report.has_sun = false;
       return Error{"the scenario has no sun: consensus classes are positions relative to it"};
     }
-    if (generations.empty()) {
-      generations = DefaultConsensusGenerations(spec.generations, spec.sun_switch_every_generations);
-    }
-    if (generations.empty()) return Error{"the run has no generation to classify"};
-    std::sort(generations.begin(), generations.end());
-    generations.erase(std::unique(generations.begin(), generations.end()), generations.end());
-    if (generations.back() >= spec.generations) {
-      return Error{fmt::format("--generations: {} is past the run's last generation, {}",
-                               generations.back(), spec.generations - 1)};
-    }
     lifetime = world.lifetime_time();
     stable_time = StepsToTime(static_cast<std::int64_t>(options.thresholds.stable * spec.lifetime));
+    const ConsensusWindow window{spec.generations, lifetime, stable_time,
+                                 header.is_branch() ? header.branch_time : Time{-1}};
+    Result<std::vector<std::uint32_t>> chosen =
+        ChooseGenerations(options.generations, spec.sun_switch_every_generations, window);
+    if (!chosen) return Error{chosen.error()};
+    generations = std::move(chosen.value());
     std::vector<Time> moments;
     for (std::uint32_t g : generations) {
-      const Time end = (Time{g} + 1) * lifetime;
-      moments.push_back(end);
-      moments.push_back(std::max<Time>(0, end - stable_time));
+      moments.push_back(window.End(g));
+      moments.push_back(window.Earlier(g));
     }
     return moments;
   };

@@ -71,11 +71,19 @@ std::string Distance(double d) { return std::isnan(d) ? std::string() : fmt::for
 Result<GenomeSpaceReport> AnalyseGenomeSpace(const GenomeSpaceOptions& options) {
   LivingGenomes samples;
   Time lifetime = 0;
-  const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
+  const MomentChooser choose = [&](const World& world,
+                                  const LogHeader& header) -> Result<std::vector<Time>> {
     const std::uint32_t generations = world.spec().generations;
     if (options.clusters_at && *options.clusters_at >= generations) {
       return Error{fmt::format("--clusters-at {}: past the run's last generation, {}",
                                *options.clusters_at, generations - 1)};
+    }
+    // A branch's log holds the generations from its branch point on (the earlier are its parent's).
+    if (options.clusters_at && header.is_branch() &&
+        *options.clusters_at < header.branch_generation) {
+      return Error{fmt::format("--clusters-at {}: before generation {}, where this branch starts "
+                               "(the generations before it are its parent's)",
+                               *options.clusters_at, header.branch_generation)};
     }
     samples.genomes.dims = world.controller().WeightCount();
     lifetime = world.lifetime_time();

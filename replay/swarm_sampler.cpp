@@ -13,7 +13,7 @@ Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentC
   Result<std::unique_ptr<LogRerun>> opened = LogRerun::Open(log_path, {});
   if (!opened) return Error{opened.error()};
   LogRerun& rerun = **opened;
-  Result<std::vector<Time>> chosen = setup(rerun.world());
+  Result<std::vector<Time>> chosen = setup(rerun.world(), rerun.header());
   if (!chosen) return Error{fmt::format("{}: {}", log_path, chosen.error())};
   std::vector<Time> moments = std::move(chosen.value());
   std::sort(moments.begin(), moments.end());

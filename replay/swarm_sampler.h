@@ -34,13 +34,13 @@ struct SamplerOutcome {
   std::size_t moments_sampled = 0;  // fewer than asked when the log is cut short
 };
 
-// Opens the log, calls `setup` with the compiled world (to choose the moments; it may fail),
-// re-runs it, calls `sample` at each of the moments `setup` returned (sorted, each at most the
-// run's end; in a branch's log, only those after its branch point) and checks the rest of the
-// log. `observer` (may be null) sees every event of the
-// re-run that matched the log, as it is matched. Fails when the log cannot be opened or is
-// corrupt.
-using MomentChooser = std::function<Result<std::vector<Time>>(const World& world)>;
+// Opens the log, calls `setup` with the compiled world and the log's header (to choose the
+// moments; it may fail), re-runs it, calls `sample` at each of the moments `setup` returned
+// (sorted, each at most the run's end; in a branch's log, only those after its branch point) and
+// checks the rest of the log. `observer` (may be null) sees every event of the re-run that
+// matched the log, as it is matched. Fails when the log cannot be opened or is corrupt.
+using MomentChooser =
+    std::function<Result<std::vector<Time>>(const World& world, const LogHeader& header)>;
 Result<SamplerOutcome> RerunAndSample(const std::string& log_path, const MomentChooser& setup,
                                       const SampleCallback& sample,
                                       EventSink* observer = nullptr);

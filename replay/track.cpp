@@ -109,7 +109,8 @@ Result<TrackReport> RunTrack(const std::string& log_path, const TrackRequest& re
   TrackReport report;
   report.weight_names = request.weights;
   TrackEvents events(request, &report);
-  const MomentChooser choose = [&](const World& world) -> Result<std::vector<Time>> {
+  const MomentChooser choose = [&](const World& world,
+                                  const LogHeader&) -> Result<std::vector<Time>> {
     const ScenarioSpec& spec = world.spec();
     report.seconds_per_step = spec.seconds_per_step;
     if (request.sun_distance && spec.sun_positions.empty()) {

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "engine/simulation.h"
@@ -107,6 +108,27 @@ Result<LogPlan> Plan(const std::string& path) {
 // A branch log has no stretch before its first snapshot: its events begin there.
 std::size_t FirstStretch(const LogPlan& plan) { return plan.index.header.is_branch() ? 1 : 0; }
 
+// A window must name generations of this log: the run's, and in a branch's log the branch's
+// (its earlier generations were run by its parent).
+Result<Ok> CheckWindow(const LogPlan& plan, const ParallelVerifyOptions& options) {
+  const std::int64_t last = std::int64_t{plan.world->spec().generations} - 1;
+  const LogHeader& header = plan.index.header;
+  const std::int64_t first = header.is_branch() ? std::int64_t{header.branch_generation} : 0;
+  for (const auto& [flag, g] : {std::pair{"--from", options.from_generation},
+                                std::pair{"--to", options.to_generation}}) {
+    if (g > last) {
+      return Error{fmt::format("{} {} is past the run's last generation, {}", flag, g, last)};
+    }
+    if (g >= 0 && g < first) {
+      return Error{fmt::format(
+          "{} {} is before generation {}, where this branch starts (the generations before it "
+          "are its parent's: verify the parent's log for them)",
+          flag, g, first)};
+    }
+  }
+  return Ok{};
+}
+
 // The stretches [first, last] a window covers.
 std::pair<std::size_t, std::size_t> Window(const LogPlan& plan,
                                            const ParallelVerifyOptions& options) {
@@ -136,6 +158,8 @@ Result<VerifyReport> VerifyLogInStretches(const std::string& log_path,
   if (plan.index.snapshots.empty() && plan.index.header.is_branch()) {
     return Error{log_path + ": a branch log must start with the snapshot at its branch time"};
   }
+  Result<Ok> window_valid = CheckWindow(plan, options);
+  if (!window_valid) return Error{fmt::format("{}: {}", log_path, window_valid.error())};
   // Plain variables, not a structured binding: the threads' lambda captures them.
   const std::pair<std::size_t, std::size_t> window = Window(plan, options);
   const std::size_t first = window.first;

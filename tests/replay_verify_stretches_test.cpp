@@ -132,3 +132,15 @@ TEST_CASE("verify in stretches finds an injected divergence at the serial verify
     CHECK(over->divergence->index == k);
   }
 }
+
+TEST_CASE("verify in stretches refuses a window past the run's last generation") {
+  const std::string log = RunWithSnapshots();  // 8 generations: 0 to 7
+  CHECK(VerifyLogInStretches(log, {.jobs = 1, .to_generation = 7}).ok());
+  CHECK(VerifyLogInStretches(log, {.jobs = 1, .from_generation = 7}).ok());
+  Result<VerifyReport> past = VerifyLogInStretches(log, {.jobs = 1, .to_generation = 8});
+  REQUIRE(!past.ok());
+  CHECK_THAT(past.error(), Catch::Contains("--to 8 is past the run's last generation, 7"));
+  Result<VerifyReport> from = VerifyLogInStretches(log, {.jobs = 1, .from_generation = 8});
+  REQUIRE(!from.ok());
+  CHECK_THAT(from.error(), Catch::Contains("--from 8 is past the run's last generation, 7"));
+}

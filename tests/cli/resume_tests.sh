@@ -148,6 +148,34 @@ run genealogy "$tmp/wide/run.mlog"
 check "genealogy of a branch says its genealogy starts in the parent" stderr_has "is a branch of another log"
 run consensus "$tmp/wide/run.mlog"
 check "a branch re-runs from its first snapshot (consensus)" code_is 0
+# A window must name the branch's own generations (8 to 15) and the run's.
+run verify "$tmp/wide/run.mlog" --from 8 --to 9
+check "a branch verifies a window of its own generations" code_is 0
+check "the window starts at the branch point, and ends at the next snapshot" \
+  stdout_has "identical from step 3200 to step 4800"
+run verify "$tmp/wide/run.mlog" --to 7
+check "verify --to before the branch point exits 2" code_is 2
+check "verify --to before the branch point says where the branch starts" \
+  stderr_has "--to 7 is before generation 8, where this branch starts"
+run verify "$tmp/wide/run.mlog" --from 3
+check "verify --from before the branch point exits 2" code_is 2
+run verify "$tmp/parent/run.mlog" --to 16
+check "verify --to past the run's last generation exits 2" code_is 2
+check "verify --to past the run says which is the last" \
+  stderr_has "--to 16 is past the run's last generation, 15"
+run verify "$tmp/parent/run.mlog" --from 16
+check "verify --from past the run's last generation exits 2" code_is 2
+run consensus "$tmp/wide/run.mlog" --generations 7
+check "consensus of a generation before the branch point exits 2" code_is 2
+check "consensus before the branch point names the first it can classify" \
+  stderr_has "--generations: 7 is before generation 8, the first this branch's log can classify"
+run consensus "$tmp/wide/run.mlog" --generations 8,15
+check "consensus of the branch's own generations exits 0" code_is 0
+check "consensus classifies both" stdout_has " at 8, "
+run genomes "$tmp/wide/run.mlog" --pca --clusters-at 2 --out "$tmp/wide/space"
+check "genomes --clusters-at before the branch point exits 2" code_is 2
+check "genomes --clusters-at before the branch point says so" \
+  stderr_has "--clusters-at 2: before generation 8, where this branch starts"
 run run --from "$tmp/parent/run.mlog" --at 8 --set robots.count=41 --out "$tmp/resized" -q
 check "a branch that resizes the state exits 2" code_is 2
 check "a branch that resizes the state says why" stderr_has "cannot change what sizes the state"
