@@ -342,4 +342,15 @@ Result<LogIndex> IndexLog(const std::string& path) {
   return index;
 }
 
+FrameInfo FrameAfter(const LogIndex& index, const SnapshotInfo& snapshot) {
+  if (snapshot.frames_before < index.frames.size()) return index.frames[snapshot.frames_before];
+  FrameInfo end;
+  end.offset = snapshot.offset + snapshot.size;
+  end.index = snapshot.frames_before;
+  end.first_event = snapshot.events_before;
+  end.first_time = snapshot.time;
+  end.last_time = snapshot.time;
+  return end;
+}
+
 }  // namespace medea

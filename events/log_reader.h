@@ -174,4 +174,9 @@ struct LogIndex {
 };
 Result<LogIndex> IndexLog(const std::string& path);
 
+// The events frame right after a snapshot, to Seek to: the indexed one, or, when the log ends
+// there (cut, or a snapshot last), where the next would start, so that reading on says how the
+// log ends.
+FrameInfo FrameAfter(const LogIndex& index, const SnapshotInfo& snapshot);
+
 }  // namespace medea

@@ -54,7 +54,7 @@ StretchResult VerifyStretches(const std::string& path, const LogPlan& plan, std:
     }
     state = std::move(contents->state);
     first_event = from.events_before;
-    (*reader)->Seek(plan.index.frames[from.frames_before]);
+    (*reader)->Seek(FrameAfter(plan.index, from));
   }
   LogComparer comparer(reader->get(), nullptr, first_event);
   Result<std::unique_ptr<Simulation>> sim =

@@ -144,3 +144,31 @@ TEST_CASE("verify in stretches refuses a window past the run's last generation")
   REQUIRE(!from.ok());
   CHECK_THAT(from.error(), Catch::Contains("--from 8 is past the run's last generation, 7"));
 }
+
+TEST_CASE("verify in stretches of a log cut right after its last snapshot says it is truncated") {
+  // Cut inside the events frame that follows the last snapshot: that frame is not in the index,
+  // so the last stretch has no frame of its own to start from.
+  const std::string log = RunWithSnapshots();
+  Result<LogIndex> index = IndexLog(log);
+  REQUIRE(index.ok());
+  const SnapshotInfo& last = index->snapshots.back();
+  const std::string cut = log + ".cut";
+  std::filesystem::copy_file(log, cut, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::resize_file(cut, last.offset + last.size + 40);
+  Result<VerifyReport> serial = VerifyLog(cut);
+  REQUIRE(serial.ok());
+  REQUIRE(serial->log_status.end == LogEnd::kTruncated);
+  for (unsigned jobs : {1u, 2u}) {
+    INFO("jobs " << jobs);
+    Result<VerifyReport> parallel = VerifyLogInStretches(cut, {.jobs = jobs});
+    REQUIRE(parallel.ok());
+    RequireSameReport(*serial, *parallel);
+    CHECK(parallel->log_status.offset == serial->log_status.offset);
+  }
+  Result<VerifyReport> window = VerifyLogInStretches(cut, {.jobs = 1, .from_generation = 7});
+  REQUIRE(window.ok());
+  CHECK(window->log_status.end == LogEnd::kTruncated);
+  CHECK(window->events_matched == 0);
+  REQUIRE(window->window);
+  CHECK(window->window->first == last.time);
+}
