@@ -53,16 +53,21 @@ std::string FormatVerifyReport(const std::string& log_path, const VerifyReport& 
                    report.events_matched, report.checkpoints_matched);
     return out;
   }
+  // A window from a snapshot to the log's end (--from alone) checked none of the steps before.
+  const std::int64_t start = report.window ? report.window->first / kStep : 0;
+  const std::string from = report.window ? fmt::format(" from step {} to the end", start) : "";
+  const std::string before =
+      report.window ? fmt::format(" (the steps before step {} were not checked)", start) : "";
   switch (status.end) {
     case LogEnd::kComplete:
-      fmt::format_to(it, "verify: {}: identical: {} events and {} checkpoint digests match\n",
-                     log_path, report.events_matched, report.checkpoints_matched);
+      fmt::format_to(it, "verify: {}: identical{}: {} events and {} checkpoint digests match{}\n",
+                     log_path, from, report.events_matched, report.checkpoints_matched, before);
       break;
     case LogEnd::kTruncated:
       fmt::format_to(it,
                      "verify: {}: the log is truncated at offset {} ({}); its {} events all match "
-                     "the re-run, which was not checked past them\n",
-                     log_path, status.offset, status.message, report.events_matched);
+                     "the re-run, which was not checked past them{}\n",
+                     log_path, status.offset, status.message, report.events_matched, before);
       break;
     case LogEnd::kCorrupt:
       fmt::format_to(it,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "replay/genealogy_table.h"
 #include "replay/genome_clusters.h"
@@ -35,8 +36,10 @@ Result<Window> FrameWindow(const ViewOptions& options, const World& world) {
   const std::uint32_t last = world.spec().generations - 1;
   const std::uint32_t from = options.from_generation.value_or(0);
   const std::uint32_t to = options.to_generation.value_or(last);
-  if (to > last) {
-    return Error{fmt::format("--to {} is past the run's last generation, {}", to, last)};
+  for (const auto& [flag, g] : {std::pair{"--from", from}, std::pair{"--to", to}}) {
+    if (g > last) {
+      return Error{fmt::format("{} {} is past the run's last generation, {}", flag, g, last)};
+    }
   }
   if (from > to) return Error{fmt::format("--from {} is after --to {}", from, to)};
   if (options.every && *options.every == 0) return Error{"--every must be at least 1"};

@@ -165,6 +165,11 @@ check "verify --to past the run says which is the last" \
   stderr_has "--to 16 is past the run's last generation, 15"
 run verify "$tmp/parent/run.mlog" --from 16
 check "verify --from past the run's last generation exits 2" code_is 2
+run verify "$tmp/parent/run.mlog" --from 9
+check "verify --from alone exits 0" code_is 0
+check "verify --from alone says it checked to the end" stdout_has "identical from step 3200 to the end: "
+check "verify --from alone says which steps it left out" \
+  stdout_has "(the steps before step 3200 were not checked)"
 run consensus "$tmp/wide/run.mlog" --generations 7
 check "consensus of a generation before the branch point exits 2" code_is 2
 check "consensus before the branch point names the first it can classify" \

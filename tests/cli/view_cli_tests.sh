@@ -40,6 +40,9 @@ check "--to past the run's end exits 2" code_is 2
 check "--to past the run's end says so" stderr_has "--to 11 is past the run's last generation"
 run view "$tmp/run.mlog" --to 10
 check "--to one past the last generation (9) exits 2" code_is 2
+run view "$tmp/run.mlog" --from 10
+check "--from past the last generation exits 2" code_is 2
+check "--from past the last generation says so" stderr_has "--from 10 is past the run's last generation, 9"
 run view "$tmp/run.mlog" --every 10 --from 9 --to 9 --out "$tmp/last.html"
 check "--from G --to G shows generation G alone" stdout_has "41 frames, one every 10 steps"
 run view "$tmp/run.mlog" --every 0
