@@ -185,7 +185,8 @@ std::string WriteSvg(const Still& still, const ViewEventRecorder& events, FrameC
   return svg;
 }
 
-// Runs to the moment and samples it. The run's last step is shown after its last events.
+// Runs to the moment and samples it; false if the re-run stopped before it (a divergence, the
+// log's end, or extinction). The run's last step is shown after its last events.
 bool RunToStill(LogRerun& rerun, const ViewEventRecorder& events, std::int64_t step,
                         Still* still) {
   const World& world = rerun.world();
@@ -193,6 +194,7 @@ bool RunToStill(LogRerun& rerun, const ViewEventRecorder& events, std::int64_t s
   rerun.RunUntil(t == world.end_time() ? t + 1 : t);
   if (rerun.stopped()) return false;
   const Simulation& sim = rerun.simulation();
+  if (sim.Done() && t > sim.now()) return false;  // stopped at extinction before the step
   SampleFrame(sim, events, t, &still->frame);
   for (FoodId k = 0; k < sim.food().size(); ++k) {
     still->food.push_back(sim.food().position(k));
@@ -294,6 +296,11 @@ Result<FrameResult> MakeFrameSvg(const FrameOptions& options) {
   if (status.end == LogEnd::kCorrupt) {
     return Error{fmt::format("{}: the log is corrupt at offset {}: {}", options.log_path,
                              status.offset, status.message)};
+  }
+  const Simulation& sim = rerun.simulation();
+  if (!sampled && sim.Done() && StepsToTime(options.at_step) > sim.now()) {
+    return Error{fmt::format("{}: --at {} is after the run's end: it stopped at extinction at "
+                             "step {}", options.log_path, options.at_step, sim.now() / kStep)};
   }
   if (!sampled) {
     return Error{fmt::format("{}: --at {} is past the end of the truncated log ({})",

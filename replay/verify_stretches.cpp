@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <optional>
@@ -110,8 +111,21 @@ std::size_t FirstStretch(const LogPlan& plan) { return plan.index.header.is_bran
 
 // A window must name generations of this log: the run's, and in a branch's log the branch's
 // (its earlier generations were run by its parent).
+// The last generation the log holds: the scenario's, or, when a complete log ends earlier (the
+// run stopped at extinction), the one its last events end.
+std::int64_t LastGeneration(const LogPlan& plan) {
+  const World& world = *plan.world;
+  const std::vector<FrameInfo>& frames = plan.index.frames;
+  if (plan.index.status.end != LogEnd::kComplete || frames.empty() ||
+      frames.back().last_time >= world.end_time()) {
+    return std::int64_t{world.spec().generations} - 1;
+  }
+  const Time lifetime = world.lifetime_time();
+  return std::max<std::int64_t>(0, (frames.back().last_time + lifetime - 1) / lifetime - 1);
+}
+
 Result<Ok> CheckWindow(const LogPlan& plan, const ParallelVerifyOptions& options) {
-  const std::int64_t last = std::int64_t{plan.world->spec().generations} - 1;
+  const std::int64_t last = LastGeneration(plan);
   const LogHeader& header = plan.index.header;
   const std::int64_t first = header.is_branch() ? std::int64_t{header.branch_generation} : 0;
   for (const auto& [flag, g] : {std::pair{"--from", options.from_generation},

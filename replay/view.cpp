@@ -65,6 +65,9 @@ struct Observers {
   LivingGenomes living;  // at each generation end, for the genome clusters
 };
 
+// A run that stopped at extinction (run.stop_at_extinction) never ran the steps after it.
+bool StoppedBefore(const Simulation& sim, Time t) { return sim.Done() && t > sim.now(); }
+
 // Samples frames at start, start + every steps, ..., and at the end; stops early when the
 // re-run stops (a divergence or the log's end), without the frame it could not check.
 void RecordFrames(LogRerun& rerun, Observers& observers, Window window, std::uint32_t every,
@@ -81,7 +84,7 @@ void RecordFrames(LogRerun& rerun, Observers& observers, Window window, std::uin
     SampleGenerationEnds(rerun, t, &observers.living);
     if (rerun.stopped()) return;
     rerun.RunUntil(limit);
-    if (rerun.stopped()) return;
+    if (rerun.stopped() || StoppedBefore(rerun.simulation(), t)) return;
     SampleFrame(rerun.simulation(), observers.events, t, frames);
     if (progress && t >= next_report) {
       progress(t, window.end);
@@ -203,6 +206,11 @@ Result<ViewResult> MakeView(const ViewOptions& options, const ViewProgress& prog
   if (result.log_status.end == LogEnd::kCorrupt) {
     return Error{fmt::format("{}: the log is corrupt at offset {}: {}", options.log_path,
                              result.log_status.offset, result.log_status.message)};
+  }
+  if (frames.count() == 0 && StoppedBefore(rerun.simulation(), window->start)) {
+    return Error{fmt::format("{}: --from {}: the run stopped at extinction at step {}, before it",
+                             options.log_path, options.from_generation.value_or(0),
+                             rerun.simulation().now() / kStep)};
   }
   if (frames.count() == 0) {
     return Error{fmt::format("{}: the log ends before the first frame of the view",

@@ -116,4 +116,29 @@ check "frame --colour lineage of a branch says which colours it can draw" stderr
 run frame "$tmp/branch/run.mlog" --at 1201 --out "$tmp/late.svg"
 check "frame of a branch names its steps" stderr_has "outside the run (steps 400 to 1200)"
 
+# A run that stopped at extinction (step 1200 of the 2400 planned): its later steps never ran.
+"$medea" run scenarios/two_suns.toml --set robots.count=10 --set medea.radio_radius=16 \
+  --set run.stop_at_extinction=true --set run.snapshot_every=1 --generations 6 -q \
+  --out "$tmp/extinct" > /dev/null
+check "the extinct run stops at step 1200" grep -q "extinct,1200000" "$tmp/extinct/outcome.csv"
+run view "$tmp/extinct/run.mlog" --out "$tmp/extinct.html"
+check "view of a run stopped at extinction exits 0" code_is 0
+check "view of a run stopped at extinction ends at its last step" stdout_has "1201 frames"
+run view "$tmp/extinct/run.mlog" --from 4 --out "$tmp/extinct4.html"
+check "view --from after the extinction exits 2" code_is 2
+check "view --from after the extinction says when it stopped" \
+  stderr_has "--from 4: the run stopped at extinction at step 1200"
+run frame "$tmp/extinct/run.mlog" --at 2400 --out "$tmp/never.svg"
+check "frame of a step after the extinction exits 2" code_is 2
+check "frame of a step after the extinction says why" \
+  stderr_has "--at 2400 is after the run's end: it stopped at extinction at step 1200"
+check "frame of a step after the extinction writes no SVG" test ! -e "$tmp/never.svg"
+run frame "$tmp/extinct/run.mlog" --at 1200 --out "$tmp/last.svg"
+check "frame of the extinction's step exits 0" code_is 0
+run verify "$tmp/extinct/run.mlog" --from 3
+check "verify --from past the generation the run stopped in exits 2" code_is 2
+check "verify --from past it names the last" stderr_has "--from 3 is past the run's last generation, 2"
+run verify "$tmp/extinct/run.mlog" --from 2
+check "verify --from the generation it stopped in exits 0" code_is 0
+
 report view_cli_tests
