@@ -3,29 +3,27 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <filesystem>
 #include <ostream>
 
 #include "sweep/collect_sqlite.h"
 
 namespace medea {
 
-int CollectSqliteCommand(const CollectOptions& collect, const std::string& sqlite_path,
+int CollectSqliteCommand(const std::string& dir, const std::string& table,
+                         const std::string& summary, const std::string& sqlite_path,
                          std::ostream& out, std::ostream& err) {
-  const std::filesystem::path root(collect.dir);
   CollectSqliteOptions options;
-  options.dir = collect.dir;
-  options.table_path = collect.table_path.empty() ? (root / "table.csv").string() : collect.table_path;
-  options.summary_path =
-      collect.summary_path.empty() ? (root / "summary.csv").string() : collect.summary_path;
+  options.dir = dir;
+  options.table_path = table;
+  options.summary_path = summary;
   options.sqlite_path = sqlite_path;
-  Result<CollectSqliteSummary> summary = CollectSqlite(options);
-  if (!summary) {
-    fmt::print(err, "medea collect: {}\n", summary.error());
+  Result<CollectSqliteSummary> written = CollectSqlite(options);
+  if (!written) {
+    fmt::print(err, "medea collect: {}\n", written.error());
     return 1;
   }
-  fmt::print(out, "wrote {}: runs {}, generations {}, summary {}\n", sqlite_path, summary->runs,
-             summary->generations, summary->summaries);
+  fmt::print(out, "wrote {}: runs {}, generations {}, summary {}\n", sqlite_path, written->runs,
+             written->generations, written->summaries);
   return 0;
 }
 

@@ -67,7 +67,9 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
       "collect", "Merge a sweep's complete runs into DIR/table.csv (one row per run and generation)\n"
                  "and DIR/summary.csv (one row per run: outcome, medians of the last 10\n"
                  "generations, generations to the MRCA, the final consensus class); rows in\n"
-                 "(point, seed) order.");
+                 "(point, seed) order. Exit 0; 1 if no run is complete, a run's table is damaged\n"
+                 "or a file cannot be written (the tables found are left as they were); 2 if DIR\n"
+                 "is not a sweep's.");
   cmd->add_option("dir", collect->dir, "The sweep's output directory")->required();
   cmd->add_option("--out", collect->table_path, "The per-generation table (default DIR/table.csv)");
   cmd->add_option("--summary", collect->summary_path, "The per-run summary (default DIR/summary.csv)");
@@ -82,9 +84,13 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
     chosen = [collect, no_mrca, no_consensus, sqlite] {
       collect->mrca = !*no_mrca;
       collect->consensus = !*no_consensus;
-      const int code = CollectCommand(*collect, std::cout, std::cerr);
-      if (code != 0 || sqlite->empty()) return code;
-      return CollectSqliteCommand(*collect, *sqlite, std::cout, std::cerr);
+      if (!sqlite->empty()) {
+        collect->before_publish = [collect, sqlite](const std::string& table,
+                                                    const std::string& summary) {
+          return CollectSqliteCommand(collect->dir, table, summary, *sqlite, std::cout, std::cerr);
+        };
+      }
+      return CollectCommand(*collect, std::cout, std::cerr);
     };
   });
 }

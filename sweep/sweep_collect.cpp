@@ -105,13 +105,20 @@ class Collector {
     prefix_header_ += "seed";
   }
 
+  // Removes the temporary tables of a collect that stopped before Publish.
+  ~Collector();
+
   bool Open();
   // Adds one run's rows to both tables; false (after saying why on err) if the run cannot be
   // merged and collect must stop.
   bool Add(const PointsRow& row);
   bool Close();
+  // Renames the closed tables into place.
+  bool Publish();
   const std::string& table_path() const { return table_path_; }
   const std::string& summary_path() const { return summary_path_; }
+  std::string table_temporary() const { return table_path_ + ".partial"; }
+  std::string summary_temporary() const { return summary_path_ + ".partial"; }
 
  private:
   bool WriteHeaders(const RunTables& run, const std::filesystem::path& dir);
@@ -130,11 +137,21 @@ class Collector {
   std::vector<std::string> columns_;
   std::ofstream table_;
   std::ofstream summary_;
+  bool published_ = false;
 };
 
+Collector::~Collector() {
+  if (published_) return;
+  table_.close();
+  summary_.close();
+  std::error_code ignored;
+  std::filesystem::remove(table_temporary(), ignored);
+  std::filesystem::remove(summary_temporary(), ignored);
+}
+
 bool Collector::Open() {
-  table_.open(table_path_, std::ios::binary);
-  summary_.open(summary_path_, std::ios::binary);
+  table_.open(table_temporary(), std::ios::binary);
+  summary_.open(summary_temporary(), std::ios::binary);
   if (table_ && summary_) return true;
   err_ << "medea collect: cannot write " << (!table_ ? table_path_ : summary_path_) << "\n";
   return false;
@@ -146,6 +163,17 @@ bool Collector::Close() {
   if (table_ && summary_) return true;
   err_ << "medea collect: error writing " << (!table_ ? table_path_ : summary_path_) << "\n";
   return false;
+}
+
+bool Collector::Publish() {
+  const auto place = [this](const std::string& temporary, const std::string& path) {
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) err_ << "medea collect: cannot write " << path << ": " << error.message() << "\n";
+    return !error;
+  };
+  published_ = place(table_temporary(), table_path_) && place(summary_temporary(), summary_path_);
+  return published_;
 }
 
 // The first run's header starts both tables; a later run with another header cannot be merged.
@@ -273,6 +301,12 @@ int CollectCommand(const CollectOptions& options, std::ostream& out, std::ostrea
     err << "medea collect: no complete run in " << options.dir << "\n";
     return 1;
   }
+  if (options.before_publish) {
+    const int code =
+        options.before_publish(collector.table_temporary(), collector.summary_temporary());
+    if (code != 0) return code;
+  }
+  if (!collector.Publish()) return 1;
   fmt::print(out, "collected {} runs: {} and {}\n", collected, collector.table_path(),
              collector.summary_path());
   return 0;

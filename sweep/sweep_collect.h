@@ -15,8 +15,12 @@
 // (SweepRunIncomplete: a process that did not exit 0, a log without its trailer or of another
 // seed or scenario) are left out and named on stderr. A complete run whose indicators.csv lacks
 // a generation's row (against its outcome.csv's end time) stops collect with exit 1.
+//
+// Both tables are written under temporary names (PATH.partial) and renamed into place only when
+// every run is merged: a collect that fails leaves the tables an earlier one wrote, or none.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -30,6 +34,10 @@ struct CollectOptions {
   std::string summary_path;  // default DIR/summary.csv
   bool mrca = true;          // read each run.mlog for the MRCA columns
   bool consensus = true;     // re-run each run.mlog for the consensus column
+  // Given the two tables complete under their temporary names, before they are renamed into
+  // place (collect --sqlite reads them here): a non-zero exit code stops collect, which then
+  // leaves the tables it found, so that what it writes is all new or all old.
+  std::function<int(const std::string& table, const std::string& summary)> before_publish;
 };
 
 // Returns 0 on success (even with incomplete runs left out), 1 if a file cannot be read or

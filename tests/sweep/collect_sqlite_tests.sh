@@ -65,5 +65,30 @@ run collect "$tmp/tiny" --sqlite "$tmp/missing_dir/x.sqlite"
 check "an unwritable database exits 1" code_is 1
 check "an unwritable database is named" stderr_has "$tmp/missing_dir/x.sqlite"
 check "an unwritable database leaves nothing" test ! -e "$tmp/missing_dir/x.sqlite"
+check "an unwritable database leaves the tables as they were" \
+  test "$(wc -l < "$tmp/tiny/table.csv")" = 13 -a "$(wc -l < "$tmp/tiny/summary.csv")" = 5
+
+# A collect that fails part way (a run's table cut short) leaves the tables and the database an
+# earlier collect wrote, and no temporary file; with no earlier ones, it leaves none.
+cp "$tmp/tiny/table.csv" "$tmp/table.before"
+cp "$tmp/tiny/summary.csv" "$tmp/summary.before"
+cp "$tmp/tiny.sqlite" "$tmp/sqlite.before"
+cp -r "$tmp/tiny" "$tmp/cut"
+sed -i '$d' "$tmp"/tiny/runs/1-*/seed-2/indicators.csv
+run collect "$tmp/tiny" --no-consensus --sqlite "$tmp/tiny.sqlite"
+check "a damaged run stops collect (exit 1)" code_is 1
+check "a damaged run is named" stderr_has "indicators.csv: 2 rows, but the run ended"
+check "a failed collect leaves table.csv as it was" cmp -s "$tmp/table.before" "$tmp/tiny/table.csv"
+check "a failed collect leaves summary.csv as it was" \
+  cmp -s "$tmp/summary.before" "$tmp/tiny/summary.csv"
+check "a failed collect leaves the database as it was" \
+  cmp -s "$tmp/sqlite.before" "$tmp/tiny.sqlite"
+check "a failed collect leaves no temporary file" test -z "$(find "$tmp" -name '*.partial*')"
+rm "$tmp/cut/table.csv" "$tmp/cut/summary.csv"
+sed -i '$d' "$tmp"/cut/runs/0-*/seed-1/indicators.csv
+run collect "$tmp/cut" --no-consensus
+check "a damaged first run stops collect (exit 1)" code_is 1
+check "a failed collect without earlier tables leaves none" \
+  test ! -e "$tmp/cut/table.csv" -a ! -e "$tmp/cut/summary.csv"
 
 report "collect --sqlite tests"
