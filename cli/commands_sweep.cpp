@@ -127,8 +127,11 @@ void AddPlotCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--out", plot->out_base,
                   "BASE: BASE.png, BASE.svg and BASE.pdf; or FILE.png, FILE.svg or FILE.pdf: that one")
       ->required();
-  cmd->add_option("--width", plot->width, "Width in pixels (default: the style's)");
-  cmd->add_option("--height", plot->height, "Height in pixels (default: the style's)");
+  // Cairo fails on a huge canvas after gnuplot has created the file: refused up front.
+  cmd->add_option("--width", plot->width, "Width in pixels, 100 to 10000 (default: the style's)")
+      ->check(CLI::Range(kPlotMinPixels, kPlotMaxPixels).description(""));
+  cmd->add_option("--height", plot->height, "Height in pixels, 100 to 10000 (default: the style's)")
+      ->check(CLI::Range(kPlotMinPixels, kPlotMaxPixels).description(""));
   cmd->callback([plot, &chosen] {
     chosen = [plot] {
       if (plot->kind == "success-vs-population" && plot->y.empty()) plot->y = "outcome";

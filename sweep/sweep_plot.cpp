@@ -160,6 +160,14 @@ Result<Drawing> DrawFigure(const PlotOptions& o, const std::string& base_name) {
   return drawing;
 }
 
+// A gnuplot that fails may have created its figures, empty or cut short: they would look drawn.
+void RemoveFigures(const std::string& base, const std::vector<std::string>& formats) {
+  for (const std::string& format : formats) {
+    std::error_code ignored;
+    std::filesystem::remove(base + "." + format, ignored);
+  }
+}
+
 }  // namespace
 
 int PlotCommand(const PlotOptions& o, std::ostream& out, std::ostream& err) {
@@ -200,7 +208,9 @@ int PlotCommand(const PlotOptions& o, std::ostream& out, std::ostream& err) {
   }
   const ChildResult r = RunChild({o.gnuplot, name + ".gp"}, dir.string(), false);
   if (!r.started || r.exit_code != 0) {
-    err << "medea plot: gnuplot " << base.string() << ".gp failed (exit " << r.exit_code << ")\n";
+    RemoveFigures(base.string(), output.formats);
+    err << "medea plot: gnuplot " << base.string() << ".gp failed (exit " << r.exit_code
+        << "): no figure was written\n";
     return 1;
   }
   std::string figures;

@@ -26,6 +26,10 @@
 
 namespace medea {
 
+// The range of --width and --height, in pixels.
+inline constexpr unsigned kPlotMinPixels = 100;
+inline constexpr unsigned kPlotMaxPixels = 10000;
+
 struct PlotOptions {
   std::string table_path;
   std::string kind;
@@ -42,7 +46,8 @@ struct PlotOptions {
   std::string gnuplot = "gnuplot";
 };
 
-// Returns 0 when the figures are written, 1 if gnuplot is missing or fails, 2 on bad input.
+// Returns 0 when the figures are written, 1 if gnuplot is missing or fails (no figure is left,
+// the data and the script are), 2 on bad input.
 int PlotCommand(const PlotOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace medea

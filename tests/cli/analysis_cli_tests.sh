@@ -188,6 +188,25 @@ check "plot --kind weights exits 0" code_is 0
 check "the weights figure is 800 x 500" image_ok "$tmp/t/weights" 800 500
 check "the weights figure draws every row of both weights, and 4 medians each" \
   test "$(dat_rows "$tmp/t/weights.dat")" = $(( 2 * ($(wc -l < "$tmp/t/weights.csv") - 1) + 8 ))
+for size in "--width 0" "--height 99" "--width 100000" "--height 10001"; do
+  run plot "$tmp/t/active.csv" --kind active --out "$tmp/t/size" $size
+  check "plot $size exits 2" code_is 2
+  check "plot $size names the flag and its range" \
+    stderr_has "${size% *}: Value ${size#* } not in range 100 to 10000"
+  check "plot $size writes nothing" test -z "$(find "$tmp/t" -name 'size*')"
+done
+run plot "$tmp/t/active.csv" --kind active --out "$tmp/t/small" --width 100 --height 10000
+check "plot at the ends of the size range exits 0" code_is 0
+# A gnuplot that fails after creating its figures (as Cairo does on a canvas too large for it).
+mkdir -p "$tmp/bin"
+printf '#!/bin/sh\n: > failing.png\n: > failing.svg\nexit 1\n' > "$tmp/bin/gnuplot"
+chmod +x "$tmp/bin/gnuplot"
+PATH="$tmp/bin:$PATH" run plot "$tmp/t/active.csv" --kind active --out "$tmp/t/failing"
+check "a failing gnuplot exits 1" code_is 1
+check "a failing gnuplot is named" stderr_has "gnuplot $tmp/t/failing.gp failed (exit 1)"
+check "a failing gnuplot leaves no figure" \
+  test ! -e "$tmp/t/failing.png" -a ! -e "$tmp/t/failing.svg"
+check "a failing gnuplot leaves the script to try again" test -s "$tmp/t/failing.gp"
 run plot "$tmp/t/weights.csv" --kind sun-distance --out "$tmp/t/bad"
 check "plot --kind sun-distance of another table exits 2" code_is 2
 check "plot --kind sun-distance of another table says which it needs" \
