@@ -52,10 +52,12 @@ class CsvWriter final : public TableWriter {
         std::filesystem::remove(TempPath(t), ignored);
       }
     }
+    if (!committed_) RemoveCreatedFolders();
   }
 
   Result<Ok> Begin() override {
     std::error_code error;
+    created_ = MissingFolders(directory_);
     std::filesystem::create_directories(directory_, error);
     if (error) return Error{fmt::format("{}: cannot create the folder: {}", directory_, error.message())};
     for (std::size_t t = 0; t < tables_.size(); ++t) {
@@ -111,6 +113,28 @@ class CsvWriter final : public TableWriter {
   }
   std::string TempPath(std::size_t t) const { return FinalPath(t) + ".partial"; }
 
+  // The folders Begin is about to create, innermost first: an export that fails removes them
+  // again, so that nothing is left under --csv's name (a folder that was there stays).
+  static std::vector<std::filesystem::path> MissingFolders(const std::filesystem::path& folder) {
+    std::vector<std::filesystem::path> missing;
+    std::error_code error;
+    std::filesystem::path p = std::filesystem::absolute(folder, error).lexically_normal();
+    if (!p.has_filename()) p = p.parent_path();  // "out/csv/"
+    for (; !error && !std::filesystem::exists(p, error) && p != p.parent_path();
+         p = p.parent_path()) {
+      missing.push_back(p);
+    }
+    return missing;
+  }
+
+  // Only while empty: a folder someone else filled meanwhile stays.
+  void RemoveCreatedFolders() const {
+    for (const std::filesystem::path& folder : created_) {
+      std::error_code ignored;
+      if (!std::filesystem::remove(folder, ignored)) return;
+    }
+  }
+
   void Flush(std::size_t t) {
     std::string& buffer = buffers_[t];
     if (!buffer.empty() && std::fwrite(buffer.data(), 1, buffer.size(), files_[t]) != buffer.size() &&
@@ -125,6 +149,7 @@ class CsvWriter final : public TableWriter {
   std::vector<std::FILE*> files_;
   std::vector<std::string> buffers_;
   std::string error_;
+  std::vector<std::filesystem::path> created_;
   bool committed_ = false;
 };
 
