@@ -197,7 +197,8 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
       "battle", "The post-mortem battle experiment: one random genome from each source\n"
                 "generation of a log, copies into every robot, mutation off, a run of the log's\n"
                 "scenario; survival score = robots carrying a descendant of each at the end.\n"
-                "Prints a CSV of scores per source generation. Exit 0; 2 on bad input.");
+                "Prints a CSV of scores per source generation. Exit 0; 1 if --out or --detail\n"
+                "cannot be written; 2 on bad input.");
   cmd->add_option("log", battle->log_path, "Log file of a finished run")->required();
   cmd->add_option("--generations", battle->battle.generations,
                   "Source generations, comma-separated (default: 10 evenly spaced)")
@@ -231,7 +232,8 @@ void AddViewCommand(CLI::App& app, CommandAction& chosen) {
   CLI::App* cmd = app.add_subcommand(
       "view", "Re-run a log, checking it as it goes, and write its replay page: one HTML file\n"
               "with everything inside (no network), for Chromium or Firefox (docs/viewer.md).\n"
-              "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+              "Exit 0; 1 if the re-run diverges from the log or the page cannot be written;\n"
+              "2 on bad input.");
   cmd->add_option("log", view->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_option("--out", view->out, "The page (default: view.html beside the log)");
   cmd->add_option("--from", view->from_generation, "First generation shown (default 0)")
@@ -255,7 +257,8 @@ void AddFrameCommand(CLI::App& app, CommandAction& chosen) {
   auto frame = std::make_shared<FrameCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "frame", "The arena at one step of a logged run, as SVG in the replay page's colours.\n"
-               "Exit 0; 1 if the re-run diverges from the log; 2 on bad input.");
+               "Exit 0; 1 if the re-run diverges from the log or the SVG cannot be written;\n"
+               "2 on bad input.");
   cmd->add_option("log", frame->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_option("--at", frame->at_step, "The step shown (0 to the run's last)")
       ->required()
@@ -293,7 +296,8 @@ void AddColumnsCommand(CLI::App& app, CommandAction& chosen) {
   auto options = std::make_shared<ColumnsCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "columns", "Print the data dictionary of medea export: every table and column, its type,\n"
-                 "unit and meaning, as Markdown (docs/columns.md is this output). Exit 0.");
+                 "unit and meaning, as Markdown (docs/columns.md is this output). Exit 0; 1 if\n"
+                 "--out cannot be written.");
   cmd->add_option("--out", options->out, "File to write (default: stdout)");
   cmd->callback([options, &chosen] {
     chosen = [options] { return ColumnsCommand(*options, std::cout, std::cerr); };
@@ -306,7 +310,8 @@ void AddConsensusCommand(CLI::App& app, CommandAction& chosen) {
       "consensus", "Re-run a log, checking it as it goes, and classify where its active robots\n"
                    "stand relative to the sun: toward, away, double (two groups), misc or\n"
                    "extinction, at the end of each sun period and of the run (docs/consensus.md).\n"
-                   "Prints a one-line verdict. Exit 0; 1 if the re-run diverges; 2 on bad input.");
+                   "Prints a one-line verdict. Exit 0; 1 if the re-run diverges or --out cannot\n"
+                   "be written; 2 on bad input.");
   cmd->add_option("log", consensus->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_option("--out", consensus->out,
                   "Write the classes as CSV (generation, class, shares per region, distances)");
@@ -328,7 +333,8 @@ void AddGenomesCommand(CLI::App& app, CommandAction& chosen) {
                  "living genomes of every generation on the principal components of the run's,\n"
                  "the variance explained, the mean distance to the centroid, k-means clusters\n"
                  "of one generation with their distance to the sun, and a figure\n"
-                 "(docs/genome_space.md). Exit 0; 1 if the re-run diverges; 2 on bad input.");
+                 "(docs/genome_space.md). Exit 0; 1 if the re-run diverges or an output cannot\n"
+                 "be written; 2 on bad input.");
   cmd->add_option("log", genomes->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_flag("--pca", genomes->pca, "Principal components, convergence and clusters");
   cmd->add_option("--out", genomes->out_base,
@@ -348,7 +354,7 @@ void AddTrackCommand(CLI::App& app, CommandAction& chosen) {
       "track", "Re-run a log, checking it as it goes, and write one table of what the swarm did\n"
                "over time as CSV (docs/track.md): active robots per step, each robot's distance\n"
                "to the sun, chosen weights per robot and generation, or the restarts.\n"
-               "Exit 0; 1 if the re-run diverges; 2 on bad input.");
+               "Exit 0; 1 if the re-run diverges or --out cannot be written; 2 on bad input.");
   cmd->add_option("log", track->log_path, "Log file, e.g. out/run.mlog")->required();
   cmd->add_flag("--active", track->active, "Active robots at every step");
   cmd->add_flag("--sun-distance", track->sun_distance,

@@ -4,9 +4,9 @@
 #include <fmt/ostream.h>
 
 #include <chrono>
-#include <fstream>
 #include <ostream>
 
+#include "cli/file_output.h"
 #include "replay/export_columns.h"
 #include "replay/export_log.h"
 
@@ -75,14 +75,7 @@ int ColumnsCommand(const ColumnsCommandOptions& options, std::ostream& out, std:
     out << text;
     return 0;
   }
-  std::ofstream file(options.out, std::ios::binary | std::ios::trunc);
-  file << text;
-  file.close();
-  if (!file) {
-    fmt::print(err, "medea columns: cannot write {}\n", options.out);
-    return 1;
-  }
-  return 0;
+  return WriteFileWhole(options.out, text, "columns", err) ? 0 : 1;
 }
 
 }  // namespace medea

@@ -52,6 +52,9 @@ check "a generation past the end says the last" stderr_has "past the run's last 
 run consensus "$log" --out "$tmp/no/such/dir/c.csv"
 check "an unwritable CSV exits 1" code_is 1
 check "an unwritable CSV leaves nothing" test ! -e "$tmp/no/such/dir/c.csv.partial"
+run consensus --help
+check "consensus --help says an unwritable CSV exits 1" \
+  stdout_has "1 if the re-run diverges or --out cannot"
 
 "$medea" run scenarios/commons.toml --generations 1 --set robots.count=10 --out "$tmp/commons" \
   --quiet > /dev/null
@@ -86,6 +89,12 @@ check "--pca with fewer than 2 living genomes exits 2" code_is 2
 check "--pca with fewer than 2 living genomes says so in one line" \
   test "$(cat "$tmp/stderr")" = "medea genomes: $tmp/one/run.mlog: --pca: 1 living genome over the whole run; principal components need at least 2 genomes"
 check "--pca with fewer than 2 living genomes writes nothing" test ! -e "$tmp/one/g_pca.csv"
+touch "$tmp/a_file"
+run genomes "$log" --pca --out "$tmp/a_file/g"
+check "genomes into a folder that is a file exits 1" code_is 1
+run genomes --help
+check "genomes --help says an output that cannot be written exits 1" \
+  stdout_has "1 if the re-run diverges or an output cannot"
 run genomes "$log"
 check "genomes without --pca exits 2" code_is 2
 run genomes "$log" --pca --out "$tmp/g/x" --clusters-at 9
@@ -106,6 +115,9 @@ real="$tmp/real/run.mlog"
 run track "$real" --active --out "$tmp/t/active.csv"
 check "track into a missing folder exits 1" code_is 1
 check "track into a missing folder leaves nothing" test ! -e "$tmp/t/active.csv.partial"
+run track --help
+check "track --help says an unwritable CSV exits 1" \
+  stdout_has "1 if the re-run diverges or --out cannot be written"
 mkdir -p "$tmp/t"
 run track "$real" --active --out "$tmp/t/active.csv"
 check "track --active exits 0" code_is 0

@@ -141,6 +141,11 @@ touch "$tmp/a_file"
 run export "$log" --out "$tmp/a_file/run.sqlite"
 check "an unwritable database exits 1" code_is 1
 check "an unwritable database is named" stderr_has "$tmp/a_file/run.sqlite"
+run columns --out "$tmp/nodir/columns.md"
+check "columns into a missing folder exits 1" code_is 1
+check "columns into a missing folder leaves nothing" test ! -e "$tmp/nodir"
+run columns --help
+check "columns --help says a file that cannot be written exits 1" stdout_has "Exit 0; 1 if"
 run export "$log"
 check "export without an output exits 2" code_is 2
 check "export without an output says what to give" stderr_has "give --out FILE.sqlite, --csv DIR"

@@ -109,4 +109,13 @@ run battle "$log" --generations 50
 check "a generation without births exits 2" code_is 2
 check "a generation without births is named" stderr_has "generation 50 has no births"
 
+# A table that cannot be written exits 1, as its help says.
+run battle "$log" --generations 0,6 --battles 2 --length 2 --out "$tmp/nodir/b.csv"
+check "battle --out into a missing folder exits 1" code_is 1
+run battle "$log" --generations 0,6 --battles 2 --length 2 --detail "$tmp/nodir/d.csv"
+check "battle --detail into a missing folder exits 1" code_is 1
+run battle --help
+check "battle --help says a file that cannot be written exits 1" \
+  stdout_has "1 if --out or --detail"
+
 report "genealogy cli"

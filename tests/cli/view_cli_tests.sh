@@ -141,4 +141,16 @@ check "verify --from past it names the last" stderr_has "--from 3 is past the ru
 run verify "$tmp/extinct/run.mlog" --from 2
 check "verify --from the generation it stopped in exits 0" code_is 0
 
+# A page or still that cannot be written exits 1, as their help says.
+run view "$tmp/run.mlog" --every 10 --out "$tmp/nodir/x.html"
+check "view into a missing folder exits 1" code_is 1
+run view --help
+check "view --help says a page that cannot be written exits 1" \
+  stdout_has "1 if the re-run diverges from the log or the page cannot be written;"
+run frame "$tmp/run.mlog" --at 100 --out "$tmp/nodir/x.svg"
+check "frame into a missing folder exits 1" code_is 1
+run frame --help
+check "frame --help says an SVG that cannot be written exits 1" \
+  stdout_has "1 if the re-run diverges from the log or the SVG cannot be written;"
+
 report view_cli_tests
