@@ -174,17 +174,23 @@ void AddGenealogyCommand(CLI::App& app, CommandAction& chosen) {
       ->excludes(at);
   cmd->add_option("--lineage", genealogy->lineage, "Ancestors of genome ID back to its root")
       ->check(IntegerOf<std::int64_t>());
-  cmd->add_option("--alife", genealogy->alife_out, "Write the ALife data standard phylogeny CSV");
+  // The options of one output need it: alone they would be ignored without a word.
+  CLI::Option* alife = cmd->add_option("--alife", genealogy->alife_out,
+                                       "Write the ALife data standard phylogeny CSV");
   cmd->add_flag("--extant", genealogy->extant,
-                "With --alife: only genomes alive at the end and their ancestors");
+                "With --alife: only genomes alive at the end and their ancestors")
+      ->needs(alife);
   cmd->add_option("--newick", genealogy->newick_out, "Write the extant tree as Newick");
-  cmd->add_option("--relatedness", genealogy->relatedness_out,
-                  "Write genotypic distances per generation (in range, random pairs) as CSV");
+  CLI::Option* relatedness = cmd->add_option(
+      "--relatedness", genealogy->relatedness_out,
+      "Write genotypic distances per generation (in range, random pairs) as CSV");
   cmd->add_option("--pairs", genealogy->pairs, "Random pairs per generation for --relatedness")
       ->check(IntegerOf<std::uint32_t>())
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(relatedness);
   cmd->add_option("--seed", genealogy->seed, "Seed of the random pairs (default: the log's seed)")
-      ->check(IntegerOf<std::uint64_t>());
+      ->check(IntegerOf<std::uint64_t>())
+      ->needs(relatedness);
   cmd->add_flag("--timing", genealogy->timing, "Print how long each phase took on stderr");
   cmd->callback([genealogy, &chosen] {
     chosen = [genealogy] { return GenealogyCommand(*genealogy, std::cout, std::cerr); };

@@ -50,9 +50,15 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--setup", slurm.setup,
                   "A shell line the batch script runs first, e.g. --setup 'module load gcc/12' (repeatable)");
   cmd->add_flag("--dry-run", sweep->dry_run, "With --slurm: write the batch script but do not submit it");
-  cmd->callback([sweep, status, &chosen] {
+  cmd->callback([sweep, status, cmd, &chosen] {
     if (status->parsed()) return;  // its own callback chose
-    chosen = [sweep] {
+    chosen = [sweep, cmd] {
+      // Alone, --tasks would run every run as if it were not given.
+      if (cmd->count("--tasks") > 0 && !sweep->task && !sweep->slurm) {
+        std::cerr << "medea sweep: --tasks K needs --task I (run one slice) or --slurm (the "
+                     "array's tasks)\n";
+        return 2;
+      }
       sweep->terminal = isatty(STDERR_FILENO) != 0;
       return SweepCommand(*sweep, std::cout, std::cerr);
     };

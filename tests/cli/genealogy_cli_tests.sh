@@ -105,6 +105,17 @@ check "battle results do not depend on --jobs" cmp -s "$tmp/b1.csv" "$tmp/b2.csv
 run battle "$log" --generations 0,6,12 --battles 4 --length 2 --seed 3
 check "battle prints the CSV without --out" stdout_has "source,generation,copies"
 
+# An option of one output without that output would be ignored: refused.
+run genealogy "$log" --extant
+check "--extant without --alife exits 2" code_is 2
+check "--extant without --alife says so" stderr_has "--extant requires --alife"
+run genealogy "$log" --pairs 5
+check "--pairs without --relatedness exits 2" code_is 2
+check "--pairs without --relatedness says so" stderr_has "--pairs requires --relatedness"
+run genealogy "$log" --seed 5
+check "--seed without --relatedness exits 2" code_is 2
+check "--seed without --relatedness says so" stderr_has "--seed requires --relatedness"
+
 run battle "$log" --generations 50
 check "a generation without births exits 2" code_is 2
 check "a generation without births is named" stderr_has "generation 50 has no births"

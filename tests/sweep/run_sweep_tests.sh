@@ -227,6 +227,13 @@ check "the output directory is printed resolved, first" \
 check "out from the sweep file is printed resolved, with where it came from" \
   grep -qF "sweep: output directory $tmp/resume (out = \"$tmp/resume\" in $tmp/resume.toml)" "$tmp/resumed.out"
 
+# --tasks alone would run every run: it needs --task or --slurm.
+"$medea" sweep "$tmp/resume.toml" --out "$tmp/tasks" --tasks 3 > /dev/null 2> "$tmp/tasks.err"
+check "--tasks without --task or --slurm exits 2" test $? = 2
+check "--tasks without --task or --slurm says what it needs" \
+  grep -qF "medea sweep: --tasks K needs --task I (run one slice) or --slurm" "$tmp/tasks.err"
+check "--tasks without --task or --slurm runs nothing" test ! -e "$tmp/tasks"
+
 # Sweep file errors name the file, the line and the key.
 printf 'scenario = "x.toml"\nout = "o"\n[seeds]\ncount = 0\n' > "$tmp/err.toml"
 "$medea" sweep "$tmp/err.toml" > /dev/null 2> "$tmp/err.err"
