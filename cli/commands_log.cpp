@@ -206,10 +206,11 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
                 "Prints a CSV of scores per source generation. Exit 0; 1 if --out or --detail\n"
                 "cannot be written; 2 on bad input.");
   cmd->add_option("log", battle->log_path, "Log file of a finished run")->required();
-  cmd->add_option("--generations", battle->battle.generations,
+  auto generations = std::make_shared<std::string>();
+  cmd->add_option("--generations", *generations,
                   "Source generations, comma-separated (default: 10 evenly spaced)")
-      ->delimiter(',')
-      ->check(IntegerOf<std::uint32_t>());
+      ->check(IntegerListOf<std::uint32_t>())
+      ->option_text("G,...");
   cmd->add_option("--battles", battle->battle.battles, "Number of battles")
       ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
@@ -225,8 +226,11 @@ void AddBattleCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--out", battle->out, "File for the summary CSV (default: stdout)");
   cmd->add_option("--detail", battle->detail,
                   "File for one row per battle and source (seed, genome, score)");
-  cmd->callback([battle, &chosen] {
-    chosen = [battle] {
+  cmd->callback([battle, generations, &chosen] {
+    chosen = [battle, generations] {
+      if (!generations->empty()) {
+        battle->battle.generations = IntegerList<std::uint32_t>(*generations);
+      }
       battle->progress = isatty(STDERR_FILENO) != 0;
       return BattleCommand(*battle, std::cout, std::cerr);
     };
@@ -324,11 +328,16 @@ void AddConsensusCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("--threshold", consensus->thresholds,
                   "Set a threshold, e.g. --threshold near=0.2; repeatable; keys: near, far,\n"
                   "majority, group_link, group_share, stable (docs/consensus.md)");
-  cmd->add_option("--generations", consensus->generations,
+  auto generations = std::make_shared<std::string>();
+  cmd->add_option("--generations", *generations,
                   "Classify at the end of these generations, comma-separated (0-based)")
-      ->delimiter(',');
-  cmd->callback([consensus, &chosen] {
-    chosen = [consensus] { return ConsensusCommand(*consensus, std::cout, std::cerr); };
+      ->check(IntegerListOf<std::uint32_t>())
+      ->option_text("G,...");
+  cmd->callback([consensus, generations, &chosen] {
+    chosen = [consensus, generations] {
+      if (!generations->empty()) consensus->generations = IntegerList<std::uint32_t>(*generations);
+      return ConsensusCommand(*consensus, std::cout, std::cerr);
+    };
   });
 }
 
@@ -347,8 +356,10 @@ void AddGenomesCommand(CLI::App& app, CommandAction& chosen) {
                   "Base of the outputs: BASE_pca.csv, BASE_variance.csv, BASE_centroid.csv,\n"
                   "BASE_clusters.csv, BASE.png, BASE.svg (default: genomes beside the log)");
   cmd->add_option("--clusters-at", genomes->clusters_at,
-                  "Cluster the genomes of this generation (default: the last with 2 or more)");
-  cmd->add_option("--k", genomes->k, "Clusters (default: the rule in docs/genome_space.md)");
+                  "Cluster the genomes of this generation (default: the last with 2 or more)")
+      ->check(IntegerOf<std::uint32_t>());
+  cmd->add_option("--k", genomes->k, "Clusters (default: the rule in docs/genome_space.md)")
+      ->check(IntegerOf<std::uint32_t>());
   cmd->callback([genomes, &chosen] {
     chosen = [genomes] { return GenomesCommand(*genomes, std::cout, std::cerr); };
   });

@@ -5,7 +5,9 @@
 #include <charconv>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -30,6 +32,36 @@ CLI::Validator IntegerOf() {
         return expected + ", got " + value;
       },
       std::is_signed_v<T> ? "INT" : "UINT");
+}
+
+// The integers of a comma-separated list ("0,6,12"); empty if an item is empty or does not fit T.
+template <typename T>
+std::vector<T> IntegerList(std::string_view text) {
+  std::vector<T> values;
+  while (true) {
+    const std::string_view item = text.substr(0, text.find(','));
+    T parsed{};
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), parsed);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size()) return {};
+    values.push_back(parsed);
+    if (item.size() == text.size()) return values;
+    text.remove_prefix(item.size() + 1);
+  }
+}
+
+// A flag that takes a comma-separated list of integers that fit T, bound to its text (read with
+// IntegerList). CLI11's ->delimiter(',') drops empty items, so that "5,,7" would be 5,7 and ",5"
+// 5: this refuses them, and "", as IntegerOf refuses an empty integer.
+template <typename T>
+CLI::Validator IntegerListOf() {
+  const std::string expected =
+      fmt::format("expected integers from {} to {}, comma-separated", std::numeric_limits<T>::min(),
+                  std::numeric_limits<T>::max());
+  return CLI::Validator(
+      [expected](std::string& value) -> std::string {
+        return IntegerList<T>(value).empty() ? expected + ", got " + value : "";
+      },
+      "");
 }
 
 }  // namespace medea

@@ -14,8 +14,8 @@ namespace medea {
 
 int DumpCommand(const DumpCommandOptions& options, std::ostream& out, std::ostream& err) {
   DumpOptions dump;
-  if (!options.kinds.empty()) {
-    Result<EventKindSet> kinds = ParseEventKinds(options.kinds);
+  if (options.kinds) {  // "" too: an empty list is refused, not read as every kind
+    Result<EventKindSet> kinds = ParseEventKinds(*options.kinds);
     if (!kinds) {
       err << "medea dump: --kinds: " << kinds.error() << "\n";
       return 2;

@@ -14,7 +14,7 @@ namespace medea {
 
 struct DumpCommandOptions {
   std::string log_path;
-  std::string kinds;  // "birth,reception"; empty: every kind
+  std::optional<std::string> kinds;  // "birth,reception"; none: every kind
   std::optional<std::int64_t> from;
   std::optional<std::int64_t> to;
   bool header = false;

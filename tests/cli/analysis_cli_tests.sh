@@ -39,6 +39,13 @@ run consensus "$log" --generations 0,2 --threshold near=0.5 --threshold majority
 check "--generations and --threshold exit 0" code_is 0
 check "--generations chooses the moments" grep -qE 'at 0, .* at 2$' "$tmp/stdout"
 
+for list in "" "5,,3" ",5" "3,"; do
+  run consensus "$log" --generations "$list"
+  check "consensus --generations '$list' exits 2" code_is 2
+  check "consensus --generations '$list' says what it expects" \
+    stderr_has "--generations: expected integers from 0 to 4294967295, comma-separated, got $list"
+done
+
 run consensus "$log" --threshold nearby=0.3
 check "an unknown threshold key exits 2" code_is 2
 check "an unknown threshold key is named in one line" \
@@ -97,6 +104,12 @@ check "genomes --help says an output that cannot be written exits 1" \
   stdout_has "1 if the re-run diverges or an output cannot"
 run genomes "$log"
 check "genomes without --pca exits 2" code_is 2
+for flag in --k --clusters-at; do
+  run genomes "$log" --pca --out "$tmp/g/empty" $flag ""
+  check "genomes $flag '' exits 2" code_is 2
+  check "genomes $flag '' says what it expects" stderr_has "$flag: expected an integer from 0 to"
+  check "genomes $flag '' writes nothing" test ! -e "$tmp/g/empty_pca.csv"
+done
 run genomes "$log" --pca --out "$tmp/g/x" --clusters-at 9
 check "--clusters-at past the end exits 2" code_is 2
 run genomes "$log" --pca --out "$tmp/g/x" --k 999

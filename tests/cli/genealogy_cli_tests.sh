@@ -116,6 +116,13 @@ run genealogy "$log" --seed 5
 check "--seed without --relatedness exits 2" code_is 2
 check "--seed without --relatedness says so" stderr_has "--seed requires --relatedness"
 
+for list in "" "0,,6" ",6" "6,"; do
+  run battle "$log" --generations "$list" --battles 1 --length 1
+  check "battle --generations '$list' exits 2" code_is 2
+  check "battle --generations '$list' says what it expects" \
+    stderr_has "--generations: expected integers from 0 to 4294967295, comma-separated, got $list"
+done
+
 run battle "$log" --generations 50
 check "a generation without births exits 2" code_is 2
 check "a generation without births is named" stderr_has "generation 50 has no births"

@@ -195,6 +195,12 @@ run dump --kinds birth,bogus "$tmp/ok/run.mlog"
 check "dump with an unknown kind exits 2" code_is 2
 check "dump with an unknown kind names it and lists the kinds" \
   stderr_has '"bogus"; the kinds are: birth, reception'
+for kinds in "" "checkpoint," ",checkpoint"; do
+  run dump --kinds "$kinds" "$tmp/ok/run.mlog"
+  check "dump --kinds '$kinds' exits 2" code_is 2
+  check "dump --kinds '$kinds' names the empty kind in one line" \
+    test "$(grep -c 'medea dump: --kinds: unknown event kind ""' "$tmp/stderr")" = 1
+done
 run dump "$tmp/no_such.mlog"
 check "dump of a missing log exits 2" code_is 2
 check "dump of a missing log names it" stderr_has "no_such.mlog"
