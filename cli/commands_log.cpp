@@ -145,6 +145,7 @@ void AddDiffCommand(CLI::App& app, CommandAction& chosen) {
   cmd->add_option("b", diff->path_b, "Second log")->required();
   cmd->add_option("--checkpoints", diff->drift_checkpoints,
                   "Checkpoints shown side by side after the divergence")
+      ->check(IntegerOf<std::uint32_t>())
       ->capture_default_str();
   cmd->callback([diff, &chosen] {
     chosen = [diff] { return DiffCommand(*diff, std::cout, std::cerr); };

@@ -241,6 +241,12 @@ check "diff of two seeds exits 1" code_is 1
 check "diff of two seeds names the seed" stdout_has "seed: 1 vs 2"
 check "diff shows the first divergent event" stdout_has "first divergent event: #0 at t=0, birth"
 check "diff shows active robots side by side" stdout_has "active robots at the checkpoints"
+for count in -1 18446744073709551616 4294967296; do
+  run diff "$tmp/ok/run.mlog" "$tmp/seed2/run.mlog" --checkpoints "$count"
+  check "diff --checkpoints $count exits 2" code_is 2
+  check "diff --checkpoints $count says the range" \
+    stderr_has "--checkpoints: expected an integer from 0 to 4294967295, got $count"
+done
 run diff "$tmp/ok/run.mlog" "$tmp/no_such.mlog"
 check "diff with a missing log exits 2" code_is 2
 check "diff with a missing log names it" stderr_has "no_such.mlog"
