@@ -177,6 +177,11 @@ int BranchCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 }  // namespace
 
 int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
+  // Checked here: the scenario would refuse run.generations = 0 as a --set the user never gave.
+  if (options.generations && *options.generations == 0) {
+    err << "medea run: --generations: expected an integer >= 1, got 0\n";
+    return 2;
+  }
   if (!options.resume_dir.empty()) return ResumeCommand(options, out, err);
   if (!options.branch_from.empty()) return BranchCommand(options, out, err);
   std::vector<std::string> overrides = options.overrides;

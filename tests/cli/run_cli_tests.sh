@@ -117,6 +117,11 @@ check "--seed 2^64 writes nothing" test ! -e "$tmp/seed64"
 run run scenarios/two_suns.toml --generations 4294967296 --out "$tmp/gen32"
 check "--generations 2^32 exits 2" code_is 2
 check "--generations 2^32 is named" stderr_has "--generations: expected an integer from 0 to 4294967295"
+run run scenarios/two_suns.toml --generations 0 --out "$tmp/gen0" -q
+check "--generations 0 exits 2" code_is 2
+check "--generations 0 is named as the flag given, not as a --set" \
+  test "$(cat "$tmp/stderr")" = "medea run: --generations: expected an integer >= 1, got 0"
+check "--generations 0 writes nothing" test ! -e "$tmp/gen0"
 
 # A large arena inside the documented range (world.width and height up to 1e6) runs: the area
 # covered is kept per lifetime, not over the arena, and the neighbour indexes follow the robots,
