@@ -53,6 +53,34 @@ Result<BranchPoint> FindBranchPoint(const std::string& parent, const LogIndex& i
       parent, at, *first_generation)};
 }
 
+// --at names a moment of the parent's run: a generation's start, or its end (to go on longer).
+Result<Ok> CheckBranchGeneration(const BranchSpec& branch, const LogHeader& parent) {
+  ScenarioSource source;
+  source.text = parent.scenario_text;
+  source.name = branch.parent_log + " (header scenario)";
+  Result<ScenarioSpec> spec = ParseScenario(source);
+  if (!spec.ok()) return Error{spec.error()};
+  if (branch.at_generation > spec->generations) {
+    return Error{fmt::format("--at {} is past the end of the parent's run: it has {} generations "
+                             "(0 to {})",
+                             branch.at_generation, spec->generations, spec->generations - 1)};
+  }
+  return Ok{};
+}
+
+// What the parent log lost, when it is not whole: its snapshots after that point are not found.
+std::string ParentLogDamage(const std::string& parent, const LogStatus& status) {
+  if (status.end == LogEnd::kTruncated) {
+    return fmt::format("{} is truncated at offset {}: snapshots after it are lost", parent,
+                       status.offset);
+  }
+  if (status.end == LogEnd::kCorrupt) {
+    return fmt::format("{} is corrupt at offset {} ({}): snapshots after it cannot be read",
+                       parent, status.offset, status.message);
+  }
+  return "";
+}
+
 // The parent's scenario with the branch's overrides, checked to go on past the branch point.
 Result<ScenarioSpec> BranchScenario(const BranchSpec& branch, const LogHeader& parent) {
   const std::string name = branch.parent_log + " (header scenario)";
@@ -120,11 +148,16 @@ RunResult BranchToDirectory(const BranchSpec& branch, const RunDirectoryOptions&
   if (!spec.ok()) return BadInput(spec.error());
   Result<World> world = World::Compile(*spec);
   if (!world.ok()) return BadInput(branch.parent_log + ": " + world.error());
+  if (Result<Ok> fits = CheckBranchGeneration(branch, parent); !fits.ok()) {
+    return BadInput(fits.error());
+  }
+  const std::string damage = ParentLogDamage(branch.parent_log, index->status);
   std::string passed_over;
   Result<BranchPoint> point = FindBranchPoint(branch.parent_log, *index, branch.at_generation,
                                               &passed_over);
   if (note != nullptr) *note = passed_over;
-  if (!point.ok()) return BadInput(point.error());
+  if (!point.ok()) return BadInput(point.error() + (damage.empty() ? "" : "; " + damage));
+  if (note != nullptr && !damage.empty()) *note = damage + "\n" + *note;
   const Time at = point->contents.time;
   if (world->end_time() <= at) {
     return BadInput(fmt::format("the branch point (generation {}) is at or past the end of the "

@@ -45,6 +45,11 @@ std::string Refusal(const std::filesystem::path& dir, const LogIndex& index) {
     return fmt::format("{} was written by medea engine {}, this is {}: resume it with that medea",
                        (dir / kRunLogName).string(), header.engine_version, kEngineVersion);
   }
+  if (!std::filesystem::exists(dir / kRunScenarioName)) {
+    return fmt::format("{} is missing: a run writes it before anything else, so this directory "
+                       "is not as a stopped run left it, and cannot be resumed",
+                       (dir / kRunScenarioName).string());
+  }
   if (ReadText(dir / kRunScenarioName) != header.scenario_text) {
     return fmt::format("{} is not the scenario its log was run from: this directory holds "
                        "files of two runs, and cannot be resumed",

@@ -103,6 +103,10 @@ sed -i 's/count = 20/count = 21/' "$tmp/edited/scenario.toml"
 run run --resume "$tmp/edited"
 check "resuming with an edited scenario.toml exits 2" code_is 2
 check "resuming with an edited scenario.toml says why" stderr_has "is not the scenario its log was run from"
+rm "$tmp/edited/scenario.toml"
+run run --resume "$tmp/edited"
+check "resuming without scenario.toml exits 2" code_is 2
+check "resuming without scenario.toml says it is missing" stderr_has "edited/scenario.toml is missing"
 
 "$medea" run scenarios/two_suns.toml --generations 40 --set run.snapshot_every=0 -q --out "$tmp/none" > /dev/null &
 pid=$!
@@ -185,6 +189,22 @@ run run --from "$tmp/parent/run.mlog" --at 8 --set robots.count=41 --out "$tmp/r
 check "a branch that resizes the state exits 2" code_is 2
 check "a branch that resizes the state says why" stderr_has "cannot change what sizes the state"
 check "a refused branch leaves no outcome.csv" test ! -e "$tmp/resized/outcome.csv"
+run run --from "$tmp/parent/run.mlog" --at 17 --out "$tmp/late" -q
+check "--at past the parent's end exits 2" code_is 2
+check "--at past the parent's end says how long it ran" \
+  stderr_has "--at 17 is past the end of the parent's run: it has 16 generations (0 to 15)"
+check "--at past the parent's end writes nothing" test ! -e "$tmp/late"
+run run --from "$tmp/parent/run.mlog" --at 16 --set run.generations=18 --out "$tmp/longer" -q
+check "--at the parent's end goes on longer" code_is 0
+head -c 200000 "$tmp/parent/run.mlog" > "$tmp/parent_cut.mlog"
+run run --from "$tmp/parent_cut.mlog" --at 15 --out "$tmp/from_cut" -q
+check "a branch of a truncated parent exits 0" code_is 0
+check "a branch of a truncated parent says the parent is cut" \
+  stderr_has "parent_cut.mlog is truncated at offset"
+python3 -c "import sys; b=bytearray(open(sys.argv[1],'rb').read()); b[len(b)//3]^=0xff; open(sys.argv[2],'wb').write(b)" \
+  "$tmp/parent/run.mlog" "$tmp/parent_bad.mlog"
+run run --from "$tmp/parent_bad.mlog" --at 15 --out "$tmp/from_bad" -q
+check "a branch of a corrupt parent says where it is corrupt" stderr_has "parent_bad.mlog is corrupt at offset"
 run run --from "$tmp/parent/run.mlog" --out "$tmp/no-at" -q
 check "--from without --at exits 2" code_is 2
 run run --from "$tmp/parent/run.mlog" --at 8 --seed 2 --out "$tmp/seeded" -q
