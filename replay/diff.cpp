@@ -239,7 +239,7 @@ Result<DiffReport> DiffLogs(const std::string& path_a, const std::string& path_b
     first_index = report.events_skipped;
   }
 
-  DivergenceFinder finder(first_index);
+  DivergenceFinder finder(first_index, first_differing > 1 || report.branch.has_value());
   Event ea;
   Event eb;
   bool has_a = false;

@@ -122,6 +122,8 @@ bool DivergenceFinder::Match(const Event* a, const Event* b) {
   if (b != nullptr) d.b = *b;
   if (a != nullptr && b != nullptr) d.fields = DifferingFields(*a, *b);
   d.last_agreeing_checkpoint = last_checkpoint_;
+  d.began_mid_stream = mid_stream_ || first_index_ > 0;
+  d.first_compared = first_index_;
 
   // Context: the latest shared events about any robot either side's event names; for a global
   // event (or none), simply the latest shared events.
@@ -169,6 +171,10 @@ std::string FormatDivergence(const Divergence& d, std::string_view label_a,
   if (d.last_agreeing_checkpoint) {
     fmt::format_to(it, "  last checkpoint that agreed: {}\n",
                    FormatEvent(Event{*d.last_agreeing_checkpoint}));
+  } else if (d.began_mid_stream) {
+    fmt::format_to(it, "  last checkpoint that agreed: none among the events compared (from #{} "
+                   "on; the comparison began at a snapshot or branch point, after the checkpoints "
+                   "before it)\n", d.first_compared);
   } else {
     out += "  last checkpoint that agreed: none (the streams part before the first checkpoint)\n";
   }

@@ -39,6 +39,10 @@ struct Divergence {
   std::optional<Event> b;
   std::vector<FieldDifference> fields;  // empty when one side ended
   std::optional<CheckpointEvent> last_agreeing_checkpoint;
+  // The comparison began at a snapshot or a branch point, not at the streams' start: the
+  // checkpoints before it were not compared.
+  bool began_mid_stream = false;
+  std::uint64_t first_compared = 0;  // the index it began at
   std::vector<Event> context;  // the last few shared events for the robots involved, in order
 };
 
@@ -49,8 +53,11 @@ class DivergenceFinder {
   static constexpr std::size_t kWindow = 4096;
   static constexpr std::size_t kContext = 5;
 
-  // Starts counting at `first_index` (when the streams are entered at a frame boundary).
-  explicit DivergenceFinder(std::uint64_t first_index = 0) : next_index_(first_index) {}
+  // Starts counting at `first_index` (when the streams are entered at a frame boundary);
+  // mid_stream: they were entered after their start (at a snapshot, a branch point or past
+  // frames known to agree), even at index 0.
+  explicit DivergenceFinder(std::uint64_t first_index = 0, bool mid_stream = false)
+      : next_index_(first_index), first_index_(first_index), mid_stream_(mid_stream) {}
 
   // Compares the next pair; null means that stream has ended. Returns true while they agree.
   // REQUIRES: at least one side non-null; not called after it returned false.
@@ -65,6 +72,8 @@ class DivergenceFinder {
 
  private:
   std::uint64_t next_index_;
+  std::uint64_t first_index_;
+  bool mid_stream_;
   std::uint64_t matched_ = 0;
   std::uint64_t checkpoints_matched_ = 0;
   std::optional<CheckpointEvent> last_checkpoint_;

@@ -16,8 +16,10 @@ class LogComparer final : public EventSink {
  public:
   // REQUIRES: log and observer (may be null) outlive the comparer. first_index: the log index of
   // the first event compared (when the log is entered at a frame boundary).
-  LogComparer(LogReader* log, EventSink* observer, std::uint64_t first_index = 0)
-      : log_(log), observer_(observer), finder_(first_index) {}
+  // mid_stream: the log is entered after its start (a snapshot), even at index 0 (a branch's).
+  LogComparer(LogReader* log, EventSink* observer, std::uint64_t first_index = 0,
+              bool mid_stream = false)
+      : log_(log), observer_(observer), finder_(first_index, mid_stream) {}
 
   void Record(const Event& event) override {
     if (stopped_) return;

@@ -62,7 +62,7 @@ Result<std::vector<std::uint8_t>> BranchState(const std::string& log_path, const
 
 Result<Ok> LogRerun::Start(EventSink* observer) {
   MEDEA_CHECK(simulation_ == nullptr);
-  comparer_ = std::make_unique<LogComparer>(reader_.get(), observer);
+  comparer_ = std::make_unique<LogComparer>(reader_.get(), observer, 0, header_.is_branch());
   RunOptions run_options;
   run_options.seed = header_.seed;
   run_options.pose_every = header_.pose_every;

@@ -57,7 +57,7 @@ StretchResult VerifyStretches(const std::string& path, const LogPlan& plan, std:
     first_event = from.events_before;
     (*reader)->Seek(FrameAfter(plan.index, from));
   }
-  LogComparer comparer(reader->get(), nullptr, first_event);
+  LogComparer comparer(reader->get(), nullptr, first_event, first > 0);
   Result<std::unique_ptr<Simulation>> sim =
       first == 0 ? Simulation::Create(*plan.world, plan.run_options, &comparer)
                  : Simulation::Restore(*plan.world, plan.run_options, &comparer, state);

@@ -136,3 +136,45 @@ TEST_CASE("diff fails on a file that is not a log, naming it", "[replay]") {
 
 }  // namespace
 }  // namespace medea
+
+namespace medea {
+namespace {
+
+Divergence DivergeAtSecond(DivergenceFinder finder) {
+  const Event same = CheckpointEvent{1000, 7, 3};
+  const Event a = CheckpointEvent{2000, 8, 3};
+  const Event b = CheckpointEvent{2000, 9, 3};
+  finder.Match(&same, &same);
+  REQUIRE_FALSE(finder.Match(&a, &b));
+  return *finder.divergence();
+}
+
+}  // namespace
+
+TEST_CASE("the last checkpoint that agreed: none is said apart from the streams' start",
+          "[replay]") {
+  // Entered from the start, a divergence before any agreeing checkpoint has none.
+  const Event shared = EnvironmentChangeEvent{};
+  DivergenceFinder from_start;
+  const Event a = CheckpointEvent{1000, 1, 1};
+  const Event b = CheckpointEvent{1000, 2, 1};
+  from_start.Match(&shared, &shared);
+  REQUIRE_FALSE(from_start.Match(&a, &b));
+  CHECK_THAT(FormatDivergence(*from_start.divergence(), "A", "B"),
+             Catch::Contains("none (the streams part before the first checkpoint)"));
+  // Entered at a snapshot or a branch point, the checkpoints before were not compared.
+  for (const DivergenceFinder& entered : {DivergenceFinder(390), DivergenceFinder(0, true)}) {
+    DivergenceFinder finder = entered;
+    finder.Match(&shared, &shared);
+    REQUIRE_FALSE(finder.Match(&a, &b));
+    const std::string text = FormatDivergence(*finder.divergence(), "A", "B");
+    CHECK_THAT(text, Catch::Contains("none among the events compared"));
+    CHECK_THAT(text, !Catch::Contains("before the first checkpoint"));
+  }
+  // A checkpoint that agreed is named whichever way the streams were entered.
+  const Divergence later = DivergeAtSecond(DivergenceFinder(390));
+  REQUIRE(later.last_agreeing_checkpoint);
+  CHECK(later.last_agreeing_checkpoint->time == 1000);
+}
+
+}  // namespace medea

@@ -148,6 +148,8 @@ run diff "$tmp/parent/run.mlog" "$tmp/wide/run.mlog"
 check "diff of a changed branch exits 1" code_is 1
 check "diff of a changed branch names the branch point" stdout_has "B is a branch of A from generation 8"
 check "diff of a changed branch shows the changed key" stdout_has "radio_radius = 64"
+check "diff of a changed branch does not say the streams part before their first checkpoint" \
+  stdout_has "last checkpoint that agreed: none among the events compared (from #0 on"
 run genealogy "$tmp/wide/run.mlog"
 check "genealogy of a branch says its genealogy starts in the parent" stderr_has "is a branch of another log"
 run consensus "$tmp/wide/run.mlog"
