@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,6 +35,13 @@ Result<Ok> Cluster(const GenomeSpaceOptions& options, const ProjectedGenomes& pr
     for (const CentroidRow& row : report->centroid) {
       if (row.living >= 2) g = row.generation;
     }
+  }
+  const auto sampled = [&](const CentroidRow& row) { return row.generation == g; };
+  if (options.clusters_at &&
+      std::none_of(report->centroid.begin(), report->centroid.end(), sampled)) {
+    const LogStatus& status = report->rerun.log_status;
+    return Error{fmt::format("--clusters-at {}: the log ends before that generation's end ({})", g,
+                             status.message.empty() ? "it stops early" : status.message)};
   }
   report->clusters_generation = g;
   report->clustered = MembersOf(report->living, g);

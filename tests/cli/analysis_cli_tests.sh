@@ -102,6 +102,11 @@ check "genomes into a folder that is a file exits 1" code_is 1
 run genomes --help
 check "genomes --help says an output that cannot be written exits 1" \
   stdout_has "1 if the re-run diverges or an output cannot"
+head -c "$(( $(stat -c %s "$log") * 2 / 3 ))" "$log" > "$tmp/cut.mlog"
+run genomes "$tmp/cut.mlog" --pca --clusters-at 5 --out "$tmp/g/cut"
+check "genomes --clusters-at past a truncated log's end exits 2" code_is 2
+check "genomes --clusters-at past a truncated log's end says the log ends first" \
+  stderr_has "--clusters-at 5: the log ends before that generation's end"
 run genomes "$log"
 check "genomes without --pca exits 2" code_is 2
 for flag in --k --clusters-at; do
