@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <ostream>
+#include <string_view>
 
 #include "runs/run_to_directory.h"
 #include "runs/scenario_files.h"
@@ -188,7 +189,14 @@ int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream
   if (options.generations) overrides.push_back(fmt::format("run.generations={}", *options.generations));
   Result<ScenarioSpec> spec = LoadScenarioFile(options.scenario_path, overrides);
   if (!spec) {
-    err << "medea run: " << spec.error() << "\n";
+    // --generations is the last override, so a run.generations from --set is the flag's value.
+    constexpr std::string_view kSetGenerations = "--set: run.generations: ";
+    std::string_view error = spec.error();
+    if (options.generations && error.starts_with(kSetGenerations)) {
+      err << "medea run: --generations: " << error.substr(kSetGenerations.size()) << "\n";
+      return 2;
+    }
+    err << "medea run: " << error << "\n";
     return 2;
   }
   RunDirectoryOptions run;

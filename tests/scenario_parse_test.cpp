@@ -852,6 +852,57 @@ TEST_CASE("overrides") {
     CHECK(ErrorOf(kSun + "[robots]\ncount = 3\n", {"robots.count.x=3"}) ==
           "--set: robots.count: expected a table to hold robots.count.x, got 3");
   }
+  SECTION("a check across keys names the one given with --set, not the file's") {
+    const std::string sigmas = kSun + "[medea]\nsigma_initial = 0.1\nsigma_min = 0.01\nsigma_max = 0.5\n";
+    CHECK(ErrorOf(sigmas, {"medea.sigma_min=0.2"}) ==
+          "--set: medea.sigma_min: expected a number <= medea.sigma_initial (0.1), got 0.2");
+    CHECK(ErrorOf(sigmas, {"medea.sigma_min=0.6"}) ==
+          "--set: medea.sigma_min: expected a number <= medea.sigma_max (0.5), got 0.6");
+    CHECK(ErrorOf(sigmas, {"medea.sigma_initial=0.6"}) ==
+          "--set: medea.sigma_initial: expected a number <= medea.sigma_max (0.5), got 0.6");
+    CHECK(ErrorOf(sigmas, {"medea.sigma_initial=0.001"}) ==
+          "--set: medea.sigma_initial: expected a number >= medea.sigma_min (0.01), got 0.001");
+    CHECK(ErrorOf(sigmas, {"medea.sigma_max=0.05"}) ==
+          "--set: medea.sigma_max: expected a number >= medea.sigma_initial (0.1), got 0.05");
+    // Both from --set, or neither: the larger key, as before.
+    CHECK(ErrorOf(kSun, {"medea.sigma_min=0.3", "medea.sigma_initial=0.2"}) ==
+          "--set: medea.sigma_initial: expected a number >= medea.sigma_min (0.3), got 0.2");
+    const std::string energy = kSun + "[energy]\nenabled = true\nmax = 400\ninitial = 100\n"
+                               "from_generation = 75\n";
+    CHECK(ErrorOf(energy, {"energy.initial=500"}) ==
+          "--set: energy.initial: expected a number <= energy.max (400.0), got 500");
+    CHECK(ErrorOf(energy, {"energy.max=50"}) ==
+          "--set: energy.max: expected a number >= energy.initial (100.0), got 50");
+    CHECK(ErrorOf(energy, {"run.generations=50"}) ==
+          "--set: run.generations: expected an integer > energy.from_generation (75), got 50");
+    CHECK(ErrorOf(energy + "[run]\ngenerations = 100\n", {"run.generations=50"}) ==
+          "--set: run.generations: expected an integer > energy.from_generation (75), got 50");
+    CHECK(ErrorOf(energy + "[run]\ngenerations = 50\n") ==
+          "dir/test.toml:7: energy.from_generation: expected an integer < run.generations (50), "
+          "got 75");
+    CHECK(ErrorOf(energy + "[run]\ngenerations = 100\n", {"energy.from_generation=100"}) ==
+          "--set: energy.from_generation: expected an integer < run.generations (100), got 100");
+    const std::string gap = kSun + "[clock]\nseconds_per_step = 0.2\n[reality_gap]\n"
+                            "sun_update_every = 5\nsun_delay = 3\n";
+    CHECK(ErrorOf(gap, {"reality_gap.sun_update_every=2"}) ==
+          "--set: reality_gap.sun_update_every: expected an integer >= reality_gap.sun_delay (3), "
+          "got 2");
+    CHECK(ErrorOf(gap, {"reality_gap.sun_delay=6"}) ==
+          "--set: reality_gap.sun_delay: expected an integer <= reality_gap.sun_update_every (5), "
+          "got 6");
+    const std::string one = "[controller]\nhidden = 0\ninputs = [\"proximity\"]\n"
+                            "[algorithm]\nkind = \"one_plus_one_online\"\n"
+                            "[one_plus_one]\nevaluation_steps = 150\nrecovery_steps = 15\n";
+    CHECK(ErrorOf(one, {"one_plus_one.evaluation_steps=10"}) ==
+          "--set: one_plus_one.evaluation_steps: expected an integer > "
+          "one_plus_one.recovery_steps (15), got 10");
+    CHECK(ErrorOf(one + "sigma_min = 0.5\n", {"one_plus_one.sigma_max=0.1"}) ==
+          "--set: one_plus_one.sigma_max: expected a number >= one_plus_one.sigma_min (0.5), "
+          "got 0.1");
+    CHECK(ErrorOf(one + "sigma_max = 0.5\n", {"one_plus_one.sigma_min=0.6"}) ==
+          "--set: one_plus_one.sigma_min: expected a number <= one_plus_one.sigma_max (0.5), "
+          "got 0.6");
+  }
   SECTION("a value with a second key is one bare string") {
     CHECK(ErrorOf(kSun, {"robots.count=3\nradius = 1"}) ==
           "--set: robots.count: expected an integer >= 1, got \"3\\nradius = 1\"");

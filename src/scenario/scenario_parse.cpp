@@ -47,6 +47,20 @@ std::string Where(const toml::source_region& source) {
   return fmt::format("{}:{}", *source.path, source.begin.line);
 }
 
+// Whether a node came from a --set override rather than from a file.
+bool FromOverride(const toml::node* node) {
+  if (node == nullptr) return false;
+  const toml::source_region& source = node->source();
+  return !source.path || *source.path == kOverrideSource;
+}
+
+// Which of two keys a check between them blames: `usual`, unless only the other one came from
+// --set, so that the error names the value the user set (docs/scenario_format.md, "Checks across
+// tables").
+bool BlameOther(const toml::node* usual, const toml::node* other) {
+  return FromOverride(other) && !FromOverride(usual);
+}
+
 // A node as the user wrote it, for the "got" part of errors.
 std::string Describe(const toml::node& node) { return DescribeTomlNode(node); }
 
@@ -417,15 +431,17 @@ void ReadController(const TableReader& controller, ScenarioSpec& spec) {
 }
 
 // lo <= hi, else an error on hi (or on lo when hi is absent from the file, so that the error
-// points at a value the user wrote).
+// points at a value the user wrote); on the one given with --set when the other is not.
 void CheckOrder(const TableReader& table, std::string_view lo_key, double lo,
                 std::string_view hi_key, double hi) {
   if (lo <= hi) return;
-  if (table.Get(hi_key) != nullptr) {
-    table.Fail(table.Get(hi_key), hi_key,
+  const toml::node* lo_node = table.Get(lo_key);
+  const toml::node* hi_node = table.Get(hi_key);
+  if (hi_node != nullptr && !BlameOther(hi_node, lo_node)) {
+    table.Fail(hi_node, hi_key,
                fmt::format("a number >= {} ({})", table.KeyPath(lo_key), TomlFloatText(lo)));
   }
-  table.Fail(table.Get(lo_key), lo_key,
+  table.Fail(lo_node, lo_key,
              fmt::format("a number <= {} ({})", table.KeyPath(hi_key), TomlFloatText(hi)));
 }
 
@@ -459,6 +475,10 @@ void ReadOnePlusOne(const TableReader& table, ScenarioSpec& spec) {
   o.evaluation_steps = table.Count("evaluation_steps", o.evaluation_steps);
   o.recovery_steps = table.Count("recovery_steps", o.recovery_steps);
   if (o.recovery_steps >= o.evaluation_steps) {
+    if (BlameOther(table.Get("recovery_steps"), table.Get("evaluation_steps"))) {
+      table.Fail(table.Get("evaluation_steps"), "evaluation_steps",
+                 fmt::format("an integer > one_plus_one.recovery_steps ({})", o.recovery_steps));
+    }
     table.Fail(table.Get("recovery_steps"), "recovery_steps",
                fmt::format("an integer < one_plus_one.evaluation_steps ({})", o.evaluation_steps));
   }
@@ -641,6 +661,7 @@ struct ScenarioTables {
   TableReader food;
   TableReader energy;
   TableReader pressure;
+  TableReader run;
 };
 
 // Checks between food, energy, pressure, the inputs and the clock. Each error names the key
@@ -684,6 +705,11 @@ void CheckFoodAndEnergy(const ScenarioTables& t, const ScenarioSpec& spec) {
     }
   }
   if (spec.energy_from_generation >= spec.generations) {
+    if (BlameOther(t.energy.Get("from_generation"), t.run.Get("generations"))) {
+      t.run.Fail(t.run.Get("generations"), "generations",
+                 fmt::format("an integer > energy.from_generation ({})",
+                             spec.energy_from_generation));
+    }
     t.energy.Fail(t.energy.Get("from_generation"), "from_generation",
                   fmt::format("an integer < run.generations ({})", spec.generations));
   }
@@ -745,6 +771,10 @@ void ReadRealityGap(const TableReader& gap, ScenarioSpec& spec) {
              "0 unless controller.inputs contains \"sun\"");
   }
   if (g.sun_delay > g.sun_update_every) {
+    if (BlameOther(gap.Get("sun_delay"), gap.Get("sun_update_every"))) {
+      gap.Fail(gap.Get("sun_update_every"), "sun_update_every",
+               fmt::format("an integer >= reality_gap.sun_delay ({})", g.sun_delay));
+    }
     gap.Fail(gap.Get("sun_delay"), "sun_delay",
              fmt::format("an integer <= reality_gap.sun_update_every ({})", g.sun_update_every));
   }
@@ -781,7 +811,7 @@ ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
   ReadWorld(top.Table("world"), source, name, spec);
   ReadRobots(top.Table("robots"), spec);
   const ScenarioTables tables{top.Table("controller"), top.Table("food"), top.Table("energy"),
-                              top.Table("pressure")};
+                              top.Table("pressure"), top.Table("run")};
   ReadController(tables.controller, spec);
   ReadAlgorithm(top, spec);
   ReadClock(top.Table("clock"), spec);
@@ -791,7 +821,7 @@ ScenarioSpec ReadScenario(const toml::table& root, const ScenarioSource& source,
   ReadFood(tables.food, spec);
   ReadEnergy(tables.energy, spec);
   ReadPressure(tables.pressure, spec);
-  ReadRun(top.Table("run"), spec);
+  ReadRun(tables.run, spec);
   ReadRealityGap(top.Table("reality_gap"), spec);
   CheckFoodAndEnergy(tables, spec);
   CheckOnePlusOne(top, spec);

@@ -102,6 +102,20 @@ run run scenarios/two_suns.toml --set medea.radios=3 --out "$tmp/badset"
 check "an unknown --set key exits 2" code_is 2
 check "an unknown --set key is named" stderr_has "medea.radios"
 
+# A check across two keys names the one given with --set, not the file's other key.
+run run scenarios/two_suns.toml --set medea.sigma_min=0.2 --out "$tmp/sigmaset" -q --no-log
+check "a --set sigma_min above sigma_initial exits 2" code_is 2
+check "a --set sigma_min above sigma_initial is named as the --set" \
+  test "$(cat "$tmp/stderr")" = "medea run: --set: medea.sigma_min: expected a number <= medea.sigma_initial (0.1), got 0.2"
+check "a --set sigma_min above sigma_initial writes nothing" test ! -e "$tmp/sigmaset"
+run run scenarios/two_suns.toml --set medea.sigma_initial=0.6 --out "$tmp/sigmaset" -q --no-log
+check "a --set sigma_initial above sigma_max is named as the --set" \
+  test "$(cat "$tmp/stderr")" = "medea run: --set: medea.sigma_initial: expected a number <= medea.sigma_max (0.5), got 0.6"
+run run scenarios/free_run_then_energy.toml --generations 50 --out "$tmp/freeshort" -q --no-log
+check "--generations below energy.from_generation exits 2" code_is 2
+check "--generations below energy.from_generation is named as the flag given" \
+  test "$(cat "$tmp/stderr")" = "medea run: --generations: expected an integer > energy.from_generation (75), got 50"
+
 run run scenarios/two_suns.toml --seed notanumber
 check "a bad flag value exits 2" code_is 2
 
