@@ -59,6 +59,15 @@ void AddSweepCommand(CLI::App& app, CommandAction& chosen) {
                      "array's tasks)\n";
         return 2;
       }
+      // Alone, the job array's options would be ignored by a local sweep that runs every run.
+      for (const char* flag : {"--partition", "--time", "--cpus", "--max-running", "--setup",
+                               "--dry-run"}) {
+        if (cmd->count(flag) > 0 && !sweep->slurm) {
+          std::cerr << "medea sweep: " << flag << " needs --slurm (it is an option of the SLURM "
+                       "job array)\n";
+          return 2;
+        }
+      }
       sweep->terminal = isatty(STDERR_FILENO) != 0;
       return SweepCommand(*sweep, std::cout, std::cerr);
     };

@@ -234,6 +234,24 @@ check "--tasks without --task or --slurm says what it needs" \
   grep -qF "medea sweep: --tasks K needs --task I (run one slice) or --slurm" "$tmp/tasks.err"
 check "--tasks without --task or --slurm runs nothing" test ! -e "$tmp/tasks"
 
+# The job array's options alone would be ignored by a local sweep running every run.
+for option in "--partition P" "--time 01:00:00" "--cpus 2" "--max-running 3" "--setup true" \
+              "--dry-run"; do
+  flag=${option%% *}
+  "$medea" sweep "$tmp/resume.toml" --out "$tmp/noslurm" $option > /dev/null 2> "$tmp/noslurm.err"
+  check "$flag without --slurm exits 2" test $? = 2
+  check "$flag without --slurm says it needs --slurm, in one line" \
+    test "$(cat "$tmp/noslurm.err")" = "medea sweep: $flag needs --slurm (it is an option of the SLURM job array)"
+  check "$flag without --slurm runs nothing" test ! -e "$tmp/noslurm"
+done
+"$medea" sweep "$tmp/resume.toml" --out "$tmp/cpus" --slurm --dry-run --cpus 1025 > /dev/null 2>&1
+check "--cpus 1025 with --slurm is still refused" test $? = 2
+"$medea" sweep "$tmp/resume.toml" --out "$tmp/cpus" --slurm --dry-run --cpus 1024 --partition P \
+  --time 01:00:00 --max-running 3 --setup true > /dev/null 2>&1
+check "--cpus 1024 and the other job array options with --slurm --dry-run exit 0" test $? = 0
+check "with --slurm --dry-run they are in the batch script" \
+  grep -qF -- "--cpus-per-task=1024" "$tmp/cpus/slurm/sweep.sbatch"
+
 # Sweep file errors name the file, the line and the key.
 printf 'scenario = "x.toml"\nout = "o"\n[seeds]\ncount = 0\n' > "$tmp/err.toml"
 "$medea" sweep "$tmp/err.toml" > /dev/null 2> "$tmp/err.err"
