@@ -56,7 +56,13 @@ void FormatSameEvents(const DiffReport& r, std::string* out) {
     fmt::format_to(it, "the events are identical ({} events), the headers are not",
                    r.events_matched);
   }
-  fmt::format_to(it, " in {} frames\n", r.status_a.frames);
+  // A parent's frames before the branch point are not compared: count the branch's own.
+  if (r.branch) {
+    fmt::format_to(it, " in the branch's {} frames\n",
+                   r.branch->b_is_branch ? r.status_b.frames : r.status_a.frames);
+  } else {
+    fmt::format_to(it, " in {} frames\n", r.status_a.frames);
+  }
   // The same events, but a log cut short (or damaged) is not the same log: say so.
   if (r.status_a.end != LogEnd::kComplete || r.status_b.end != LogEnd::kComplete) {
     fmt::format_to(it, "but the logs end differently or early: A {}, B {}\n",

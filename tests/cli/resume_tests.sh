@@ -136,6 +136,10 @@ run diff "$tmp/parent/run.mlog" "$tmp/same/run.mlog"
 check "diff of a parent and its unchanged branch exits 0" code_is 0
 check "diff names the branch point" stdout_has "B is a branch of A from generation 8 (step 3200), from the parent's very state there"
 check "diff: identical after the branch point" stdout_has "after the branch point the events are identical"
+frames_ab=$(grep -o "in the branch's [0-9]* frames" "$tmp/stdout")
+run diff "$tmp/same/run.mlog" "$tmp/parent/run.mlog"
+check "diff counts the branch's frames whichever log comes first" \
+  stdout_has "${frames_ab:-no frame count}"
 run run --from "$tmp/parent/run.mlog" --at 8 --set medea.radio_radius=64 --out "$tmp/wide" -q
 check "a branch with --set exits 0" code_is 0
 run dump --header "$tmp/wide/run.mlog" --kinds checkpoint
