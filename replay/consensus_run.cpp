@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "engine/world.h"
 
@@ -67,6 +68,15 @@ Result<std::vector<std::uint32_t>> ChooseGenerations(std::vector<std::uint32_t> 
   return asked;
 }
 
+// A run that stopped at extinction is classified once more, at the generation it stopped in,
+// from the state it stopped with (what every later moment holds), unless that row is there.
+void AddStopRow(Time stopped_at, Time lifetime, const SwarmPoses& at_stop,
+                const ConsensusThresholds& thresholds, std::vector<ConsensusRow>* rows) {
+  const auto g = static_cast<std::uint32_t>((stopped_at + lifetime - 1) / lifetime - 1);
+  if (!rows->empty() && rows->back().generation == g) return;
+  rows->push_back({g, stopped_at, ClassifySwarm(at_stop, at_stop, thresholds)});
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> DefaultConsensusGenerations(std::uint32_t generations,
@@ -114,7 +124,9 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
     return moments;
   };
   std::map<Time, SwarmPoses> poses;  // ordered: keyed by time, iterated in time order
+  std::optional<Time> stopped_at;  // a run stopped at extinction: the moments after it never ran
   const SampleCallback sample = [&](Time t, const Simulation& sim) {
+    if (sim.Done() && t > sim.now() && !stopped_at) stopped_at = sim.now();
     poses[t] = PosesOf(sim);
     const RobotTable& robots = sim.robots();
     report.last_poses.clear();
@@ -133,6 +145,10 @@ Result<ConsensusReport> RunConsensus(const ConsensusOptions& options) {
     const auto now = poses.find(end);
     const auto earlier = poses.find(std::max<Time>(0, end - stable_time));
     if (now == poses.end() || earlier == poses.end()) break;  // the log was cut before it
+    if (stopped_at && end > *stopped_at) {
+      AddStopRow(*stopped_at, lifetime, now->second, options.thresholds, &report.rows);
+      break;
+    }
     report.rows.push_back({g, end, ClassifySwarm(now->second, earlier->second, options.thresholds)});
   }
   return report;

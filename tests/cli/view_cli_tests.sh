@@ -140,6 +140,10 @@ check "verify --from past the generation the run stopped in exits 2" code_is 2
 check "verify --from past it names the last" stderr_has "--from 3 is past the run's last generation, 2"
 run verify "$tmp/extinct/run.mlog" --from 2
 check "verify --from the generation it stopped in exits 0" code_is 0
+run consensus "$tmp/extinct/run.mlog"
+check "consensus of a run stopped at extinction exits 0" code_is 0
+check "consensus classifies it in the generation it stopped in" \
+  stdout_has "extinction (generation 2, 0 active"
 
 # A page or still that cannot be written exits 1, as their help says.
 run view "$tmp/run.mlog" --every 10 --out "$tmp/nodir/x.html"
