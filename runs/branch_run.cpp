@@ -55,9 +55,10 @@ Result<BranchPoint> FindBranchPoint(const std::string& parent, const LogIndex& i
 
 // --at names a moment of the parent's run: a generation's start, or its end (to go on longer).
 Result<Ok> CheckBranchGeneration(const BranchSpec& branch, const LogHeader& parent) {
+  const std::string name = branch.parent_log + " (header scenario)";  // outlives the source
   ScenarioSource source;
   source.text = parent.scenario_text;
-  source.name = branch.parent_log + " (header scenario)";
+  source.name = name;
   Result<ScenarioSpec> spec = ParseScenario(source);
   if (!spec.ok()) return Error{spec.error()};
   if (branch.at_generation > spec->generations) {
