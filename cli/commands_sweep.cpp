@@ -100,9 +100,11 @@ void AddCollectCommand(CLI::App& app, CommandAction& chosen) {
       collect->mrca = !*no_mrca;
       collect->consensus = !*no_consensus;
       if (!sqlite->empty()) {
-        collect->before_publish = [collect, sqlite](const std::string& table,
-                                                    const std::string& summary) {
-          return CollectSqliteCommand(collect->dir, table, summary, *sqlite, std::cout, std::cerr);
+        // The directory by value: the options hold this function, so holding them back would
+        // be a cycle of shared pointers, never freed.
+        collect->before_publish = [dir = collect->dir, sqlite](const std::string& table,
+                                                               const std::string& summary) {
+          return CollectSqliteCommand(dir, table, summary, *sqlite, std::cout, std::cerr);
         };
       }
       return CollectCommand(*collect, std::cout, std::cerr);
