@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <ostream>
+#include <string>
 #include <string_view>
 
 #include "runs/run_to_directory.h"
@@ -115,12 +116,20 @@ class StopOnSignals {
   std::_Exit(128 + error.signal);
 }
 
+// A scenario error about run.generations, named as the user gave it: --generations is passed on
+// as the last override, so a run.generations from --set is the flag's value.
+std::string InTheFlagsWords(std::string_view error, const RunCommandOptions& options) {
+  constexpr std::string_view kSetGenerations = "--set: run.generations: ";
+  if (!options.generations || !error.starts_with(kSetGenerations)) return std::string(error);
+  return "--generations: " + std::string(error.substr(kSetGenerations.size()));
+}
+
 int ReportRun(const RunResult& result, const RunCommandOptions& options, std::ostream& out,
               std::ostream& err) {
   if (options.progress) err << "\r\033[K";
   if (!result.ok()) {
     if (result.error().failure == RunFailure::kStopped) EndBySignal(result.error(), err);
-    err << "medea run: " << result.error().message << "\n";
+    err << "medea run: " << InTheFlagsWords(result.error().message, options) << "\n";
     return result.error().failure == RunFailure::kBadInput ? 2 : 1;
   }
   PrintSummary(result.summary(), out);
@@ -178,25 +187,13 @@ int BranchCommand(const RunCommandOptions& options, std::ostream& out, std::ostr
 }  // namespace
 
 int RunCommand(const RunCommandOptions& options, std::ostream& out, std::ostream& err) {
-  // Checked here: the scenario would refuse run.generations = 0 as a --set the user never gave.
-  if (options.generations && *options.generations == 0) {
-    err << "medea run: --generations: expected an integer >= 1, got 0\n";
-    return 2;
-  }
   if (!options.resume_dir.empty()) return ResumeCommand(options, out, err);
   if (!options.branch_from.empty()) return BranchCommand(options, out, err);
   std::vector<std::string> overrides = options.overrides;
   if (options.generations) overrides.push_back(fmt::format("run.generations={}", *options.generations));
   Result<ScenarioSpec> spec = LoadScenarioFile(options.scenario_path, overrides);
   if (!spec) {
-    // --generations is the last override, so a run.generations from --set is the flag's value.
-    constexpr std::string_view kSetGenerations = "--set: run.generations: ";
-    std::string_view error = spec.error();
-    if (options.generations && error.starts_with(kSetGenerations)) {
-      err << "medea run: --generations: " << error.substr(kSetGenerations.size()) << "\n";
-      return 2;
-    }
-    err << "medea run: " << error << "\n";
+    err << "medea run: " << InTheFlagsWords(spec.error(), options) << "\n";
     return 2;
   }
   RunDirectoryOptions run;

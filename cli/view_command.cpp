@@ -5,41 +5,15 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
+#include "cli/file_output.h"
 #include "replay/frame_svg.h"
 #include "replay/verify.h"
 #include "replay/view.h"
 
 namespace medea {
 namespace {
-
-// Writes through a temporary file renamed into place, so that a failure never leaves a file
-// that looks complete.
-bool WriteWhole(const std::string& path, const std::string& text, std::string_view command,
-                std::ostream& err) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    file.close();
-    if (!file) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      fmt::print(err, "medea {}: cannot write {}\n", command, path);
-      return false;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    fmt::print(err, "medea {}: cannot write {}\n", command, path);
-    return false;
-  }
-  return true;
-}
 
 std::string DefaultViewPath(const std::string& log_path) {
   const std::filesystem::path dir = std::filesystem::path(log_path).parent_path();
@@ -82,7 +56,7 @@ int ViewCommand(const ViewCommandOptions& options, std::ostream& out, std::ostre
     return 1;
   }
   const std::string path = options.out.empty() ? DefaultViewPath(options.log_path) : options.out;
-  if (!WriteWhole(path, result->page, "view", err)) return 1;
+  if (!WriteFileWhole(path, result->page, "view", err)) return 1;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result->log_status.end == LogEnd::kTruncated) {
@@ -118,7 +92,7 @@ int FrameCommand(const FrameCommandOptions& options, std::ostream& out, std::ost
     err << FormatDivergence(*result->divergence, "log", "re-run");
     return 1;
   }
-  if (!WriteWhole(options.out, result->svg, "frame", err)) return 1;
+  if (!WriteFileWhole(options.out, result->svg, "frame", err)) return 1;
   fmt::print(out, "wrote {}: step {}, {} robots, coloured by {}\n", options.out, options.at_step,
              result->robots, options.colour);
   return 0;
